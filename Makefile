@@ -1,0 +1,45 @@
+# Andabata workspace. On a fresh machine `make demo` and `make test` are the only two commands:
+# every target does the set-up it needs.
+SHELL := /bin/bash
+.SHELLFLAGS := -eo pipefail -c
+WS := $(CURDIR)
+PY := $(WS)/.venv/bin/python3
+JOBS ?= 2
+# ROS must reach its own XML-RPC servers even where the host name does not resolve.
+export ROS_HOSTNAME ?= localhost
+export ROS_MASTER_URI ?= http://localhost:11311
+export PYTHONDONTWRITEBYTECODE := 1
+# Tools with a `#!/usr/bin/env python3` shebang (roslaunch-check, rostest) must get the
+# interpreter that sees rospy, not a pyenv one that may come first on PATH.
+export PATH := $(WS)/.venv/bin:$(PATH)
+ROS := source scripts/ros_env.sh
+CATKIN := catkin_make -j$(JOBS) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-Wall \
+	-DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON
+
+.PHONY: setup build test demo bench model lint clean
+
+setup:
+	scripts/setup.sh
+
+build: setup
+	$(ROS) && $(CATKIN)
+	@# Debian 13: the first configure caches an empty PYTHONPATH for run_tests; configure once more.
+	@if [ ! -f build/.reconfigured ]; then $(ROS) && $(CATKIN) --force-cmake >/dev/null && touch build/.reconfigured; fi
+
+test: build
+	rm -rf build/test_results
+	$(ROS) && source devel/setup.bash && catkin_lint -q -W0 src
+	$(ROS) && source devel/setup.bash && $(CATKIN) run_tests -j1 -l1
+	$(ROS) && source devel/setup.bash && catkin_test_results build/test_results
+
+demo: build
+	$(ROS) && source devel/setup.bash && scripts/demo.sh
+
+bench: build
+	$(ROS) && source devel/setup.bash && scripts/bench.sh
+
+lint:
+	$(ROS) && catkin_lint -W1 src
+
+clean:
+	rm -rf build devel install results

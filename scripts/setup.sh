@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# One-command set-up of the Andabata workspace: system packages, then the PyPI-only ones in .venv.
+# Idempotent: a second run with nothing missing only checks, in a few seconds.
+#
+#   Debian 12 / 13: ROS 1 comes from Debian's own packages (installed into /usr).
+#   Ubuntu 20.04 with /opt/ros/noetic: that ROS is used; the same apt names are not valid there,
+#   so the script installs the ros-noetic-* equivalents through rosdep (untested here).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ws=$PWD
+
+# The interpreter that sees rospy. Never the first python3 on PATH (it may be a pyenv one).
+sys_python=/usr/bin/python3
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+
+debian_packages=(
+  # ROS 1 core, build and test tools
+  ros-base-dev ros-message-generation ros-message-runtime python3-rostest librostest-dev
+  python3-roslaunch python3-rosbag librosbag-dev python3-rosnode python3-rostopic catkin-lint
+  # messages
+  libstd-msgs-dev python3-std-msgs libstd-srvs-dev python3-std-srvs libgeometry-msgs-dev
+  python3-geometry-msgs libsensor-msgs-dev python3-sensor-msgs libnav-msgs-dev python3-nav-msgs
+  libvisualization-msgs-dev python3-visualization-msgs libactionlib-msgs-dev python3-actionlib-msgs
+  # ROS libraries
+  libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev libtf2-sensor-msgs-dev python3-tf2-sensor-msgs
+  libtf2-geometry-msgs-dev ros-robot-state-publisher libactionlib-dev python3-actionlib
+  python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev libnodelet-dev
+  liblaser-geometry-dev libpcl-conversions-dev
+  # C++ libraries and toolchain
+  libpcl-dev libeigen3-dev libopencv-dev libgtest-dev g++ cmake make
+  # Python libraries
+  python3-sklearn python3-numpy python3-scipy python3-matplotlib python3-geographiclib
+  python3-tqdm python3-yaml python3-pil python3-pytest python3-venv python3-dev python3-pip
+  python3-catkin-pkg python3-rospkg
+  hostname
+)
+
+missing_debian() {
+  local p
+  for p in "${debian_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+  done
+}
+
+if [ -f /opt/ros/noetic/setup.bash ]; then
+  echo "setup: using ROS Noetic from /opt/ros/noetic"
+  set +u; source /opt/ros/noetic/setup.bash; set -u
+  as_root apt-get install -y -q python3-rosdep python3-venv python3-pip python3-sklearn \
+    python3-matplotlib python3-geographiclib python3-tqdm python3-pytest catkin-lint
+  [ -f /etc/ros/rosdep/sources.list.d/20-default.list ] || as_root rosdep init
+  rosdep update
+  rosdep install --from-paths src --ignore-src -y
+elif command -v apt-get >/dev/null; then
+  mapfile -t need < <(missing_debian)
+  if [ ${#need[@]} -gt 0 ]; then
+    echo "setup: installing ${#need[@]} Debian packages: ${need[*]}"
+    as_root apt-get update -q
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${need[@]}"
+  fi
+else
+  echo "setup: neither Debian packages nor /opt/ros/noetic found; see README" >&2
+  exit 1
+fi
+
+# PyPI-only packages, in a venv that still sees rospy and the Debian packages.
+venv=$ws/.venv
+stamp=$venv/.requirements.sha
+want=$(cat requirements.txt <("$sys_python" -V) | sha256sum | cut -d' ' -f1)
+if [ ! -x "$venv/bin/python3" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  echo "setup: creating $venv (pybullet builds from source on Python 3.13: ~3 minutes)"
+  "$sys_python" -m venv --system-site-packages "$venv"
+  "$venv/bin/python3" -m pip install -q --disable-pip-version-check -r requirements.txt
+  echo "$want" >"$stamp"
+fi
+"$venv/bin/python3" -c 'import rospy, pybullet, sklearn' \
+  || { echo "setup: .venv cannot import rospy, pybullet and sklearn together" >&2; exit 1; }
+echo "setup: ok"

@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>andabata_bringup</name>
+  <version>0.1.0</version>
+  <description>Andabata bringup: URDF, launch files, parameters, worlds and missions, the
+    run_mission tool and its report, end-to-end rostests.</description>
+  <maintainer email="andabata@example.org">Andabata developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>andabata_bullet_sim</exec_depend>
+  <exec_depend>andabata_msgs</exec_depend>
+  <exec_depend>andabata_navigation</exec_depend>
+  <exec_depend>andabata_perception</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <test_depend>roslaunch</test_depend>
+  <test_depend>rostest</test_depend>
+</package>

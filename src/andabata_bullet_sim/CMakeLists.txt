@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.10)
+project(andabata_bullet_sim)
+
+find_package(catkin REQUIRED)
+catkin_python_setup()
+catkin_package()
+

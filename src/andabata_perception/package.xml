@@ -1,0 +1,30 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>andabata_perception</name>
+  <version>0.1.0</version>
+  <description>Perception of Andabata: assembles the spinning 2D scans into levelled 3D scans,
+    computes per-point kNN features with PCL, and labels points with a random forest.</description>
+  <maintainer email="andabata@example.org">Andabata developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>python3-setuptools</buildtool_depend>
+  <depend>andabata_msgs</depend>
+  <depend>eigen</depend>
+  <depend>laser_geometry</depend>
+  <depend>libpcl-all-dev</depend>
+  <depend>nodelet</depend>
+  <depend>pcl_conversions</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_sensor_msgs</depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-sklearn</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>rostest</test_depend>
+
+</package>
