@@ -36,10 +36,10 @@ debian_packages=(
 )
 
 missing_debian() {
-  local p
-  for p in "${debian_packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
-  done
+  local installed
+  installed=$(dpkg-query -W -f='${Package} ${Status}\n' "${debian_packages[@]}" 2>/dev/null \
+    | awk '/ install ok installed$/ {print $1}')
+  printf '%s\n' "${debian_packages[@]}" | grep -vxF -f <(echo "$installed") || true
 }
 
 if [ -f /opt/ros/noetic/setup.bash ]; then
@@ -72,6 +72,6 @@ if [ ! -x "$venv/bin/python3" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ];
   "$venv/bin/python3" -m pip install -q --disable-pip-version-check -r requirements.txt
   echo "$want" >"$stamp"
 fi
-"$venv/bin/python3" -c 'import rospy, pybullet, sklearn' \
+"$venv/bin/python3" -c 'import rospy, pybullet, sklearn' >/dev/null \
   || { echo "setup: .venv cannot import rospy, pybullet and sklearn together" >&2; exit 1; }
 echo "setup: ok"
