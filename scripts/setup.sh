@@ -69,7 +69,9 @@ want=$(cat requirements.txt <("$sys_python" -V) | sha256sum | cut -d' ' -f1)
 if [ ! -x "$venv/bin/python3" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   echo "setup: creating $venv (pybullet builds from source on Python 3.13: ~3 minutes)"
   "$sys_python" -m venv --system-site-packages "$venv"
-  "$venv/bin/python3" -m pip install -q --disable-pip-version-check -r requirements.txt
+  # GCC 14 (Debian 13) rejects pybullet's NumPy pointer casts unless told they are warnings.
+  CFLAGS="${CFLAGS:-} -Wno-error=incompatible-pointer-types" \
+    "$venv/bin/python3" -m pip install -q --disable-pip-version-check -r requirements.txt
   echo "$want" >"$stamp"
 fi
 "$venv/bin/python3" -c 'import rospy, pybullet, sklearn' >/dev/null \
