@@ -36,10 +36,13 @@ debian_packages=(
 )
 
 missing_debian() {
-  local installed
-  installed=$(dpkg-query -W -f='${Package} ${Status}\n' "${debian_packages[@]}" 2>/dev/null \
-    | awk '/ install ok installed$/ {print $1}')
-  printf '%s\n' "${debian_packages[@]}" | grep -vxF -f <(echo "$installed") || true
+  # One dpkg-query for the whole list; no process substitution (a chroot may lack /dev/fd).
+  local p installed
+  installed=" $(dpkg-query -W -f='${Package} ${Status}\n' "${debian_packages[@]}" 2>/dev/null \
+    | awk '/ install ok installed$/ {print $1}' | tr '\n' ' ') "
+  for p in "${debian_packages[@]}"; do
+    [[ $installed == *" $p "* ]] || echo "$p"
+  done
 }
 
 if [ -f /opt/ros/noetic/setup.bash ]; then
@@ -51,7 +54,7 @@ if [ -f /opt/ros/noetic/setup.bash ]; then
   rosdep update
   rosdep install --from-paths src --ignore-src -y
 elif command -v apt-get >/dev/null; then
-  mapfile -t need < <(missing_debian)
+  need=($(missing_debian))
   if [ ${#need[@]} -gt 0 ]; then
     echo "setup: installing ${#need[@]} Debian packages: ${need[*]}"
     as_root apt-get update -q
