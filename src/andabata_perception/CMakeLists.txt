@@ -1,9 +1,69 @@
 cmake_minimum_required(VERSION 3.10)
 project(andabata_perception)
 
-set(CATKIN_DEPS andabata_msgs laser_geometry nodelet pcl_conversions roscpp sensor_msgs tf2
-  tf2_ros tf2_sensor_msgs)
+set(CATKIN_DEPS andabata_msgs nodelet pluginlib roscpp sensor_msgs tf2 tf2_eigen tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common kdtree)
-catkin_package(CATKIN_DEPENDS ${CATKIN_DEPS} DEPENDS EIGEN3 PCL)
+find_package(OpenMP REQUIRED)
+catkin_python_setup()
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES andabata_perception_core
+  CATKIN_DEPENDS ${CATKIN_DEPS}
+  DEPENDS EIGEN3 PCL)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# ROS-free core: half-turn grouping, per-beam projection (levelling), kNN features.
+add_library(andabata_perception_core
+  src/core/half_turn_grouper.cpp
+  src/core/point_features.cpp
+  src/core/scan_projection.cpp)
+target_include_directories(andabata_perception_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(andabata_perception_core PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(andabata_perception_core ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
+  OpenMP::OpenMP_CXX)
+
+# ROS wrappers, shared by the nodelets and the standalone nodes.
+add_library(andabata_perception_ros
+  src/ros/cloud_conversion.cpp
+  src/ros/feature_extractor.cpp
+  src/ros/scan_assembler.cpp)
+target_link_libraries(andabata_perception_ros andabata_perception_core ${catkin_LIBRARIES})
+add_dependencies(andabata_perception_ros ${catkin_EXPORTED_TARGETS})
+
+add_library(andabata_perception_nodelets src/ros/nodelets.cpp)
+target_link_libraries(andabata_perception_nodelets andabata_perception_ros ${catkin_LIBRARIES})
+
+add_executable(scan_assembler src/ros/scan_assembler_node.cpp)
+target_link_libraries(scan_assembler andabata_perception_ros ${catkin_LIBRARIES})
+add_executable(feature_extractor src/ros/feature_extractor_node.cpp)
+target_link_libraries(feature_extractor andabata_perception_ros ${catkin_LIBRARIES})
+
+# Benchmark helper called by bench/bench_perception.py (no ROS).
+add_executable(perception_core_bench bench/perception_core_bench.cpp)
+target_link_libraries(perception_core_bench andabata_perception_core)
+
+catkin_install_python(PROGRAMS
+  nodes/traversability_classifier_node.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS andabata_perception_core andabata_perception_ros andabata_perception_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS scan_assembler feature_extractor perception_core_bench
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch models data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_core_test
+    test/gtest/main.cpp
+    test/gtest/test_half_turn_grouper.cpp
+    test/gtest/test_point_features.cpp
+    test/gtest/test_scan_projection.cpp)
+  target_link_libraries(${PROJECT_NAME}_core_test andabata_perception_core)
+endif()

@@ -11,20 +11,25 @@
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <depend>andabata_msgs</depend>
   <depend>eigen</depend>
-  <depend>laser_geometry</depend>
   <depend>libpcl-all-dev</depend>
   <depend>nodelet</depend>
-  <depend>pcl_conversions</depend>
+  <depend>pluginlib</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2</depend>
+  <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
-  <depend>tf2_sensor_msgs</depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
-
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "andabata_perception/point_features.h"
+
+namespace andabata_perception
+{
+
+// ROS wrapper: points/levelled -> points/features (x, y, z, the configured features as
+// FLOAT32, `valid` UINT8, and `label` UINT32 when the input has it), for the points within
+// max_range of the scan centre (the sensor origin in TF at the cloud's stamp).
+class FeatureExtractor
+{
+public:
+  FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+private:
+  void cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& cloud);
+
+  ros::NodeHandle nh_;
+  ros::Subscriber cloud_sub_;
+  ros::Publisher features_pub_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  std::string sensor_frame_;
+  double tf_wait_;  // s
+  FeatureParams params_;
+  std::vector<int> feature_ids_;  // which features to publish, in this order
+};
+
+}  // namespace andabata_perception

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <deque>
+#include <mutex>
+#include <string>
+
+#include <andabata_msgs/ScanLabels.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include "andabata_perception/cloud_conversion.h"
+#include "andabata_perception/half_turn_grouper.h"
+
+namespace andabata_perception
+{
+
+// ROS wrapper: scan + joint_states + TF -> points/levelled, one cloud per half turn of the
+// spinning joint, every beam transformed into the gravity-aligned fixed frame at its own time.
+class ScanAssembler
+{
+public:
+  ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+private:
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan);
+  void labelsCallback(const andabata_msgs::ScanLabels::ConstPtr& labels);
+  void jointCallback(const sensor_msgs::JointState::ConstPtr& joints);
+  void timerCallback(const ros::TimerEvent&);
+  // Processes the pending scans whose TF and joint angle are known; drops those that waited
+  // longer than tf_wait_. Caller holds mutex_.
+  void processPending();
+  bool jointAngleAt(const ros::Time& t, double& angle) const;
+  void addScan(const sensor_msgs::LaserScan& scan, const andabata_msgs::ScanLabels* labels);
+  void publishCloud(bool partial_turn);
+
+  ros::NodeHandle nh_;
+  ros::Subscriber scan_sub_, labels_sub_, joint_sub_;
+  ros::Publisher cloud_pub_;
+  ros::Timer timer_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+
+  std::string fixed_frame_;
+  std::string joint_name_;
+  double tf_wait_;       // s
+  bool expect_labels_;
+  double label_wait_;    // s
+  bool publish_partial_;
+  int min_scans_;
+
+  std::mutex mutex_;
+  std::deque<sensor_msgs::LaserScan::ConstPtr> pending_;
+  std::deque<andabata_msgs::ScanLabels::ConstPtr> labels_;
+  std::deque<std::pair<ros::Time, double>> joint_angles_;
+  HalfTurnGrouper grouper_;
+  LabelledPoints cloud_;
+  bool cloud_has_labels_ = false;
+  ros::Time cloud_stamp_;
+  int cloud_scans_ = 0;
+  int dropped_scans_ = 0;
+  ros::Time last_scan_stamp_;
+};
+
+}  // namespace andabata_perception

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace andabata_perception
+{
+
+// The parts of a sensor_msgs/LaserScan the projection needs (SI units, radians, seconds).
+struct LaserScanData
+{
+  double angle_min = 0.0;
+  double angle_increment = 0.0;
+  double time_increment = 0.0;  // time between two beams
+  double range_min = 0.0;
+  double range_max = 0.0;
+  std::vector<float> ranges;
+};
+
+struct ProjectedPoint
+{
+  Eigen::Vector3f position;  // in the target (levelled) frame
+  int beam;                  // index into LaserScanData::ranges
+};
+
+// Duration from the first to the last beam of a scan.
+double scanDuration(const LaserScanData& scan);
+
+// Beam i lies at angle_min + i * angle_increment in the x-y plane of the sensor frame
+// (REP 117 layout). Every beam is transformed with its own pose, interpolated between the
+// sensor pose at the first beam and at the last beam (linear in position, slerp in
+// orientation) -- the high-fidelity projection of laser_geometry: the scanner spins and the
+// robot moves while one 2D scan is taken. Ranges that are NaN, infinite, below range_min or
+// above range_max are dropped (no return). Appends to `out`.
+void projectScan(const LaserScanData& scan, const Eigen::Isometry3d& target_from_sensor_first,
+                 const Eigen::Isometry3d& target_from_sensor_last, std::vector<ProjectedPoint>& out);
+
+// Pose between a and b at fraction t in [0, 1].
+Eigen::Isometry3d interpolatePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t);
+
+}  // namespace andabata_perception

@@ -1,0 +1,155 @@
+// The only translation unit that includes PCL's kd-tree (FLANN headers compile slowly).
+#include "andabata_perception/point_features.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace andabata_perception
+{
+
+const std::array<std::string, kNumFeatures>& featureNames()
+{
+  static const std::array<std::string, kNumFeatures> names = {
+    "scatterness", "linearness",  "surfaceness",      "normal_verticality",
+    "line_verticality", "height_range", "height_above_min", "relative_height" };
+  return names;
+}
+
+int featureIndex(const std::string& name)
+{
+  const auto& names = featureNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+namespace
+{
+
+// Features from the first `count` points of `pts`; pts[0] is the query point.
+std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count)
+{
+  std::array<float, kNumFeatures> f{};
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double z_min = pts[0].z(), z_max = pts[0].z();
+  for (int i = 0; i < count; ++i)
+  {
+    mean += pts[i].cast<double>();
+    z_min = std::min<double>(z_min, pts[i].z());
+    z_max = std::max<double>(z_max, pts[i].z());
+  }
+  mean /= count;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < count; ++i)
+  {
+    const Eigen::Vector3d d = pts[i].cast<double>() - mean;
+    cov.noalias() += d * d.transpose();
+  }
+  cov /= count;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(cov);
+  // Ascending eigenvalues: l3 <= l2 <= l1.
+  const Eigen::Vector3d ev = solver.eigenvalues().cwiseMax(0.0);
+  const double l1 = ev(2), l2 = ev(1), l3 = ev(0);
+  if (l1 > 1e-12)
+  {
+    f[kScatterness] = static_cast<float>(l3 / l1);
+    f[kLinearness] = static_cast<float>((l1 - l2) / l1);
+    f[kSurfaceness] = static_cast<float>((l2 - l3) / l1);
+  }
+  f[kNormalVerticality] = static_cast<float>(std::abs(solver.eigenvectors()(2, 0)));
+  f[kLineVerticality] = static_cast<float>(std::abs(solver.eigenvectors()(2, 2)));
+  const double range = z_max - z_min;
+  f[kHeightRange] = static_cast<float>(range);
+  f[kHeightAboveMin] = static_cast<float>(pts[0].z() - z_min);
+  f[kRelativeHeight] = range > 1e-3 ? static_cast<float>((pts[0].z() - z_min) / range) : 0.0f;
+  return f;
+}
+
+}  // namespace
+
+std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood)
+{
+  if (neighbourhood.empty())
+    return {};
+  return featuresOf(neighbourhood.data(), static_cast<int>(neighbourhood.size()));
+}
+
+FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre,
+                              const FeatureParams& params)
+{
+  FeatureResult result;
+  const int k = std::max(1, params.neighbours);
+  const double max_range_sq = params.max_range * params.max_range;
+  const float radius_sq = static_cast<float>(params.search_radius * params.search_radius);
+
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  std::vector<int> cloud_to_input;
+  cloud->reserve(points.size());
+  cloud_to_input.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const Eigen::Vector3f& p = points[i];
+    if (!p.allFinite())
+      continue;
+    cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    cloud_to_input.push_back(static_cast<int>(i));
+    if ((p - centre).squaredNorm() < max_range_sq)
+      result.index.push_back(static_cast<int>(i));
+  }
+  const int n = static_cast<int>(result.index.size());
+  result.features.assign(n, std::array<float, kNumFeatures>{});
+  result.valid.assign(n, 0);
+  if (n == 0 || static_cast<int>(cloud->size()) < k + 1)
+    return result;
+
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree(false);  // unsorted results: we only count and gather
+  tree.setInputCloud(cloud);
+
+#ifdef _OPENMP
+  const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
+#endif
+#pragma omp parallel num_threads(threads) if (n > 256)
+  {
+    std::vector<int> nn_index(k + 1);
+    std::vector<float> nn_dist(k + 1);
+    std::vector<Eigen::Vector3f> hood(k + 1);
+#pragma omp for schedule(static)
+    for (int j = 0; j < n; ++j)
+    {
+      const Eigen::Vector3f& p = points[result.index[j]];
+      // k + 1: the query point is its own nearest neighbour.
+      const int found = tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), k + 1, nn_index, nn_dist);
+      int count = 1;
+      hood[0] = p;
+      bool self_seen = false;
+      for (int m = 0; m < found; ++m)
+      {
+        if (nn_dist[m] > radius_sq)
+          continue;
+        const Eigen::Vector3f& q = points[cloud_to_input[nn_index[m]]];
+        if (!self_seen && nn_dist[m] == 0.0f && q == p)
+        {
+          self_seen = true;  // the query point itself (duplicates of it still count)
+          continue;
+        }
+        if (count <= k)
+          hood[count++] = q;
+      }
+      if (count - 1 < k)
+        continue;  // indefinite: fewer than k neighbours within the search radius
+      result.features[j] = featuresOf(hood.data(), count);
+      result.valid[j] = 1;
+    }
+  }
+  return result;
+}
+
+}  // namespace andabata_perception

@@ -1,0 +1,168 @@
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "andabata_perception/point_features.h"
+
+using namespace andabata_perception;
+
+namespace
+{
+std::vector<Eigen::Vector3f> grid(const Eigen::Vector3f& origin, const Eigen::Vector3f& u, const Eigen::Vector3f& v,
+                                  int nu, int nv, double noise, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> n(0.0f, float(noise));
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j)
+      pts.push_back(origin + i * u + j * v + Eigen::Vector3f(n(rng), n(rng), n(rng)));
+  return pts;
+}
+
+// Median of one feature over the valid points.
+float median(const FeatureResult& r, Feature f)
+{
+  std::vector<float> v;
+  for (size_t j = 0; j < r.index.size(); ++j)
+    if (r.valid[j])
+      v.push_back(r.features[j][f]);
+  EXPECT_FALSE(v.empty());
+  if (v.empty())
+    return NAN;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+FeatureParams params()
+{
+  FeatureParams p;
+  p.neighbours = 5;
+  p.search_radius = 0.5;
+  p.max_range = 12.0;
+  return p;
+}
+}  // namespace
+
+TEST(PointFeatures, NamesRoundTrip)
+{
+  for (int i = 0; i < kNumFeatures; ++i)
+    EXPECT_EQ(featureIndex(featureNames()[i]), i);
+  EXPECT_EQ(featureIndex("no_such_feature"), -1);
+}
+
+TEST(PointFeatures, PlaneIsSurfaceLike)
+{
+  const auto pts = grid({ 1, 1, 0 }, { 0.05f, 0, 0 }, { 0, 0.05f, 0 }, 40, 40, 0.002, 1);
+  const auto r = computeFeatures(pts, Eigen::Vector3f::Zero(), params());
+  // Surfaceness dominates (five neighbours on a square grid are not isotropic in the plane).
+  EXPECT_GT(median(r, kSurfaceness), 0.45);
+  EXPECT_GT(median(r, kSurfaceness), median(r, kLinearness));
+  EXPECT_LT(median(r, kScatterness), 0.05);
+  EXPECT_GT(median(r, kNormalVerticality), 0.95);
+}
+
+TEST(PointFeatures, LineIsLinear)
+{
+  const auto pts = grid({ 1, 1, 0 }, { 0.03f, 0, 0 }, { 0, 0, 0 }, 200, 1, 0.001, 2);
+  const auto r = computeFeatures(pts, Eigen::Vector3f::Zero(), params());
+  EXPECT_GT(median(r, kLinearness), 0.9);
+  EXPECT_LT(median(r, kLineVerticality), 0.1);  // a horizontal line
+}
+
+TEST(PointFeatures, BlobIsScatter)
+{
+  std::mt19937 rng(3);
+  std::normal_distribution<float> n(0.0f, 0.1f);
+  std::vector<Eigen::Vector3f> blob, plane;
+  for (int i = 0; i < 3000; ++i)
+    blob.emplace_back(3.0f + n(rng), n(rng), n(rng));
+  const auto r = computeFeatures(blob, Eigen::Vector3f::Zero(), params());
+  const auto p = computeFeatures(grid({ 1, 1, 0 }, { 0.05f, 0, 0 }, { 0, 0.05f, 0 }, 40, 40, 0.002, 4),
+                                 Eigen::Vector3f::Zero(), params());
+  EXPECT_GT(median(r, kScatterness), 0.05);
+  EXPECT_GT(median(r, kScatterness), 5 * median(p, kScatterness));
+  // A perfectly isotropic neighbourhood: the point and the six vertices of an octahedron.
+  const std::vector<Eigen::Vector3f> octahedron = { { 0, 0, 0 },  { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 },
+                                                    { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  const auto f = neighbourhoodFeatures(octahedron);
+  EXPECT_NEAR(f[kScatterness], 1.0, 1e-5);
+  EXPECT_NEAR(f[kLinearness], 0.0, 1e-5);
+  EXPECT_NEAR(f[kSurfaceness], 0.0, 1e-5);
+}
+
+TEST(PointFeatures, WallAndGroundDifferInOrientation)
+{
+  const auto ground = grid({ 2, -1, 0 }, { 0.05f, 0, 0 }, { 0, 0.05f, 0 }, 40, 40, 0.002, 5);
+  const auto wall = grid({ 5, -1, 0 }, { 0, 0.05f, 0 }, { 0, 0, 0.05f }, 40, 40, 0.002, 6);
+  const auto g = computeFeatures(ground, Eigen::Vector3f::Zero(), params());
+  const auto w = computeFeatures(wall, Eigen::Vector3f::Zero(), params());
+  // Both are planes: the plane-only features alone cannot tell them apart ...
+  EXPECT_GT(median(g, kSurfaceness), 0.45);
+  EXPECT_GT(median(w, kSurfaceness), 0.45);
+  EXPECT_NEAR(median(g, kSurfaceness), median(w, kSurfaceness), 0.05);
+  // ... their orientation and height spread can.
+  EXPECT_GT(median(g, kNormalVerticality), 0.95);
+  EXPECT_LT(median(w, kNormalVerticality), 0.1);
+  EXPECT_LT(median(g, kHeightRange), 0.02);
+  EXPECT_GT(median(w, kHeightRange), 0.05);
+}
+
+TEST(PointFeatures, OnlyPointsWithinMaxRangeAreClassified)
+{
+  std::vector<Eigen::Vector3f> pts;
+  // A dense line of points along x from 10 m to 14 m, centre at the origin.
+  for (int i = 0; i <= 400; ++i)
+    pts.emplace_back(10.0f + 0.01f * i, 0.0f, 0.0f);
+  const auto r = computeFeatures(pts, Eigen::Vector3f::Zero(), params());
+  ASSERT_FALSE(r.index.empty());
+  for (int idx : r.index)
+    EXPECT_LT(pts[idx].norm(), 12.0f);
+  EXPECT_EQ(r.index.size(), 200u);  // 10.00 ... 11.99 m
+  // Points just inside the cut-off still find neighbours beyond it.
+  EXPECT_TRUE(r.valid.back());
+  // The cut-off is measured from the scan centre, not from the origin.
+  const auto shifted = computeFeatures(pts, Eigen::Vector3f(4.0f, 0.0f, 0.0f), params());
+  EXPECT_EQ(shifted.index.size(), pts.size());
+}
+
+TEST(PointFeatures, FewerThanFiveNeighboursIsIndefinite)
+{
+  FeatureParams p = params();
+  std::vector<Eigen::Vector3f> pts;
+  // Cluster A: 5 points within 0.2 m (each has 4 neighbours) -> indefinite.
+  for (int i = 0; i < 5; ++i)
+    pts.emplace_back(1.0f + 0.05f * i, 0.0f, 0.0f);
+  // Cluster B, 3 m away: 6 points (each has 5 neighbours) -> valid.
+  for (int i = 0; i < 6; ++i)
+    pts.emplace_back(4.0f, 0.05f * i, 0.01f * (i % 2));
+  // Cluster C: 6 points, but spread 0.3 m apart: the far ones lie outside the radius.
+  for (int i = 0; i < 6; ++i)
+    pts.emplace_back(-4.0f, 0.3f * i, 0.0f);
+  const auto r = computeFeatures(pts, Eigen::Vector3f::Zero(), p);
+  ASSERT_EQ(r.index.size(), pts.size());
+  for (int i = 0; i < 5; ++i)
+    EXPECT_FALSE(r.valid[i]) << "point " << i;
+  for (int i = 5; i < 11; ++i)
+    EXPECT_TRUE(r.valid[i]) << "point " << i;
+  for (int i = 11; i < 17; ++i)
+    EXPECT_FALSE(r.valid[i]) << "point " << i;  // at most 3 neighbours within 0.5 m
+  // With the radius widened to 2 m, cluster C has its five neighbours.
+  p.search_radius = 2.0;
+  const auto wide = computeFeatures(pts, Eigen::Vector3f::Zero(), p);
+  for (int i = 11; i < 17; ++i)
+    EXPECT_TRUE(wide.valid[i]) << "point " << i;
+}
+
+TEST(PointFeatures, EmptyAndNonFiniteInput)
+{
+  const auto empty = computeFeatures({}, Eigen::Vector3f::Zero(), params());
+  EXPECT_TRUE(empty.index.empty());
+  std::vector<Eigen::Vector3f> pts = grid({ 1, 1, 0 }, { 0.05f, 0, 0 }, { 0, 0.05f, 0 }, 5, 5, 0.0, 7);
+  pts.emplace_back(NAN, 0.0f, 0.0f);
+  const auto r = computeFeatures(pts, Eigen::Vector3f::Zero(), params());
+  EXPECT_EQ(r.index.size(), 25u);
+}
