@@ -4,14 +4,13 @@ project(andabata_perception)
 set(CATKIN_DEPS andabata_msgs nodelet pluginlib roscpp sensor_msgs tf2 tf2_eigen tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
-find_package(PCL REQUIRED COMPONENTS common kdtree)
 find_package(OpenMP REQUIRED)
 catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES andabata_perception_core
   CATKIN_DEPENDS ${CATKIN_DEPS}
-  DEPENDS EIGEN3 PCL)
+  DEPENDS EIGEN3)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
 
@@ -20,10 +19,10 @@ add_library(andabata_perception_core
   src/core/half_turn_grouper.cpp
   src/core/point_features.cpp
   src/core/scan_projection.cpp)
-target_include_directories(andabata_perception_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-target_compile_definitions(andabata_perception_core PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(andabata_perception_core ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
-  OpenMP::OpenMP_CXX)
+# nanoflann is header-only (Debian: libnanoflann-dev).
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+target_include_directories(andabata_perception_core SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
+target_link_libraries(andabata_perception_core OpenMP::OpenMP_CXX)
 
 # ROS wrappers, shared by the nodelets and the standalone nodes.
 add_library(andabata_perception_ros
@@ -47,6 +46,8 @@ target_link_libraries(perception_core_bench andabata_perception_core)
 
 catkin_install_python(PROGRAMS
   nodes/traversability_classifier_node.py
+  test/rostest/assembler_check.py
+  test/rostest/synthetic_scanner.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS andabata_perception_core andabata_perception_ros andabata_perception_nodelets
@@ -66,4 +67,8 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_point_features.cpp
     test/gtest/test_scan_projection.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test andabata_perception_core)
+
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/scan_assembler.test DEPENDENCIES scan_assembler)
+  add_rostest(test/rostest/scan_assembler_no_tf.test DEPENDENCIES scan_assembler)
 endif()

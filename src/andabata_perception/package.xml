@@ -3,7 +3,7 @@
   <name>andabata_perception</name>
   <version>0.1.0</version>
   <description>Perception of Andabata: assembles the spinning 2D scans into levelled 3D scans,
-    computes per-point kNN features with PCL, and labels points with a random forest.</description>
+    computes per-point kNN features with nanoflann, and labels points with a random forest.</description>
   <maintainer email="andabata@example.org">Andabata developers</maintainer>
   <license>BSD-3-Clause</license>
 
@@ -11,7 +11,7 @@
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <depend>andabata_msgs</depend>
   <depend>eigen</depend>
-  <depend>libpcl-all-dev</depend>
+  <build_depend>libnanoflann-dev</build_depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>

@@ -1,13 +1,10 @@
-// The only translation unit that includes PCL's kd-tree (FLANN headers compile slowly).
 #include "andabata_perception/point_features.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
+#include <nanoflann.hpp>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -32,6 +29,21 @@ int featureIndex(const std::string& name)
 
 namespace
 {
+
+// nanoflann dataset adaptor over the finite input points. nanoflann rather than PCL's
+// KdTreeFLANN: on a 49,000-point scan its k-NN queries took half the time (bench/README).
+struct PointSet
+{
+  std::vector<Eigen::Vector3f> pts;
+  size_t kdtree_get_point_count() const { return pts.size(); }
+  float kdtree_get_pt(size_t i, size_t dim) const { return pts[i][dim]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const
+  {
+    return false;
+  }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointSet>, PointSet, 3, uint32_t>;
 
 // Features from the first `count` points of `pts`; pts[0] is the query point.
 std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count)
@@ -90,54 +102,50 @@ FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const 
   const double max_range_sq = params.max_range * params.max_range;
   const float radius_sq = static_cast<float>(params.search_radius * params.search_radius);
 
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  std::vector<int> cloud_to_input;
-  cloud->reserve(points.size());
-  cloud_to_input.reserve(points.size());
+  PointSet cloud;
+  cloud.pts.reserve(points.size());
   for (size_t i = 0; i < points.size(); ++i)
   {
     const Eigen::Vector3f& p = points[i];
     if (!p.allFinite())
       continue;
-    cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-    cloud_to_input.push_back(static_cast<int>(i));
+    cloud.pts.push_back(p);
     if ((p - centre).squaredNorm() < max_range_sq)
       result.index.push_back(static_cast<int>(i));
   }
   const int n = static_cast<int>(result.index.size());
   result.features.assign(n, std::array<float, kNumFeatures>{});
   result.valid.assign(n, 0);
-  if (n == 0 || static_cast<int>(cloud->size()) < k + 1)
+  if (n == 0 || static_cast<int>(cloud.pts.size()) < k + 1)
     return result;
 
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree(false);  // unsorted results: we only count and gather
-  tree.setInputCloud(cloud);
+  const KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // builds the index
 
 #ifdef _OPENMP
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
 #endif
 #pragma omp parallel num_threads(threads) if (n > 256)
   {
-    std::vector<int> nn_index(k + 1);
+    std::vector<uint32_t> nn_index(k + 1);
     std::vector<float> nn_dist(k + 1);
     std::vector<Eigen::Vector3f> hood(k + 1);
 #pragma omp for schedule(static)
     for (int j = 0; j < n; ++j)
     {
       const Eigen::Vector3f& p = points[result.index[j]];
-      // k + 1: the query point is its own nearest neighbour.
-      const int found = tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), k + 1, nn_index, nn_dist);
+      // k + 1: the query point is its own nearest neighbour (at distance 0).
+      const size_t found = tree.knnSearch(p.data(), k + 1, nn_index.data(), nn_dist.data());
       int count = 1;
       hood[0] = p;
       bool self_seen = false;
-      for (int m = 0; m < found; ++m)
+      for (size_t m = 0; m < found; ++m)
       {
         if (nn_dist[m] > radius_sq)
           continue;
-        const Eigen::Vector3f& q = points[cloud_to_input[nn_index[m]]];
-        if (!self_seen && nn_dist[m] == 0.0f && q == p)
+        const Eigen::Vector3f& q = cloud.pts[nn_index[m]];
+        if (!self_seen && q == p)
         {
-          self_seen = true;  // the query point itself (duplicates of it still count)
+          self_seen = true;  // the query point itself (an exact duplicate of it still counts)
           continue;
         }
         if (count <= k)

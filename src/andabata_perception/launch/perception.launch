@@ -1,0 +1,26 @@
+<launch>
+  <!-- Perception pipeline: scan -> points/levelled -> points/features -> points/classified.
+       The two C++ stages run as nodelets in one manager so clouds are passed without copies. -->
+  <arg name="manager" default="perception_manager"/>
+  <arg name="expect_labels" default="false"/>
+  <!-- Extra features for training: every candidate is published (empty = the configured three). -->
+  <arg name="all_features" default="false"/>
+  <arg name="classifier" default="true"/>
+
+  <rosparam file="$(find andabata_perception)/config/perception.yaml" command="load"/>
+  <param name="scan_assembler/expect_labels" value="$(arg expect_labels)"/>
+  <rosparam if="$(arg all_features)" param="feature_extractor/features">
+    [scatterness, linearness, surfaceness, normal_verticality, line_verticality, height_range,
+     height_above_min, relative_height]
+  </rosparam>
+
+  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+    <param name="num_worker_threads" value="2"/>
+  </node>
+  <node pkg="nodelet" type="nodelet" name="scan_assembler"
+        args="load andabata_perception/ScanAssembler $(arg manager)" output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="feature_extractor"
+        args="load andabata_perception/FeatureExtractor $(arg manager)" output="screen"/>
+  <node if="$(arg classifier)" pkg="andabata_perception" type="traversability_classifier_node.py"
+        name="traversability_classifier" output="screen" required="true"/>
+</launch>

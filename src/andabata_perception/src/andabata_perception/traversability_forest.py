@@ -1,0 +1,117 @@
+"""The random forest that labels points traversable / nontraversable, and its model file.
+
+The model file is a gzip'd pickle of a dict with the forest, the names of the features it
+expects (cloud field names, in column order), its hyper-parameters and the scikit-learn
+version that wrote it. A pickled forest is only safe to load with the scikit-learn minor
+version that wrote it (Debian 12 has 1.2, Debian 13 1.4), so `load` retrains the forest from
+the committed training data, with the recorded hyper-parameters and a fixed random_state,
+whenever the versions differ.
+"""
+import gzip
+import os
+import pickle
+
+import numpy as np
+import sklearn
+from sklearn.ensemble import RandomForestClassifier
+
+from andabata_msgs.msg import PointLabel
+
+MODEL_FORMAT = 1
+REBUILD_HINT = ('rebuild it from the committed training data with '
+                '`rosrun andabata_perception train_model fit` (or from the simulator with `make model`)')
+
+
+class ModelError(RuntimeError):
+    """The model file is missing, unreadable or inconsistent."""
+
+
+def _minor_version(version):
+    return tuple(version.split('.')[:2])
+
+
+def train_forest(features, labels, n_estimators, max_depth, min_samples_leaf=1, random_state=0, n_jobs=1):
+    """A forest fitted to features (N x F) and PointLabel labels (TRAVERSABLE / NONTRAVERSABLE)."""
+    forest = RandomForestClassifier(n_estimators=n_estimators, max_depth=max_depth,
+                                    min_samples_leaf=min_samples_leaf, random_state=random_state,
+                                    n_jobs=n_jobs)
+    forest.fit(np.asarray(features, dtype=np.float32), np.asarray(labels))
+    return forest
+
+
+def load_training_data(path):
+    """(features N x F float32, labels N, feature names) from a committed training npz."""
+    with np.load(path, allow_pickle=False) as data:
+        return (data['features'].astype(np.float32), data['labels'].astype(np.int64),
+                [str(n) for n in data['feature_names']])
+
+
+class TraversabilityForest(object):
+    """A fitted forest plus the feature names (cloud fields) it reads, in column order."""
+
+    def __init__(self, forest, feature_names, params, trained_here=False):
+        self.forest = forest
+        self.feature_names = list(feature_names)
+        self.params = dict(params)
+        self.trained_here = trained_here
+        classes = set(int(c) for c in forest.classes_)
+        if not classes <= {PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE}:
+            raise ModelError('forest predicts classes %s, expected PointLabel TRAVERSABLE/NONTRAVERSABLE'
+                             % sorted(classes))
+
+    @classmethod
+    def fit(cls, features, labels, feature_names, params):
+        forest = train_forest(features, labels, **params)
+        return cls(forest, feature_names, params, trained_here=True)
+
+    def save(self, path):
+        record = {'format': MODEL_FORMAT, 'sklearn_version': sklearn.__version__,
+                  'feature_names': self.feature_names, 'params': self.params, 'forest': self.forest}
+        tmp = path + '.tmp'
+        with gzip.open(tmp, 'wb', compresslevel=6) as f:
+            pickle.dump(record, f, protocol=4)
+        os.replace(tmp, path)
+
+    @classmethod
+    def load(cls, path, training_data_path=None, log=None):
+        """Loads `path`; retrains from `training_data_path` when scikit-learn's version differs.
+
+        Raises ModelError naming the file and the rebuild command when it cannot."""
+        if not os.path.isfile(path):
+            raise ModelError('model file %s not found; %s' % (path, REBUILD_HINT))
+        try:
+            with gzip.open(path, 'rb') as f:
+                header = pickle.load(f)
+        except Exception as e:  # a corrupt or foreign file can fail in many ways
+            raise ModelError('model file %s is unreadable (%s: %s); %s'
+                             % (path, type(e).__name__, e, REBUILD_HINT))
+        if not isinstance(header, dict) or header.get('format') != MODEL_FORMAT:
+            raise ModelError('model file %s is not an andabata_perception model (format %d); %s'
+                             % (path, MODEL_FORMAT, REBUILD_HINT))
+        names, params = header['feature_names'], header['params']
+        if _minor_version(header['sklearn_version']) == _minor_version(sklearn.__version__):
+            return cls(header['forest'], names, params)
+        # Different scikit-learn: refit on the committed data, same hyper-parameters and seed.
+        if training_data_path is None or not os.path.isfile(training_data_path):
+            raise ModelError('model file %s was written by scikit-learn %s (installed: %s) and the training '
+                             'data %s to refit it is missing; %s'
+                             % (path, header['sklearn_version'], sklearn.__version__, training_data_path,
+                                REBUILD_HINT))
+        features, labels, data_names = load_training_data(training_data_path)
+        if data_names != names:
+            raise ModelError('training data %s has features %s, model %s expects %s; %s'
+                             % (training_data_path, data_names, path, names, REBUILD_HINT))
+        if log:
+            log('model %s was written by scikit-learn %s, installed is %s: refitting on %d points of %s'
+                % (path, header['sklearn_version'], sklearn.__version__, len(labels), training_data_path))
+        return cls.fit(features, labels, names, params)
+
+    def predict(self, features):
+        """PointLabel (uint32) for every row of features (N x F)."""
+        features = np.asarray(features, dtype=np.float32)
+        if features.ndim != 2 or features.shape[1] != len(self.feature_names):
+            raise ValueError('expected N x %d features (%s), got shape %s'
+                             % (len(self.feature_names), self.feature_names, features.shape))
+        if features.shape[0] == 0:
+            return np.zeros(0, dtype=np.uint32)
+        return self.forest.predict(features).astype(np.uint32)
