@@ -45,6 +45,9 @@ add_executable(perception_core_bench bench/perception_core_bench.cpp)
 target_link_libraries(perception_core_bench andabata_perception_core)
 
 catkin_install_python(PROGRAMS
+  nodes/ground_truth_tf_relay_node.py
+  nodes/training_driver_node.py
+  nodes/training_recorder_node.py
   nodes/traversability_classifier_node.py
   test/rostest/assembler_check.py
   test/rostest/synthetic_scanner.py
@@ -67,6 +70,9 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/test_point_features.cpp
     test/gtest/test_scan_projection.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test andabata_perception_core)
+
+  catkin_run_tests_target("pytest" "${PROJECT_NAME}_unit" "pytest-${PROJECT_NAME}.xml"
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/unit --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${PROJECT_NAME}.xml")
 
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/scan_assembler.test DEPENDENCIES scan_assembler)

@@ -1,0 +1,60 @@
+"""Training helpers: dataset selection, metrics, ablation ranking, the top-view figure."""
+import numpy as np
+
+from andabata_msgs.msg import PointLabel
+from andabata_perception import training
+
+ALL = ['scatterness', 'normal_verticality', 'height_range', 'noise']
+
+
+def recording(n=3000, seed=0):
+    rng = np.random.default_rng(seed)
+    label = rng.choice([PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE, PointLabel.NONE], n).astype(np.uint8)
+    ground = label == PointLabel.TRAVERSABLE
+    f = np.empty((n, 4), np.float32)
+    f[:, 0] = rng.uniform(0, 0.3, n)                         # useless
+    # Each informative feature alone overlaps between the classes; together they separate them.
+    f[:, 1] = np.where(ground, rng.uniform(0.6, 1, n), rng.uniform(0, 0.8, n))
+    f[:, 2] = np.where(ground, rng.uniform(0, 0.1, n), rng.uniform(0.05, 0.5, n))
+    f[:, 3] = rng.normal(size=n)
+    valid = (rng.uniform(size=n) > 0.1).astype(np.uint8)
+    return {'feature_names': ALL, 'features': f, 'label': label, 'valid': valid}
+
+
+def test_labelled_subset_keeps_valid_points_with_a_class():
+    rec = recording()
+    x, y = training.labelled_subset([rec], ['height_range', 'scatterness'])
+    expected = (rec['valid'] == 1) & np.isin(rec['label'], training.CLASSES)
+    assert x.shape == (expected.sum(), 2)
+    assert (x[:, 0] == rec['features'][expected][:, 2]).all()
+    xs, ys = training.labelled_subset([rec, recording(seed=1)], ['noise'], max_points=500)
+    assert xs.shape == (500, 1) and set(np.unique(ys)) <= set(training.CLASSES)
+
+
+def test_metrics_of_known_predictions():
+    t, n = PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE
+    m = training.metrics(np.array([t, t, t, n]), np.array([t, t, n, n]))
+    assert m['accuracy'] == 0.75
+    assert m['classes']['traversable']['precision'] == 1.0
+    assert abs(m['classes']['traversable']['recall'] - 2 / 3) < 1e-9
+    assert m['classes']['nontraversable']['precision'] == 0.5
+    assert m['confusion_matrix']['rows_truth_cols_predicted'] == [[2, 1], [0, 1]]
+
+
+def test_ablation_ranks_informative_features_first():
+    train, test = recording(seed=2), recording(seed=3)
+    rows = training.ablation(lambda f: training.labelled_subset([train], f),
+                             lambda f: training.labelled_subset([test], f), ALL, size=2,
+                             params={'n_estimators': 5, 'max_depth': 6, 'min_samples_leaf': 2})
+    assert len(rows) == 6
+    assert rows[0]['features'] == ['normal_verticality', 'height_range']
+    assert rows[0]['accuracy'] > rows[-1]['accuracy']
+    assert rows[-1]['features'] == ['scatterness', 'noise']
+
+
+def test_top_view_png(tmp_path):
+    xyz = np.random.default_rng(0).uniform(-10, 10, (300, 3))
+    labels = np.repeat([PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE, PointLabel.INDEFINITE], 100)
+    path = tmp_path / 'top.png'
+    training.plot_top_view(xyz, labels, np.zeros(3), str(path), 'test')
+    assert path.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'

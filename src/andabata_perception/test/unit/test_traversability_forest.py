@@ -1,0 +1,98 @@
+"""The forest wrapper: fitting, saving, loading, refitting on a version change, bad files."""
+import gzip
+import pickle
+
+import numpy as np
+import pytest
+
+from andabata_msgs.msg import PointLabel
+from andabata_perception import traversability_forest as tf_mod
+from andabata_perception.traversability_forest import ModelError, TraversabilityForest
+
+NAMES = ['normal_verticality', 'height_range', 'relative_height']
+PARAMS = {'n_estimators': 5, 'max_depth': 6, 'min_samples_leaf': 2, 'random_state': 0}
+
+
+def synthetic(n=2000, seed=0):
+    """Ground: vertical normal, small height range; obstacles: the opposite."""
+    rng = np.random.default_rng(seed)
+    y = rng.choice([PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE], n)
+    ground = y == PointLabel.TRAVERSABLE
+    x = np.empty((n, 3), np.float32)
+    x[:, 0] = np.where(ground, rng.uniform(0.9, 1.0, n), rng.uniform(0.0, 0.6, n))
+    x[:, 1] = np.where(ground, rng.uniform(0.0, 0.05, n), rng.uniform(0.1, 0.5, n))
+    x[:, 2] = rng.uniform(0, 1, n)
+    return x, y
+
+
+def write_data(path, x, y, names=NAMES):
+    np.savez_compressed(path, features=x, labels=y.astype(np.uint8), feature_names=np.array(names))
+
+
+def test_fit_predicts_both_classes():
+    x, y = synthetic()
+    forest = TraversabilityForest.fit(x, y, NAMES, PARAMS)
+    xt, yt = synthetic(seed=1)
+    pred = forest.predict(xt)
+    assert pred.dtype == np.uint32
+    assert (pred == yt).mean() > 0.95
+    assert forest.predict(np.zeros((0, 3), np.float32)).shape == (0,)
+    with pytest.raises(ValueError):
+        forest.predict(np.zeros((4, 2), np.float32))
+
+
+def test_save_and_load_round_trip(tmp_path):
+    x, y = synthetic()
+    forest = TraversabilityForest.fit(x, y, NAMES, PARAMS)
+    path = str(tmp_path / 'model.pkl.gz')
+    forest.save(path)
+    loaded = TraversabilityForest.load(path)
+    assert loaded.feature_names == NAMES
+    assert not loaded.trained_here
+    assert (loaded.predict(x) == forest.predict(x)).all()
+
+
+def test_missing_model_names_file_and_command(tmp_path):
+    path = str(tmp_path / 'nope.pkl.gz')
+    with pytest.raises(ModelError) as e:
+        TraversabilityForest.load(path)
+    assert path in str(e.value) and 'train_model' in str(e.value)
+
+
+def test_corrupt_model_names_file_and_command(tmp_path):
+    path = tmp_path / 'bad.pkl.gz'
+    path.write_bytes(b'this is not a model')
+    with pytest.raises(ModelError) as e:
+        TraversabilityForest.load(str(path))
+    assert str(path) in str(e.value) and 'make model' in str(e.value)
+    with gzip.open(str(path), 'wb') as f:
+        pickle.dump({'something': 'else'}, f)
+    with pytest.raises(ModelError):
+        TraversabilityForest.load(str(path))
+
+
+def test_other_sklearn_version_refits_from_training_data(tmp_path, monkeypatch):
+    x, y = synthetic()
+    data = str(tmp_path / 'data.npz')
+    write_data(data, x, y)
+    path = str(tmp_path / 'model.pkl.gz')
+    TraversabilityForest.fit(x, y, NAMES, PARAMS).save(path)
+    # Pretend the model came from another scikit-learn (as a Debian 12 model on Debian 13).
+    monkeypatch.setattr(tf_mod.sklearn, '__version__', '0.99.0')
+    messages = []
+    refit = TraversabilityForest.load(path, data, log=messages.append)
+    assert refit.trained_here and messages and '0.99' in messages[0]
+    assert refit.params == PARAMS
+    xt, yt = synthetic(seed=2)
+    assert (refit.predict(xt) == yt).mean() > 0.95
+    # Same seed, same data: the refit is deterministic.
+    again = TraversabilityForest.load(path, data)
+    assert (again.predict(xt) == refit.predict(xt)).all()
+    # Without the training data it refuses, naming what is missing.
+    with pytest.raises(ModelError) as e:
+        TraversabilityForest.load(path, str(tmp_path / 'missing.npz'))
+    assert 'missing.npz' in str(e.value)
+    # Training data with other features than the model's is refused too.
+    write_data(data, x, y, names=['a', 'b', 'c'])
+    with pytest.raises(ModelError):
+        TraversabilityForest.load(path, data)
