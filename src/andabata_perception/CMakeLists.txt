@@ -42,13 +42,14 @@ target_link_libraries(feature_extractor andabata_perception_ros ${catkin_LIBRARI
 
 # Benchmark helper called by bench/bench_perception.py (no ROS).
 add_executable(perception_core_bench bench/perception_core_bench.cpp)
-target_link_libraries(perception_core_bench andabata_perception_core)
+target_link_libraries(perception_core_bench andabata_perception_core ${catkin_LIBRARIES})
 
 catkin_install_python(PROGRAMS
   nodes/ground_truth_tf_relay_node.py
   nodes/training_driver_node.py
   nodes/training_recorder_node.py
   nodes/traversability_classifier_node.py
+  scripts/train_model.py
   test/rostest/assembler_check.py
   test/rostest/synthetic_scanner.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

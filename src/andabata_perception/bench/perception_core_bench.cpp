@@ -1,28 +1,50 @@
-// Times the feature computation of the core on a cloud read from a binary file of float32
-// x, y, z triples (written by bench_perception.py). Prints one JSON object.
+// Benchmark helper of bench/bench_perception.py (not a test). Two modes:
+//   perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32]
+//     times computeFeatures on a cloud of float32 x, y, z triples (scan centre CX CY CZ);
+//     OUT gets, per classified point, its input index, the features and the valid flag (float32).
+//   perception_core_bench assembler REPEATS
+//     times the per-2D-scan work of the scan_assembler: two TF lookups (tf2::BufferCore, a
+//     moving odom -> base_link -> laser_link chain) and the per-beam projection of 1081 beams.
+// Prints one JSON object with the median milliseconds.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <string>
 #include <vector>
 
-#include "andabata_perception/point_features.h"
+#include <geometry_msgs/TransformStamped.h>
+#include <tf2/buffer_core.h>
+#include <tf2_eigen/tf2_eigen.h>
 
-int main(int argc, char** argv)
+#include "andabata_perception/point_features.h"
+#include "andabata_perception/scan_projection.h"
+
+namespace
 {
-  if (argc < 6)
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int features(int argc, char** argv)
+{
+  if (argc < 7)
   {
-    std::cerr << "usage: perception_core_bench POINTS.f32 CX CY CZ REPEATS [RADIUS]\n";
+    std::cerr << "usage: perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32]\n";
     return 2;
   }
-  std::ifstream in(argv[1], std::ios::binary);
+  std::ifstream in(argv[2], std::ios::binary | std::ios::ate);
   if (!in)
   {
-    std::cerr << "cannot read " << argv[1] << "\n";
+    std::cerr << "cannot read " << argv[2] << "\n";
     return 2;
   }
-  in.seekg(0, std::ios::end);
   const size_t size = in.tellg();
   in.seekg(0);
   std::vector<float> data(size / sizeof(float));
@@ -30,24 +52,100 @@ int main(int argc, char** argv)
   std::vector<Eigen::Vector3f> pts(data.size() / 3);
   for (size_t i = 0; i < pts.size(); ++i)
     pts[i] = Eigen::Vector3f(data[3 * i], data[3 * i + 1], data[3 * i + 2]);
-  const Eigen::Vector3f centre(std::stof(argv[2]), std::stof(argv[3]), std::stof(argv[4]));
-  const int repeats = std::max(1, std::stoi(argv[5]));
-  andabata_perception::FeatureParams params;
-  if (argc > 6)
-    params.search_radius = std::stod(argv[6]);
+  const Eigen::Vector3f centre(std::stof(argv[3]), std::stof(argv[4]), std::stof(argv[5]));
+  const int repeats = std::max(1, std::stoi(argv[6]));
+  andabata_perception::FeatureParams params;  // the defaults = config/perception.yaml
+  params.threads = 2;
   std::vector<double> ms;
-  size_t valid = 0, classified = 0;
+  andabata_perception::FeatureResult result;
   for (int r = 0; r < repeats; ++r)
   {
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto result = andabata_perception::computeFeatures(pts, centre, params);
-    const auto t1 = std::chrono::steady_clock::now();
-    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    classified = result.index.size();
-    valid = std::count(result.valid.begin(), result.valid.end(), 1);
+    const auto t0 = Clock::now();
+    result = andabata_perception::computeFeatures(pts, centre, params);
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
-  std::sort(ms.begin(), ms.end());
+  if (argc > 7)
+  {
+    std::ofstream out(argv[7], std::ios::binary);
+    for (size_t j = 0; j < result.index.size(); ++j)
+    {
+      std::vector<float> row = { float(result.index[j]) };
+      row.insert(row.end(), result.features[j].begin(), result.features[j].end());
+      row.push_back(result.valid[j]);
+      out.write(reinterpret_cast<const char*>(row.data()), row.size() * sizeof(float));
+    }
+  }
+  const size_t valid = std::count(result.valid.begin(), result.valid.end(), 1);
   std::printf("{\"points\": %zu, \"classified\": %zu, \"valid\": %zu, \"features_ms\": %.3f}\n", pts.size(),
-              classified, valid, ms[ms.size() / 2]);
+              result.index.size(), valid, median(ms));
   return 0;
+}
+
+geometry_msgs::TransformStamped stamped(const std::string& parent, const std::string& child, double t,
+                                        const Eigen::Isometry3d& pose)
+{
+  geometry_msgs::TransformStamped msg = tf2::eigenToTransform(pose);
+  msg.header.frame_id = parent;
+  msg.header.stamp = ros::Time(t);
+  msg.child_frame_id = child;
+  return msg;
+}
+
+int assembler(int argc, char** argv)
+{
+  const int repeats = argc > 2 ? std::max(1, std::stoi(argv[2])) : 200;
+  tf2::BufferCore buffer(ros::Duration(30.0));
+  // 10 s of a robot driving and a scanner spinning: odom -> base_link at 50 Hz, base_link ->
+  // laser_link at 100 Hz, as the odometry node and robot_state_publisher publish them.
+  for (int i = 0; i <= 1000; ++i)
+  {
+    const double t = 1.0 + i * 0.01;
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation() = Eigen::Vector3d(0.3 * t, 0.0, 0.0);
+    base.linear() = Eigen::AngleAxisd(0.05 * t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (i % 2 == 0)
+      buffer.setTransform(stamped("odom", "base_link", t, base), "bench");
+    Eigen::Isometry3d laser = Eigen::Isometry3d::Identity();
+    laser.translation() = Eigen::Vector3d(0.0, 0.0, 0.73);
+    laser.linear() = (Eigen::AngleAxisd(M_PI / 3.3 * t, Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd(-M_PI / 2.0, Eigen::Vector3d::UnitY()))
+                         .toRotationMatrix();
+    buffer.setTransform(stamped("base_link", "laser_link", t, laser), "bench");
+  }
+  andabata_perception::LaserScanData scan;
+  scan.angle_min = -0.75 * M_PI;
+  scan.angle_increment = 1.5 * M_PI / 1080.0;
+  scan.time_increment = 0.025 / 1440.0;
+  scan.range_min = 0.1;
+  scan.range_max = 15.0;
+  for (int i = 0; i < 1081; ++i)
+    scan.ranges.push_back(i % 7 == 0 ? INFINITY : float(1.0 + 0.01 * (i % 500)));
+  std::vector<double> ms;
+  std::vector<andabata_perception::ProjectedPoint> cloud;
+  for (int r = 0; r < repeats; ++r)
+  {
+    const double t = 2.0 + (r % 300) * 0.025;
+    const auto t0 = Clock::now();
+    const Eigen::Isometry3d first = tf2::transformToEigen(buffer.lookupTransform("odom", "laser_link", ros::Time(t)));
+    const Eigen::Isometry3d last = tf2::transformToEigen(
+        buffer.lookupTransform("odom", "laser_link", ros::Time(t + andabata_perception::scanDuration(scan))));
+    andabata_perception::projectScan(scan, first, last, cloud);
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (cloud.size() > 200000)
+      cloud.clear();
+  }
+  std::printf("{\"assembler_ms_per_scan2d\": %.4f}\n", median(ms));
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "features")
+    return features(argc, argv);
+  if (mode == "assembler")
+    return assembler(argc, argv);
+  std::cerr << "usage: perception_core_bench features|assembler ...\n";
+  return 2;
 }

@@ -19,7 +19,7 @@ from andabata_msgs.msg import PointLabel
 
 MODEL_FORMAT = 1
 REBUILD_HINT = ('rebuild it from the committed training data with '
-                '`rosrun andabata_perception train_model fit` (or from the simulator with `make model`)')
+                '`rosrun andabata_perception train_model.py fit` (or from the simulator with `make model`)')
 
 
 class ModelError(RuntimeError):

@@ -1,0 +1,188 @@
+#!/usr/bin/env python3
+"""Reproducible training of the traversability forest (what `make model` runs).
+
+  train_model.py collect  run the simulator with labels in seeded generated worlds, drive the
+                          robot, record the clouds of the C++ nodes (one npz per seed)
+  train_model.py evaluate feature ablation and forest sizing on train seeds vs held-out seeds;
+                          writes the model, models/metrics.json, the tables and the figure,
+                          and the compact committed training data
+  train_model.py fit      refit the model from the committed training data only (seconds)
+  train_model.py all      collect, then evaluate
+
+Seeds 1..8 train, 9..12 are held out by default. Recordings go to results/training/."""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+from andabata_perception import training
+from andabata_perception.traversability_forest import TraversabilityForest, load_training_data
+
+PKG = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+WS = os.path.dirname(os.path.dirname(PKG))
+CANDIDATES = ['scatterness', 'linearness', 'surfaceness', 'normal_verticality', 'line_verticality',
+              'height_range', 'height_above_min', 'relative_height']
+# Chosen by the ablation and sizing tables (README); `evaluate` prints them anew.
+FOREST_PARAMS = {'n_estimators': 10, 'max_depth': 14, 'min_samples_leaf': 5, 'random_state': 0}
+COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1 MB)
+
+
+def seeds(text):
+    out = []
+    for part in text.split(','):
+        if '-' in part:
+            a, b = part.split('-')
+            out.extend(range(int(a), int(b) + 1))
+        else:
+            out.append(int(part))
+    return out
+
+
+def collect(args):
+    os.makedirs(args.recordings, exist_ok=True)
+    for seed in seeds(args.train_seeds) + seeds(args.test_seeds):
+        out = os.path.join(args.recordings, 'seed_%d.npz' % seed)
+        if os.path.exists(out) and not args.force:
+            print('collect: %s exists, kept (--force to redo)' % out)
+            continue
+        world = os.path.join(args.recordings, 'world_%d.yaml' % seed)
+        subprocess.run(['rosrun', 'andabata_bullet_sim', 'generate_world', '--seed', str(seed), '--out', world],
+                       check=True)
+        port = 11400 + seed % 500
+        env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port, ROS_HOSTNAME='localhost')
+        cmd = ['roslaunch', '--port', str(port), 'andabata_perception', 'training.launch',
+               'world:=%s' % os.path.abspath(world), 'seed:=%d' % seed, 'output:=%s' % os.path.abspath(out),
+               'clouds:=%d' % args.clouds]
+        print('collect: seed %d: %s' % (seed, ' '.join(cmd)), flush=True)
+        t0 = time.time()
+        with open(os.path.join(args.recordings, 'seed_%d.log' % seed), 'w') as log:
+            try:
+                subprocess.run(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, timeout=args.timeout)
+            except subprocess.TimeoutExpired:
+                print('collect: seed %d timed out after %d s' % (seed, args.timeout))
+        print('collect: seed %d done in %.0f s: %s' % (seed, time.time() - t0,
+                                                        'ok' if os.path.exists(out) else 'NO RECORDING'))
+
+
+def load(args, which):
+    recs = {}
+    for seed in seeds(which):
+        path = os.path.join(args.recordings, 'seed_%d.npz' % seed)
+        if os.path.exists(path):
+            recs[seed] = training.load_recording(path)
+        else:
+            print('evaluate: no recording for seed %d (%s)' % (seed, path))
+    return recs
+
+
+def evaluate(args):
+    train, test = load(args, args.train_seeds), load(args, args.test_seeds)
+    if not train or not test:
+        sys.exit('evaluate: need recordings of train and held-out seeds in %s (run collect)' % args.recordings)
+    models = os.path.join(PKG, 'models')
+    os.makedirs(models, exist_ok=True)
+    tr = list(train.values())
+    te = list(test.values())
+    # Ablation on a subsample (speed); final numbers on every held-out point.
+    rows = training.ablation(lambda f: training.labelled_subset(tr, f, max_points=60000, seed=1),
+                             lambda f: training.labelled_subset(te, f, max_points=60000, seed=2),
+                             CANDIDATES, size=3)
+    singles = training.ablation(lambda f: training.labelled_subset(tr, f, max_points=60000, seed=1),
+                                lambda f: training.labelled_subset(te, f, max_points=60000, seed=2),
+                                CANDIDATES, size=1)
+    plane_only = [r for r in rows if r['features'] == ['scatterness', 'linearness', 'surfaceness']]
+    chosen = rows[0]['features'] if args.features is None else args.features.split(',')
+    print('ablation (top 10 of %d):' % len(rows))
+    for r in rows[:10]:
+        print('  %-60s %.4f' % (','.join(r['features']), r['accuracy']))
+    with open(os.path.join(models, 'ablation.json'), 'w') as f:
+        json.dump({'triples': rows, 'singles': singles, 'plane_only': plane_only}, f, indent=1)
+
+    xtr, ytr = training.labelled_subset(tr, chosen, max_points=COMMITTED_POINTS, seed=3)
+    xte, yte = training.labelled_subset(te, chosen)
+    grid = [(n, d) for n in (1, 5, 10, 20, 40) for d in (8, 14, 20)]
+    size_rows = training.sizing(xtr, ytr, xte[:100000], yte[:100000], grid)
+    print('sizing:')
+    for r in size_rows:
+        print('  trees %3d depth %3d  accuracy %.4f  predict %.1f ms / 32k points' %
+              (r['n_estimators'], r['max_depth'], r['accuracy'], r['predict_ms_32k']))
+    with open(os.path.join(models, 'sizing.json'), 'w') as f:
+        json.dump(size_rows, f, indent=1)
+
+    # Compact committed training data, then the model fitted on exactly that data.
+    data_path = os.path.join(PKG, 'data', 'training_data.npz')
+    np.savez_compressed(data_path, features=xtr.astype(np.float32), labels=ytr.astype(np.uint8),
+                        feature_names=np.array(chosen), seeds=np.array(sorted(train)))
+    forest = fit_committed(data_path)
+    pred = forest.predict(xte)
+    m = training.metrics(yte, pred)
+    total_points = int(sum(r['xyz'].shape[0] for r in tr + te))
+    m.update({
+        'features': chosen, 'forest': FOREST_PARAMS,
+        'train_seeds': sorted(train), 'held_out_seeds': sorted(test),
+        'train_points_committed': int(xtr.shape[0]),
+        'train_points_available': int(training.labelled_subset(tr, chosen)[0].shape[0]),
+        'held_out_points': int(xte.shape[0]), 'recorded_points': total_points,
+        'recorded_clouds': int(sum(len(r['centres']) for r in tr + te)),
+        'held_out_indefinite_fraction': float(np.mean([1.0 - r['valid'].mean() for r in te])),
+    })
+    with open(os.path.join(models, 'metrics.json'), 'w') as f:
+        json.dump(m, f, indent=1)
+    print('held-out accuracy %.4f on %d points (seeds %s)' % (m['accuracy'], xte.shape[0], sorted(test)))
+    figure(forest, test, chosen, os.path.join(models, 'classified_heldout.png'))
+
+
+def figure(forest, test, chosen, path):
+    from andabata_msgs.msg import PointLabel
+    seed = sorted(test)[0]
+    rec = test[seed]
+    cloud = len(rec['centres']) // 2
+    sel = rec['cloud'] == cloud
+    cols = [rec['feature_names'].index(n) for n in chosen]
+    labels = np.full(sel.sum(), PointLabel.INDEFINITE, np.uint32)
+    valid = rec['valid'][sel] != 0
+    labels[valid] = forest.predict(rec['features'][sel][valid][:, cols])
+    truth = rec['label'][sel][valid]
+    known = np.isin(truth, training.CLASSES)
+    acc = float((labels[valid][known] == truth[known]).mean())
+    training.plot_top_view(rec['xyz'][sel], labels, rec['centres'][cloud], path,
+                           'held-out world seed %d, scan %d: %d points, accuracy %.3f'
+                           % (seed, cloud, int(sel.sum()), acc))
+    print('figure: %s' % path)
+
+
+def fit_committed(data_path=None):
+    data_path = data_path or os.path.join(PKG, 'data', 'training_data.npz')
+    x, y, names = load_training_data(data_path)
+    forest = TraversabilityForest.fit(x, y, names, FOREST_PARAMS)
+    out = os.path.join(PKG, 'models', 'traversability_forest.pkl.gz')
+    forest.save(out)
+    print('fit: %s from %d points of %s, features %s' % (out, len(y), data_path, names))
+    return forest
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument('command', choices=['collect', 'evaluate', 'fit', 'all'])
+    p.add_argument('--recordings', default=os.path.join(WS, 'results', 'training'))
+    p.add_argument('--train-seeds', default='1-8')
+    p.add_argument('--test-seeds', default='9-12')
+    p.add_argument('--clouds', type=int, default=6, help='3D scans recorded per world')
+    p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
+    p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')
+    p.add_argument('--force', action='store_true', help='re-record worlds already recorded')
+    args = p.parse_args()
+    if args.command in ('collect', 'all'):
+        collect(args)
+    if args.command in ('evaluate', 'all'):
+        evaluate(args)
+    if args.command == 'fit':
+        fit_committed()
+
+
+if __name__ == '__main__':
+    main()
