@@ -51,6 +51,8 @@ catkin_install_python(PROGRAMS
   nodes/traversability_classifier_node.py
   scripts/train_model.py
   test/rostest/assembler_check.py
+  test/rostest/no_model_check.py
+  test/rostest/pipeline_check.py
   test/rostest/synthetic_scanner.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -78,4 +80,6 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/scan_assembler.test DEPENDENCIES scan_assembler)
   add_rostest(test/rostest/scan_assembler_no_tf.test DEPENDENCIES scan_assembler)
+  add_rostest(test/rostest/pipeline.test DEPENDENCIES andabata_perception_nodelets)
+  add_rostest(test/rostest/classifier_no_model.test)
 endif()

@@ -42,6 +42,15 @@ def seeds(text):
     return out
 
 
+def executable(package, name):
+    """Path of a package's node or script, as rosrun would find it (Debian has no rosrun)."""
+    import roslib.packages
+    found = roslib.packages.find_node(package, name) or roslib.packages.find_node(package, name + '.py')
+    if not found:
+        sys.exit('collect: %s of package %s not found; build the workspace (make build)' % (name, package))
+    return found[0]
+
+
 def collect(args):
     os.makedirs(args.recordings, exist_ok=True)
     for seed in seeds(args.train_seeds) + seeds(args.test_seeds):
@@ -50,7 +59,7 @@ def collect(args):
             print('collect: %s exists, kept (--force to redo)' % out)
             continue
         world = os.path.join(args.recordings, 'world_%d.yaml' % seed)
-        subprocess.run(['rosrun', 'andabata_bullet_sim', 'generate_world', '--seed', str(seed), '--out', world],
+        subprocess.run([executable('andabata_bullet_sim', 'generate_world'), '--seed', str(seed), '--out', world],
                        check=True)
         port = 11400 + seed % 500
         env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port, ROS_HOSTNAME='localhost')

@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+"""The three perception nodes wired together (launch/perception.launch) on the committed
+simulator scan: publishes it as points/levelled with its scan centre in TF, and checks
+points/classified; first the bad inputs (wrong field layout, empty cloud)."""
+import os
+import unittest
+
+import numpy as np
+import rospkg
+import rospy
+import rostest
+import tf2_ros
+from andabata_msgs.msg import PointLabel
+from geometry_msgs.msg import TransformStamped
+from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import Header
+
+from andabata_perception.cloud_arrays import array_to_cloud, cloud_to_array
+
+LEVELLED = np.dtype([('x', np.float32), ('y', np.float32), ('z', np.float32), ('label', np.uint32)])
+
+
+class PipelineCheck(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        path = os.path.join(rospkg.RosPack().get_path('andabata_perception'), 'data', 'fixture_scan.npz')
+        with np.load(path) as d:
+            cls.xyz, cls.label, cls.centre = d['xyz'], d['label'], d['centre']
+        cls.received = {'points/features': [], 'points/classified': []}
+        for topic, store in cls.received.items():
+            rospy.Subscriber(topic, PointCloud2, store.append, queue_size=10, buff_size=1 << 24)
+        cls.levelled = rospy.Publisher('points/levelled', PointCloud2, queue_size=5)
+        cls.features = rospy.Publisher('points/features', PointCloud2, queue_size=5)
+        cls.tf = tf2_ros.StaticTransformBroadcaster()
+        t = TransformStamped()
+        t.header.frame_id, t.child_frame_id = 'odom', 'laser_link'
+        t.transform.translation.x, t.transform.translation.y, t.transform.translation.z = map(float, cls.centre)
+        t.transform.rotation.w = 1.0
+        cls.tf.sendTransform(t)
+        deadline = rospy.Time.now() + rospy.Duration(60.0)
+        while rospy.Time.now() < deadline and (cls.levelled.get_num_connections() < 2 or
+                                               cls.features.get_num_connections() < 2):
+            rospy.sleep(0.1)  # the feature extractor + us, the classifier + us
+
+    def publish_and_wait(self, pub, cloud, topic, seconds):
+        before = len(self.received[topic])
+        pub.publish(cloud)
+        deadline = rospy.Time.now() + rospy.Duration(seconds)
+        while rospy.Time.now() < deadline and len(self.received[topic]) == before:
+            rospy.sleep(0.05)
+        return self.received[topic][before:]
+
+    def header(self, secs):
+        return Header(frame_id='odom', stamp=rospy.Time(secs))
+
+    def test_1_wrong_layout_is_dropped(self):
+        no_z = np.zeros(100, dtype=[('x', np.float32), ('y', np.float32)])
+        self.assertEqual(self.publish_and_wait(self.levelled, array_to_cloud(no_z, self.header(1)),
+                                               'points/features', 3.0), [])
+        float64 = np.zeros(100, dtype=[('x', np.float64), ('y', np.float64), ('z', np.float64)])
+        self.assertEqual(self.publish_and_wait(self.levelled, array_to_cloud(float64, self.header(2)),
+                                               'points/features', 3.0), [])
+        no_features = np.zeros(100, dtype=[('x', np.float32), ('y', np.float32), ('z', np.float32),
+                                           ('valid', np.uint8)])
+        self.assertEqual(self.publish_and_wait(self.features, array_to_cloud(no_features, self.header(3)),
+                                               'points/classified', 3.0), [])
+
+    def test_2_empty_cloud_gives_empty_output(self):
+        out = self.publish_and_wait(self.levelled, array_to_cloud(np.zeros(0, LEVELLED), self.header(4)),
+                                    'points/classified', 20.0)
+        self.assertEqual(len(out), 1, 'no classified cloud for an empty levelled cloud')
+        self.assertEqual(out[0].width * out[0].height, 0)
+
+    def test_3_fixture_is_classified(self):
+        cloud = np.zeros(self.xyz.shape[0], LEVELLED)
+        for i, axis in enumerate('xyz'):
+            cloud[axis] = self.xyz[:, i]
+        cloud['label'] = self.label
+        out = self.publish_and_wait(self.levelled, array_to_cloud(cloud, self.header(5)), 'points/classified', 30.0)
+        self.assertEqual(len(out), 1, 'no classified cloud for the fixture')
+        self.assertEqual(out[0].header.frame_id, 'odom')
+        points = cloud_to_array(out[0], required=['x', 'y', 'z', 'label'])
+        within = np.linalg.norm(self.xyz - self.centre, axis=1) < 12.0
+        self.assertEqual(points.shape[0], int(within.sum()))
+        labels = points['label']
+        self.assertTrue(np.isin(labels, [PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE,
+                                         PointLabel.INDEFINITE]).all())
+        # Order is kept, so the ground truth of the fixture lines up with the output.
+        np.testing.assert_array_equal(points['x'], self.xyz[within, 0])
+        truth = self.label[within]
+        judged = np.isin(truth, [PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE]) & \
+            (labels != PointLabel.INDEFINITE)
+        self.assertGreater(judged.mean(), 0.5)
+        self.assertGreater((labels[judged] == truth[judged]).mean(), 0.85)
+        self.assertGreater((labels == PointLabel.NONTRAVERSABLE).sum(), 100)
+        self.assertGreater((labels == PointLabel.TRAVERSABLE).sum(), 100)
+
+
+if __name__ == '__main__':
+    rospy.init_node('pipeline_check')
+    rostest.rosrun('andabata_perception', 'pipeline_check', PipelineCheck)
