@@ -43,6 +43,11 @@ struct PointSet
     return false;
   }
 };
+#if NANOFLANN_VERSION < 0x150
+const nanoflann::SearchParams kSearchParams;
+#else
+const nanoflann::SearchParameters kSearchParams;
+#endif
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointSet>, PointSet, 3, uint32_t>;
 
 // Features from the first `count` points of `pts`; pts[0] is the query point.
@@ -133,15 +138,18 @@ FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const 
     for (int j = 0; j < n; ++j)
     {
       const Eigen::Vector3f& p = points[result.index[j]];
-      // k + 1: the query point is its own nearest neighbour (at distance 0).
-      const size_t found = tree.knnSearch(p.data(), k + 1, nn_index.data(), nn_dist.data());
+      // k + 1: the query point is its own nearest neighbour (at distance 0). Seeding the
+      // worst distance with the search radius prunes the tree walk to the radius.
+      nanoflann::KNNResultSet<float, uint32_t> found_set(k + 1);
+      found_set.init(nn_index.data(), nn_dist.data());
+      nn_dist[k] = radius_sq;
+      tree.findNeighbors(found_set, p.data(), kSearchParams);
+      const size_t found = found_set.size();
       int count = 1;
       hood[0] = p;
       bool self_seen = false;
       for (size_t m = 0; m < found; ++m)
       {
-        if (nn_dist[m] > radius_sq)
-          continue;
         const Eigen::Vector3f& q = cloud.pts[nn_index[m]];
         if (!self_seen && q == p)
         {
