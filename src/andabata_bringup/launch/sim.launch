@@ -1,0 +1,33 @@
+<!-- The simulated Andabata, headless: pybullet world + sensors + robot_state_publisher.
+     roslaunch andabata_bringup sim.launch [world:=FILE] [real_time_factor:=1] [publish_labels:=false]
+     [synchronous:=false] [mission:=FILE (its start pose overrides the world's)] -->
+<launch>
+  <arg name="world" default="$(find andabata_bullet_sim)/worlds/default.yaml"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="publish_labels" default="false"/>
+  <arg name="synchronous" default="false"/>
+  <arg name="sync_topic" default="traversability_map"/>
+  <arg name="sync_timeout" default="10.0"/>
+  <arg name="mission" default=""/>
+  <arg name="seed" default="0"/>
+
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find andabata_bringup)/urdf/andabata.urdf"/>
+
+  <node name="bullet_sim" pkg="andabata_bullet_sim" type="bullet_sim_node.py" output="screen"
+        required="true">
+    <param name="world" value="$(arg world)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="publish_labels" value="$(arg publish_labels)"/>
+    <param name="synchronous" value="$(arg synchronous)"/>
+    <param name="sync_topic" value="$(arg sync_topic)"/>
+    <param name="sync_timeout" value="$(arg sync_timeout)"/>
+    <param name="mission" value="$(arg mission)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+
+  <!-- joint_states arrive at 100 Hz of sim time; do not throttle them -->
+  <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher">
+    <param name="publish_frequency" value="1000.0"/>
+  </node>
+</launch>

@@ -1,0 +1,41 @@
+# andabata_bullet_sim: every tunable number of the simulator, in SI units.
+# Drive constants (y_icr, v_max, tread time constant) come from andabata_bringup/config/robot.yaml,
+# geometry and masses from andabata_bringup/urdf/andabata.urdf.
+physics:
+  rate: 200                     # [Hz] fixed physics step; every sensor rate must divide it
+  solver_iterations: 100        # [-] constraint solver iterations per step (fewer: wheels chatter at rest)
+  gravity: 9.81                 # [m/s^2]
+  friction: 1.0                 # [-] Coulomb coefficient of wheels and of terrain (pybullet multiplies them)
+  slip_regularisation: 0.12     # [m/s] slip speed below which wheel friction is viscous (>= 0.11 for a stable step)
+  wheel_max_torque: 30.0        # [N m] per wheel motor
+  suspension_stiffness: 3976.6  # [N/m] per prismatic suspension joint (paper)
+  suspension_damping: 75.76     # [kg/s] per prismatic suspension joint (paper)
+  settle_time: 1.0              # [s] physics run before t = 0 so that the robot rests on its wheels
+  cmd_timeout: 0.5              # [s] of sim time without cmd_vel before the motor driver stops
+laser:
+  rate: 40                      # [Hz] 2D scans (Hokuyo UTM-30LX-EW)
+  beams: 1081                   # [-] 270 deg at 0.25 deg
+  angle_min: -2.356194490       # [rad] -135 deg; 0 is straight up
+  angle_max: 2.356194490        # [rad] +135 deg
+  range_min: 0.1                # [m]
+  range_max: 15.0               # [m]
+  range_noise_std: 0.015        # [m] Gaussian; +-3 cm at two sigma
+  time_increment: 1.7361111e-05 # [s] between beams: 25 ms / 1440 steps per revolution
+  half_turn_period: 3.3         # [s] half a turn of the spinning head = one full 3D scan
+joint_states:
+  rate: 100                     # [Hz]
+imu:
+  rate: 50                      # [Hz]
+  roll_pitch_noise_std: 0.0087  # [rad] inclinometers, 0.5 deg
+  yaw_noise_std: 0.0175         # [rad] compass, 1 deg
+  gyro_noise_std: 0.005         # [rad/s]
+  accel_noise_std: 0.05         # [m/s^2]
+gps:
+  rate: 1                       # [Hz] smartphone receiver
+  noise_std: 0.5                # [m] horizontal, per axis, before quantisation
+  resolution: 1.0               # [m] horizontal resolution (paper)
+  altitude_noise_std: 1.0       # [m]
+ground_truth:
+  rate: 50                      # [Hz] ground_truth/odom
+  collision_rate: 20            # [Hz] contact checks for ground_truth/collisions
+  max_traversable_slope: 0.3491 # [rad] 20 deg: steeper terrain is labelled nontraversable

@@ -1,0 +1,40 @@
+"""Skid-steer drive of Andabata: cmd_vel -> tread setpoints (paper eqs. 3-6) -> first-order treads.
+
+Equations (1)-(2) give the equivalent differential drive, v = (v_l + v_r) / 2 and
+w = (v_r - v_l) / (2 y_icr); (3)-(4) invert them; (5)-(6) scale both setpoints by the same
+factor when a tread would exceed v_max, which keeps the turning radius v / w.
+"""
+import math
+
+
+def tread_setpoints(v_sp, w_sp, y_icr, v_max):
+    """Return (v_left, v_right) [m/s] for a body setpoint (v_sp [m/s], w_sp [rad/s])."""
+    e = (abs(v_sp) + y_icr * abs(w_sp)) / v_max
+    if e > 1.0:
+        v_sp /= e
+        w_sp /= e
+    return v_sp - y_icr * w_sp, v_sp + y_icr * w_sp
+
+
+def body_velocity(v_left, v_right, y_icr):
+    """Equations (1)-(2): (v [m/s], w [rad/s]) of the equivalent differential drive."""
+    return 0.5 * (v_left + v_right), (v_right - v_left) / (2.0 * y_icr)
+
+
+class FirstOrderTreads:
+    """Tread speeds following their setpoints with one time constant (exact discretisation)."""
+
+    def __init__(self, time_constant, dt):
+        if time_constant < 0 or dt <= 0:
+            raise ValueError('time constant must be >= 0 and dt > 0')
+        self.alpha = 1.0 if time_constant == 0 else 1.0 - math.exp(-dt / time_constant)
+        self.left = 0.0
+        self.right = 0.0
+
+    def step(self, sp_left, sp_right):
+        self.left += self.alpha * (sp_left - self.left)
+        self.right += self.alpha * (sp_right - self.right)
+        return self.left, self.right
+
+    def reset(self):
+        self.left = self.right = 0.0

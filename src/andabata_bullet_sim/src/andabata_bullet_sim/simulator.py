@@ -1,0 +1,609 @@
+"""The pybullet simulator of Andabata in a world (no ROS): physics, drive and sensors.
+
+Simulator.step() advances one fixed physics step and returns the sensor readings that fall
+due at that step, as plain Python/numpy data; the ROS node only converts them to messages.
+"""
+import math
+import os
+
+import numpy as np
+import pybullet as pb
+from andabata_msgs.msg import ObjectClass, PointLabel
+
+from andabata_bullet_sim import drive, geodesy, lidar
+from andabata_bullet_sim.world import build_terrain, inside_rect
+
+# collision filter groups: rays only see SOLID; grass is physical but seen by the lidar model
+RAY_GROUP, SOLID, GRASS, ROBOT = 1, 2, 4, 8
+
+CLASS_IDS = {'rock': ObjectClass.ROCK, 'trunk': ObjectClass.TRUNK, 'canopy': ObjectClass.CANOPY,
+             'grass': ObjectClass.GRASS, 'fence': ObjectClass.FENCE,
+             'barrier': ObjectClass.BARRIER, 'puddle': ObjectClass.PUDDLE,
+             'ditch': ObjectClass.DITCH, 'box': ObjectClass.BOX,
+             'cylinder': ObjectClass.CYLINDER}
+WHEELS = ('front_left', 'front_right', 'rear_left', 'rear_right')
+
+
+def quat_to_matrix(q):
+    return np.array(pb.getMatrixFromQuaternion(q)).reshape(3, 3)
+
+
+class Scan:
+    """One 2D scan: ranges per beam, ground-truth labels and classes, and its timing."""
+
+    def __init__(self, stamp, ranges, labels, classes, half_turn, completes_half_turn):
+        self.stamp = stamp
+        self.ranges = ranges
+        self.labels = labels
+        self.classes = classes
+        self.half_turn = half_turn
+        self.completes_half_turn = completes_half_turn
+
+
+class Simulator:
+    def __init__(self, world, urdf_path, robot_cfg, sim_cfg, seed=0, labels=True, noise=True,
+                 start=None):
+        """start: (x, y, yaw) overriding the world's start pose."""
+        if start is None:
+            start = (world.start['x'], world.start['y'], world.start['yaw'])
+        self.world = world
+        self.cfg = sim_cfg
+        self.robot_cfg = robot_cfg
+        self.labels_on = labels
+        self.noise = noise
+        self.rng = np.random.default_rng(seed)
+        ph = sim_cfg['physics']
+        self.rate = ph['rate']
+        self.dt = 1.0 / self.rate
+        self.k = 0
+        self.cid = pb.connect(pb.DIRECT)
+        c = self.cid
+        pb.setGravity(0, 0, -ph['gravity'], physicsClientId=c)
+        pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=ph['solver_iterations'],
+                                     numSubSteps=0, deterministicOverlappingPairs=1,
+                                     physicsClientId=c)
+        self.terrain = build_terrain(world)
+        self.body_info = {}  # body uid -> (ObjectClass, name)
+        self.grass_bodies = set()
+        self._build_terrain_body()
+        self._build_objects()
+        self._load_robot(urdf_path)
+        lo, hi = self._world_box()
+        self.box_lo, self.box_hi = lo, hi
+        self._setup_sensors()
+        self.k = 0
+        self.susp_force = np.zeros(4)
+        self._susp_qd_prev = np.zeros(4)
+        ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
+        if not ok:
+            raise ValueError('start %s' % msg)
+
+    # --- world ------------------------------------------------------------------------
+    def _static(self, shape, pos, quat=(0, 0, 0, 1), group=SOLID):
+        uid = pb.createMultiBody(0, shape, basePosition=pos, baseOrientation=quat,
+                                 physicsClientId=self.cid)
+        mask = (RAY_GROUP | ROBOT) if group == SOLID else ROBOT
+        pb.setCollisionFilterGroupMask(uid, -1, group, mask, physicsClientId=self.cid)
+        pb.changeDynamics(uid, -1, lateralFriction=self.cfg['physics']['friction'],
+                          physicsClientId=self.cid)
+        return uid
+
+    def _build_terrain_body(self):
+        t = self.terrain
+        c = self.cid
+        if t.is_plane:
+            shape = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
+            self.terrain_uid = self._static(shape, (0, 0, 0))
+        else:
+            ny, nx = t.heights.shape
+            shape = pb.createCollisionShape(
+                pb.GEOM_HEIGHTFIELD, meshScale=[t.res, t.res, 1.0],
+                heightfieldData=t.heights.ravel().tolist(), numHeightfieldRows=nx,
+                numHeightfieldColumns=ny, physicsClientId=c)
+            zmin, zmax = t.z_range()
+            centre = (t.x0 + (nx - 1) * t.res / 2, t.y0 + (ny - 1) * t.res / 2, (zmin + zmax) / 2)
+            self.terrain_uid = self._static(shape, centre)
+        self.body_info[self.terrain_uid] = (ObjectClass.GROUND, 'terrain')
+
+    def _ground_min(self, x, y, radius):
+        a = np.linspace(0, 2 * math.pi, 9)[:-1]
+        xs = np.concatenate([[x], x + radius * np.cos(a)])
+        ys = np.concatenate([[y], y + radius * np.sin(a)])
+        return float(np.min(self.terrain.height_at(xs, ys)))
+
+    def _build_objects(self):
+        c = self.cid
+        self.cylinders = []  # porous vertical cylinders for the lidar: (x, y, r, z_lo, z_hi, density, class, h)
+        self.spheres = []    # porous spheres: (x, y, z, r, density, class)
+        self.puddles = []
+        self.ditches = []
+        self.z_top = self.terrain.z_range()[1]
+        for o in self.world.objects:
+            cls = o['class']
+            name = o['name']
+            if cls == 'rock':
+                rs = np.random.RandomState(o['seed'])
+                v = rs.normal(size=(48, 3))
+                v /= np.linalg.norm(v, axis=1, keepdims=True)
+                v *= rs.uniform(0.8, 1.1, size=(48, 1))
+                v[:, 2] = np.maximum(v[:, 2], -0.6)
+                v *= np.asarray(o['size']) / 2.0
+                shape = pb.createCollisionShape(pb.GEOM_MESH, vertices=v.tolist(), physicsClientId=c)
+                z = self._ground_min(o['x'], o['y'], max(o['size'][:2]) / 2) + 0.2 * o['size'][2]
+                uid = self._static(shape, (o['x'], o['y'], z),
+                                   pb.getQuaternionFromEuler((0, 0, o['yaw'])))
+                self.body_info[uid] = (ObjectClass.ROCK, name)
+                self.z_top = max(self.z_top, z + o['size'][2] / 2)
+            elif cls == 'tree':
+                g = float(self.terrain.height_at(o['x'], o['y']))
+                r = o['trunk_radius']
+                z_lo = self._ground_min(o['x'], o['y'], r) - 0.3
+                z_hi = g + o['trunk_height']
+                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=z_hi - z_lo,
+                                                physicsClientId=c)
+                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
+                self.body_info[uid] = (ObjectClass.TRUNK, name)
+                cz = g + o['canopy_height']
+                self.spheres.append((o['x'], o['y'], cz, o['canopy_radius'], o['canopy_density'],
+                                     ObjectClass.CANOPY))
+                self.z_top = max(self.z_top, cz + o['canopy_radius'])
+            elif cls == 'grass':
+                g = float(self.terrain.height_at(o['x'], o['y']))
+                z_lo = self._ground_min(o['x'], o['y'], o['radius']) - 0.3
+                z_hi = g + o['height']
+                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=o['radius'],
+                                                height=z_hi - z_lo, physicsClientId=c)
+                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2), group=GRASS)
+                self.body_info[uid] = (ObjectClass.GRASS, name)
+                self.grass_bodies.add(uid)
+                # the lidar volume reaches the local grass top (checked per return)
+                zmax = max(z_hi, float(np.max(self.terrain.height_at(
+                    o['x'] + o['radius'] * np.cos(np.linspace(0, 6.3, 8)),
+                    o['y'] + o['radius'] * np.sin(np.linspace(0, 6.3, 8))))) + o['height'])
+                self.cylinders.append((o['x'], o['y'], o['radius'], z_lo, zmax, o['density'],
+                                       ObjectClass.GRASS, o['height']))
+                self.z_top = max(self.z_top, zmax)
+            elif cls in ('fence', 'barrier'):
+                cid = ObjectClass.FENCE if cls == 'fence' else ObjectClass.BARRIER
+                pts = np.asarray(o['points'])
+                for a, b in zip(pts[:-1], pts[1:]):
+                    length = float(np.linalg.norm(b - a))
+                    if length < 1e-6:
+                        continue
+                    n = max(1, int(math.ceil(length / 2.0)))
+                    yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+                    for k in range(n):
+                        m = a + (b - a) * (k + 0.5) / n
+                        half = length / n / 2
+                        ends_x = m[0] + np.array([-1, 1]) * half * math.cos(yaw)
+                        ends_y = m[1] + np.array([-1, 1]) * half * math.sin(yaw)
+                        g = float(self.terrain.height_at(m[0], m[1]))
+                        z_lo = float(min(g, np.min(self.terrain.height_at(ends_x, ends_y)))) - 0.3
+                        z_hi = g + o['height']
+                        shape = pb.createCollisionShape(
+                            pb.GEOM_BOX, halfExtents=[half + o['thickness'] / 2, o['thickness'] / 2,
+                                                      (z_hi - z_lo) / 2], physicsClientId=c)
+                        uid = self._static(shape, (m[0], m[1], (z_lo + z_hi) / 2),
+                                           pb.getQuaternionFromEuler((0, 0, yaw)))
+                        self.body_info[uid] = (cid, name)
+                        self.z_top = max(self.z_top, z_hi)
+            elif cls == 'box':
+                sx, sy, sz = o['size']
+                g = self._ground_min(o['x'], o['y'], math.hypot(sx, sy) / 2)
+                z_lo = g + o['z'] - (0.3 if o['z'] <= 0 else 0.0)
+                z_hi = float(self.terrain.height_at(o['x'], o['y'])) + o['z'] + sz
+                shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[sx / 2, sy / 2, (z_hi - z_lo) / 2],
+                                                physicsClientId=c)
+                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2),
+                                   pb.getQuaternionFromEuler((0, 0, o['yaw'])))
+                self.body_info[uid] = (ObjectClass.BOX, name)
+                self.z_top = max(self.z_top, z_hi)
+            elif cls == 'cylinder':
+                g = self._ground_min(o['x'], o['y'], o['radius'])
+                z_lo = g + o['z'] - (0.3 if o['z'] <= 0 else 0.0)
+                z_hi = float(self.terrain.height_at(o['x'], o['y'])) + o['z'] + o['height']
+                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=o['radius'],
+                                                height=z_hi - z_lo, physicsClientId=c)
+                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
+                self.body_info[uid] = (ObjectClass.CYLINDER, name)
+                self.z_top = max(self.z_top, z_hi)
+            elif cls == 'puddle':
+                self.puddles.append((o['x'], o['y'], o['radius']))
+            elif cls == 'ditch':
+                self.ditches.append(o)
+        cyl = np.array([c_[:6] for c_ in self.cylinders]).reshape(-1, 6)
+        self.cyl_arr = cyl
+        self.cyl_class = np.array([c_[6] for c_ in self.cylinders], dtype=np.uint8)
+        self.cyl_height = np.array([c_[7] for c_ in self.cylinders])
+        sph = np.array([s[:5] for s in self.spheres]).reshape(-1, 5)
+        self.sph_arr = sph
+        self.sph_class = np.array([s[5] for s in self.spheres], dtype=np.uint8)
+        self.puddle_arr = np.array(self.puddles).reshape(-1, 3)
+
+    def _world_box(self):
+        hx, hy = self.world.extent[0] / 2 + 1.0, self.world.extent[1] / 2 + 1.0
+        zmin = self.terrain.z_range()[0]
+        return (np.array([-hx, -hy, zmin - 1.0]), np.array([hx, hy, self.z_top + 0.5]))
+
+    # --- robot ------------------------------------------------------------------------
+    def _load_robot(self, urdf_path):
+        c = self.cid
+        if not os.path.isfile(urdf_path):
+            raise FileNotFoundError('URDF not found: %s' % urdf_path)
+        self.robot = pb.loadURDF(urdf_path, [0, 0, 1], flags=pb.URDF_USE_INERTIA_FROM_FILE,
+                                 physicsClientId=c)
+        r = self.robot
+        self.joint = {}
+        self.link = {}
+        for j in range(pb.getNumJoints(r, physicsClientId=c)):
+            info = pb.getJointInfo(r, j, physicsClientId=c)
+            self.joint[info[1].decode()] = j
+            self.link[info[12].decode()] = j
+        self.link['base_link'] = -1
+        for j in range(-1, pb.getNumJoints(r, physicsClientId=c)):
+            pb.setCollisionFilterGroupMask(r, j, ROBOT, SOLID | GRASS, physicsClientId=c)
+        self.wheel_j = [self.joint[w + '_wheel'] for w in WHEELS]
+        self.susp_j = [self.joint[w + '_suspension'] for w in WHEELS]
+        self.spin_j = self.joint['laser_rotation']
+        self.left_j = [self.joint['front_left_wheel'], self.joint['rear_left_wheel']]
+        self.right_j = [self.joint['front_right_wheel'], self.joint['rear_right_wheel']]
+        ph = self.cfg['physics']
+        self.wheel_index = {j: k for k, j in enumerate(self.wheel_j)}
+        for j in self.wheel_j:  # their friction on the terrain is _tyre_forces()
+            pb.changeDynamics(r, j, lateralFriction=0.0, rollingFriction=0.0,
+                              spinningFriction=0.0, physicsClientId=c)
+        # joint forces replace the default motors of the suspension
+        pb.setJointMotorControlArray(r, self.susp_j, pb.VELOCITY_CONTROL, forces=[0.0] * 4,
+                                     physicsClientId=c)
+        for j in range(pb.getNumJoints(r, physicsClientId=c)):
+            pb.changeDynamics(r, j, jointDamping=0.0, linearDamping=0.0, angularDamping=0.0,
+                              physicsClientId=c)
+        masses = {name: pb.getDynamicsInfo(r, j, physicsClientId=c)[0] for name, j in self.link.items()}
+        self.total_mass = sum(masses.values())
+        unsprung = sum(masses[w + '_wheel_link'] + masses[w + '_suspension_link'] for w in WHEELS)
+        self.preload = (self.total_mass - unsprung) * ph['gravity'] / 4.0
+        self.base_inertial = np.array(pb.getDynamicsInfo(r, -1, physicsClientId=c)[3])
+        # the scanner's pose on the base, read from the URDF at phi = 0
+        pb.resetBasePositionAndOrientation(r, [0, 0, 0], [0, 0, 0, 1], physicsClientId=c)
+        pb.resetJointState(r, self.spin_j, 0.0, physicsClientId=c)
+        ls = pb.getLinkState(r, self.link['laser_link'], computeForwardKinematics=1, physicsClientId=c)
+        com = np.array(pb.getBasePositionAndOrientation(r, physicsClientId=c)[0])
+        self.p_base_laser = np.array(ls[4]) - (com - self.base_inertial)
+        self.r_mount_laser = quat_to_matrix(ls[5])
+        jinfo = pb.getJointInfo(r, self.spin_j, physicsClientId=c)
+        if np.linalg.norm(np.array(jinfo[13]) - [0, 0, 1]) > 1e-6 or \
+                np.linalg.norm(self.p_base_laser[:2]) > 1e-6:
+            raise ValueError('laser_rotation must spin about base z through the optical centre')
+        gi = pb.getLinkState(r, self.link['imu_link'], computeForwardKinematics=1, physicsClientId=c)
+        if np.linalg.norm(np.array(gi[5]) - [0, 0, 0, 1]) > 1e-6:
+            raise ValueError('imu_link must be aligned with base_link')
+        self.wheel_radius = self.robot_cfg['wheel_radius']
+        self.treads = drive.FirstOrderTreads(self.robot_cfg['tread_time_constant'], self.dt)
+        self.spin_rate = math.pi / self.cfg['laser']['half_turn_period']
+
+    def base_pose(self):
+        """Position (3,) and rotation matrix of the base_link frame in the world."""
+        p, q = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
+        r = quat_to_matrix(q)
+        return np.array(p) - r @ self.base_inertial, r, q
+
+    def reset_pose(self, x, y, yaw, settle=False):
+        """Put the robot at rest on the terrain at (x, y, yaw). Returns (ok, message).
+
+        settle=True (at start-up) runs the physics until the robot rests on its wheels and
+        restarts the clock at 0; otherwise the clock and the scanner keep running.
+        """
+        hx, hy = self.world.extent[0] / 2, self.world.extent[1] / 2
+        if not all(map(math.isfinite, (x, y, yaw))):
+            return False, 'pose (%r, %r, %r) is not finite' % (x, y, yaw)
+        if not (abs(x) <= hx and abs(y) <= hy):
+            return False, 'pose (%g, %g) is outside the world extent %r' % (x, y, self.world.extent)
+        c, r = self.cid, self.robot
+        a = np.linspace(0, 2 * math.pi, 13)
+        g = float(np.max(self.terrain.height_at(np.concatenate([[x], x + 0.45 * np.cos(a)]),
+                                                np.concatenate([[y], y + 0.45 * np.sin(a)]))))
+        q = pb.getQuaternionFromEuler((0, 0, yaw))
+        rm = quat_to_matrix(q)
+        pb.resetBasePositionAndOrientation(
+            r, (np.array([x, y, g + 0.02]) + rm @ self.base_inertial).tolist(), q, physicsClientId=c)
+        pb.resetBaseVelocity(r, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+        for j in self.wheel_j + self.susp_j:
+            pb.resetJointState(r, j, 0.0, 0.0, physicsClientId=c)
+        self.treads.reset()
+        self.cmd = (0.0, 0.0)
+        self.cmd_time = -math.inf
+        self._prev_vel = None
+        self._scan_start = None
+        if settle:
+            for _ in range(int(round(self.cfg['physics']['settle_time'] * self.rate))):
+                self._physics_step(spin=False)
+            pb.resetJointState(r, self.spin_j, 0.0, 0.0, physicsClientId=c)
+            self.k = 0
+            self.cmd_time = -math.inf
+            self.scans_completed = 0
+        return True, 'robot at (%.2f, %.2f), yaw %.2f rad' % (x, y, yaw)
+
+    # --- driving ----------------------------------------------------------------------
+    @property
+    def time(self):
+        return self.k * self.dt
+
+    def command(self, v, w):
+        """A cmd_vel. Non-finite input stops the robot and returns False."""
+        if not (math.isfinite(v) and math.isfinite(w)):
+            self.cmd = (0.0, 0.0)
+            self.cmd_time = -math.inf
+            return False
+        self.cmd = (float(v), float(w))
+        self.cmd_time = self.time
+        return True
+
+    def tread_setpoints(self):
+        if self.time - self.cmd_time > self.cfg['physics']['cmd_timeout']:
+            return 0.0, 0.0  # the motor driver's watchdog
+        rc = self.robot_cfg
+        return drive.tread_setpoints(self.cmd[0], self.cmd[1], rc['y_icr'], rc['v_max'])
+
+    def _physics_step(self, spin=True):
+        c, r = self.cid, self.robot
+        ph = self.cfg['physics']
+        sl, sr = self.tread_setpoints()
+        vl, vr = self.treads.step(sl, sr)
+        wl, wr = vl / self.wheel_radius, vr / self.wheel_radius
+        pb.setJointMotorControlArray(r, self.left_j + self.right_j, pb.VELOCITY_CONTROL,
+                                     targetVelocities=[wl, wl, wr, wr],
+                                     forces=[ph['wheel_max_torque']] * 4, physicsClientId=c)
+        pb.setJointMotorControl2(r, self.spin_j, pb.VELOCITY_CONTROL,
+                                 targetVelocity=self.spin_rate if spin else 0.0, force=50.0,
+                                 physicsClientId=c)
+        st = pb.getJointStates(r, self.susp_j, physicsClientId=c)
+        q = np.array([s[0] for s in st])
+        qd = np.array([s[1] for s in st])
+        # explicit damping on the raw joint speed chatters at the step rate against the
+        # wheel contact; the mean of the last two speeds has no gain at that frequency
+        qd_mean = 0.5 * (qd + self._susp_qd_prev)
+        self._susp_qd_prev = qd
+        self.susp_force = (-(self.preload + ph['suspension_stiffness'] * q)
+                           - ph['suspension_damping'] * qd_mean)
+        pb.setJointMotorControlArray(r, self.susp_j, pb.TORQUE_CONTROL, forces=self.susp_force.tolist(),
+                                     physicsClientId=c)
+        self._tyre_forces()
+        pb.stepSimulation(physicsClientId=c)
+
+    def _tyre_forces(self):
+        """Isotropic, regularised Coulomb friction of the wheels on the terrain.
+
+        Bullet's multibody friction clamps two directions separately (a pyramid), which makes
+        skid steering turn erratically; an isotropic law F = -mu N s / sqrt(|s|^2 + eps^2) on
+        the slip velocity s gives the ICR of a square skid-steer base at (a^2 + b^2) / b.
+        The normal forces are those of the previous step.
+        """
+        c, r = self.cid, self.robot
+        cps = pb.getContactPoints(bodyA=r, bodyB=self.terrain_uid, physicsClientId=c)
+        if not cps:
+            return
+        mu = self.cfg['physics']['friction']
+        eps2 = self.cfg['physics']['slip_regularisation'] ** 2
+        states = pb.getLinkStates(r, self.wheel_j, computeLinkVelocity=1, physicsClientId=c)
+        for cp in cps:  # scalar arithmetic: numpy is slower than Python on 3-vectors
+            k = self.wheel_index.get(cp[3])
+            if k is None or cp[9] <= 0.0:
+                continue
+            st = states[k]
+            px, py, pz = cp[5]
+            nx, ny, nz = cp[7]
+            cx, cy, cz = st[0]
+            vx, vy, vz = st[6]
+            wx, wy, wz = st[7]
+            rx, ry, rz = px - cx, py - cy, pz - cz
+            vx += wy * rz - wz * ry
+            vy += wz * rx - wx * rz
+            vz += wx * ry - wy * rx
+            vn = vx * nx + vy * ny + vz * nz
+            sx, sy, sz = vx - vn * nx, vy - vn * ny, vz - vn * nz
+            g = -mu * cp[9] / math.sqrt(sx * sx + sy * sy + sz * sz + eps2)
+            pb.applyExternalForce(r, cp[3], (g * sx, g * sy, g * sz), cp[5], pb.WORLD_FRAME,
+                                  physicsClientId=c)
+
+    # --- sensors ----------------------------------------------------------------------
+    def _setup_sensors(self):
+        lc = self.cfg['laser']
+        self.angles = lidar.beam_angles(lc['angle_min'], lc['angle_max'], lc['beams'])
+        self.geom = lidar.BeamGeometry(self.angles, self.r_mount_laser, self.p_base_laser)
+        self.every = {s: int(round(self.rate / self.cfg[s]['rate']))
+                      for s in ('laser', 'joint_states', 'imu', 'gps', 'ground_truth')}
+        self.every['collisions'] = int(round(self.rate / self.cfg['ground_truth']['collision_rate']))
+        self.scan_period = 1.0 / lc['rate']
+        self.beam_dt = lc['time_increment']
+        d = self.world.datum
+        gc = self.cfg['gps']
+        self.gps = geodesy.GpsModel(d['latitude'], d['longitude'], d['altitude'],
+                                    gc['noise_std'] if self.noise else 0.0, gc['resolution'],
+                                    gc['altitude_noise_std'] if self.noise else 0.0, self.rng)
+        self.cos_max_slope = math.cos(self.cfg['ground_truth']['max_traversable_slope'])
+        self.class_lut = np.zeros(max(self.body_info) + 2, dtype=np.uint8)
+        for uid, (cls, _) in self.body_info.items():
+            self.class_lut[uid] = cls
+
+    def spin_angle(self):
+        return pb.getJointState(self.robot, self.spin_j, physicsClientId=self.cid)[0]
+
+    def step(self):
+        """Advance one physics step; return {name: reading} of what falls due now."""
+        if self._scan_start is None:
+            p, r, _ = self.base_pose()
+            self._scan_start = (p, r, self.spin_angle())
+        self._physics_step()
+        self.k += 1
+        out = {}
+        e = self.every
+        if self.k % e['laser'] == 0:
+            out['scan'] = self._scan()
+        if self.k % e['joint_states'] == 0:
+            out['joint_states'] = self.joint_states()
+        if self.k % e['imu'] == 0:
+            out['imu'] = self._imu()
+        if self.k % e['gps'] == 0:
+            p, _, _ = self.base_pose()
+            out['gps'] = self.gps.measure(*p)
+        if self.k % e['ground_truth'] == 0:
+            out['ground_truth'] = self.ground_truth()
+        if self.k % e['collisions'] == 0:
+            out['collisions'] = self.collisions()
+        return out
+
+    def joint_states(self):
+        c, r = self.cid, self.robot
+        names = ['laser_rotation'] + [w + '_wheel' for w in WHEELS] + [w + '_suspension' for w in WHEELS]
+        js = pb.getJointStates(r, [self.spin_j] + self.wheel_j + self.susp_j, physicsClientId=c)
+        pos = [s[0] for s in js]
+        vel = [s[1] for s in js]
+        eff = [0.0] + [s[3] for s in js[1:5]] + list(self.susp_force)
+        return names, pos, vel, eff
+
+    def _imu(self):
+        p, rm, q = self.base_pose()
+        lin, ang = pb.getBaseVelocity(self.robot, physicsClientId=self.cid)
+        lin = np.array(lin)
+        roll, pitch, yaw = pb.getEulerFromQuaternion(q)
+        n = self.noise
+        ic = self.cfg['imu']
+        rp = ic['roll_pitch_noise_std'] if n else 0.0
+        roll += self.rng.normal(0, rp) if n else 0.0
+        pitch += self.rng.normal(0, rp) if n else 0.0
+        yaw += self.rng.normal(0, ic['yaw_noise_std']) if n else 0.0
+        yaw = math.atan2(math.sin(yaw), math.cos(yaw))
+        gyro = rm.T @ np.array(ang)
+        if n:
+            gyro = gyro + self.rng.normal(0, ic['gyro_noise_std'], 3)
+        dt = self.every['imu'] * self.dt
+        acc_w = np.zeros(3) if self._prev_vel is None else (lin - self._prev_vel) / dt
+        self._prev_vel = lin
+        acc = rm.T @ (acc_w + np.array([0, 0, self.cfg['physics']['gravity']]))
+        if n:
+            acc = acc + self.rng.normal(0, ic['accel_noise_std'], 3)
+        return {'orientation': pb.getQuaternionFromEuler((roll, pitch, yaw)),
+                'angular_velocity': gyro, 'linear_acceleration': acc}
+
+    def ground_truth(self):
+        """Base pose (position, quaternion xyzw) and twist in the base frame."""
+        p, rm, q = self.base_pose()
+        lin, ang = pb.getBaseVelocity(self.robot, physicsClientId=self.cid)
+        ang = np.array(ang)
+        v_base = np.array(lin) + np.cross(ang, p - (p + rm @ self.base_inertial))
+        return {'position': p, 'orientation': q, 'linear': rm.T @ v_base, 'angular': rm.T @ ang}
+
+    def collisions(self):
+        """[(name, ObjectClass, contact point (3,), normal force [N])] for non-ground contacts."""
+        out = {}
+        for cp in pb.getContactPoints(bodyA=self.robot, physicsClientId=self.cid):
+            other = cp[2]
+            if other == self.terrain_uid or other == self.robot:
+                continue
+            cls, name = self.body_info.get(other, (ObjectClass.NONE, 'unknown'))
+            prev = out.get(name)
+            if prev is None or cp[9] > prev[3]:
+                out[name] = (name, cls, np.array(cp[6]), cp[9])
+        return list(out.values())
+
+    def _scan(self):
+        lc = self.cfg['laser']
+        p1, r1, _ = self.base_pose()
+        phi1 = self.spin_angle()
+        p0, r0, phi0 = self._scan_start
+        self._scan_start = (p1, r1, phi1)
+        n = len(self.angles)
+        t_beam = np.arange(n) * self.beam_dt  # after the scan's first beam
+        s = t_beam / self.scan_period
+        phi = phi0 + (phi1 - phi0) * s
+        origins, dirs = self.geom.rays(s, phi, p0, r0, p1, r1)
+        ranges, labels, classes = self.cast(origins, dirs)
+        stamp = self.time - self.scan_period
+        half_turn = int(math.floor(phi0 / math.pi + 1e-9))
+        completes = int(math.floor(phi1 / math.pi + 1e-9)) > half_turn
+        self.scans_completed += 1
+        return Scan(stamp, ranges, labels, classes, half_turn, completes)
+
+    def cast(self, origins, dirs):
+        """Ranges (float32, +inf no return), PointLabel and ObjectClass per ray."""
+        lc = self.cfg['laser']
+        rmax = lc['range_max']
+        n = len(origins)
+        t_end = lidar.clip_to_box(origins, dirs, rmax, self.box_lo, self.box_hi)
+        cast = t_end > 1e-6
+        ends = origins + dirs * t_end[:, None]
+        t_hit = np.full(n, np.inf)
+        uid = np.full(n, -1)
+        normal_z = np.ones(n)
+        idx = np.nonzero(cast)[0]
+        if len(idx):
+            res = pb.rayTestBatch(origins[idx].tolist(), ends[idx].tolist(),
+                                  collisionFilterMask=SOLID, physicsClientId=self.cid)
+            uids = np.fromiter((h[0] for h in res), int, len(res))
+            frac = np.fromiter((h[2] for h in res), float, len(res))
+            hit = uids >= 0
+            hi = idx[hit]
+            t_hit[hi] = frac[hit] * t_end[hi]
+            uid[hi] = uids[hit]
+            if self.labels_on:
+                normal_z[hi] = [res[k][4][2] for k in np.nonzero(hit)[0]]
+        cls = np.where(uid >= 0, self.class_lut[np.maximum(uid, 0)], ObjectClass.NONE).astype(np.uint8)
+        # puddles: water swallows the beam
+        ground = uid == self.terrain_uid
+        puddle = np.zeros(n, bool)
+        ditch = np.zeros(n, bool)
+        if ground.any() and (len(self.puddle_arr) or self.ditches):
+            g = np.nonzero(ground)[0]
+            hp = origins[g] + dirs[g] * t_hit[g, None]
+            for x, y, rad in self.puddle_arr:
+                puddle[g[(hp[:, 0] - x) ** 2 + (hp[:, 1] - y) ** 2 <= rad * rad]] = True
+            for d in self.ditches:
+                ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.terrain.res)]] = True
+        # porous volumes: tall grass and foliage
+        limit = np.minimum(t_hit, t_end)
+        if len(self.cyl_arr):
+            ca = self.cyl_arr
+            t_in, t_out = lidar.cylinder_interval(origins, dirs, ca[:, 0], ca[:, 1], ca[:, 2],
+                                                  ca[:, 3], ca[:, 4])
+            tv, kv = lidar.sample_volume_returns(t_in, t_out, ca[:, 5], limit, self.rng)
+            got = np.nonzero(kv >= 0)[0]
+            if len(got):  # the grass top follows the terrain
+                hp = origins[got] + dirs[got] * tv[got, None]
+                top = self.terrain.height_at(hp[:, 0], hp[:, 1]) + self.cyl_height[kv[got]]
+                bad = got[hp[:, 2] > top]
+                kv[bad] = -1
+                tv[bad] = np.inf
+            take = tv < limit
+            t_hit[take] = tv[take]
+            cls[take] = self.cyl_class[kv[take]]
+            puddle[take] = ditch[take] = False
+            limit = np.minimum(limit, tv)
+        if len(self.sph_arr):
+            sa = self.sph_arr
+            t_in, t_out = lidar.sphere_interval(origins, dirs, sa[:, 0:3], sa[:, 3])
+            tv, kv = lidar.sample_volume_returns(t_in, t_out, sa[:, 4], limit, self.rng)
+            take = tv < limit
+            t_hit[take] = tv[take]
+            cls[take] = self.sph_class[kv[take]]
+            puddle[take] = ditch[take] = False
+        cls[ditch] = ObjectClass.DITCH
+        cls[puddle] = ObjectClass.PUDDLE
+        ranges = t_hit.copy()
+        ret = np.isfinite(ranges) & ~puddle
+        if self.noise:
+            ranges[ret] += self.rng.normal(0.0, lc['range_noise_std'], int(ret.sum()))
+        ranges[~ret] = np.inf
+        ranges[ret & (ranges > rmax)] = np.inf
+        ranges[ret & (ranges < lc['range_min'])] = -np.inf
+        labels = np.full(n, PointLabel.NONTRAVERSABLE, dtype=np.uint8)
+        if self.labels_on:
+            flat_ground = (cls == ObjectClass.GROUND) & (normal_z >= self.cos_max_slope)
+            labels[flat_ground] = PointLabel.TRAVERSABLE
+        labels[~np.isfinite(ranges)] = PointLabel.NONE
+        cls[~np.isfinite(ranges) & (cls != ObjectClass.PUDDLE)] = ObjectClass.NONE
+        return ranges.astype(np.float32), labels, cls
+
+    def close(self):
+        if self.cid is not None and pb.isConnected(self.cid):
+            pb.disconnect(self.cid)
+        self.cid = None
