@@ -7,6 +7,7 @@ catkin_package()
 
 catkin_install_python(PROGRAMS
   nodes/bullet_sim_node.py
+  scripts/generate_world
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
