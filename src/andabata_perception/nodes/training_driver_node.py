@@ -45,6 +45,8 @@ def main():
             rate.sleep()
         except rospy.ROSTimeMovedBackwardsException:
             pass
+        except rospy.ROSInterruptException:
+            break
 
 
 if __name__ == '__main__':
