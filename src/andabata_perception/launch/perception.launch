@@ -11,7 +11,7 @@
   <param name="scan_assembler/expect_labels" value="$(arg expect_labels)"/>
   <rosparam if="$(arg all_features)" param="feature_extractor/features">
     [scatterness, linearness, surfaceness, normal_verticality, line_verticality, height_range,
-     height_above_min, relative_height]
+     height_above_min, relative_height, height_above_sensor]
   </rosparam>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">

@@ -25,7 +25,7 @@ from andabata_perception.traversability_forest import TraversabilityForest, load
 PKG = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WS = os.path.dirname(os.path.dirname(PKG))
 CANDIDATES = ['scatterness', 'linearness', 'surfaceness', 'normal_verticality', 'line_verticality',
-              'height_range', 'height_above_min', 'relative_height']
+              'height_range', 'height_above_min', 'relative_height', 'height_above_sensor']
 # Chosen by the ablation and sizing tables (README); `evaluate` prints them anew.
 FOREST_PARAMS = {'n_estimators': 10, 'max_depth': 14, 'min_samples_leaf': 5, 'random_state': 0}
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1 MB)

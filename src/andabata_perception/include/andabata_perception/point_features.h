@@ -23,6 +23,8 @@ enum Feature : int
   kHeightRange,         // max z - min z of the neighbourhood (m)
   kHeightAboveMin,      // z - min z of the neighbourhood (m)
   kRelativeHeight,      // (z - min z) / (max z - min z), 0 when the range is below 1 mm
+  kHeightAboveSensor,   // mean z of the neighbourhood - z of the scan centre (m): tells a canopy
+                        // overhead, locally as smooth as the ground, from the ground
   kNumFeatures
 };
 
@@ -52,6 +54,7 @@ FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const 
                               const FeatureParams& params);
 
 // Features of one neighbourhood (the query point first); exposed for the unit tests.
-std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood);
+std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood,
+                                                      float centre_z = 0.0f);
 
 }  // namespace andabata_perception

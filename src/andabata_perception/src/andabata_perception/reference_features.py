@@ -4,7 +4,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 NAMES = ['scatterness', 'linearness', 'surfaceness', 'normal_verticality', 'line_verticality',
-         'height_range', 'height_above_min', 'relative_height']
+         'height_range', 'height_above_min', 'relative_height', 'height_above_sensor']
 
 
 def compute_features(xyz, centre, neighbours=5, search_radius=0.5, max_range=12.0):
@@ -17,7 +17,7 @@ def compute_features(xyz, centre, neighbours=5, search_radius=0.5, max_range=12.
     dist, nn = tree.query(xyz[index], k=neighbours + 1, distance_upper_bound=search_radius)
     # Column 0 is the point itself; a neighbour beyond the radius comes back as inf.
     valid = np.isfinite(dist[:, neighbours])
-    feats = np.zeros((index.shape[0], 8), np.float32)
+    feats = np.zeros((index.shape[0], len(NAMES)), np.float32)
     if not valid.any():
         return index, feats, valid
     hood = pts[nn[valid]]  # M x (k + 1) x 3
@@ -39,6 +39,7 @@ def compute_features(xyz, centre, neighbours=5, search_radius=0.5, max_range=12.
         rng,
         z[:, 0] - zmin,
         np.where(rng > 1e-3, (z[:, 0] - zmin) / np.where(rng > 1e-3, rng, 1.0), 0.0),
+        z.mean(axis=1) - centre[2],
     ], axis=1)
     feats[valid] = out
     return index, feats, valid

@@ -16,7 +16,7 @@ const std::array<std::string, kNumFeatures>& featureNames()
 {
   static const std::array<std::string, kNumFeatures> names = {
     "scatterness", "linearness",  "surfaceness",      "normal_verticality",
-    "line_verticality", "height_range", "height_above_min", "relative_height" };
+    "line_verticality", "height_range", "height_above_min", "relative_height", "height_above_sensor" };
   return names;
 }
 
@@ -51,7 +51,7 @@ const nanoflann::SearchParameters kSearchParams;
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointSet>, PointSet, 3, uint32_t>;
 
 // Features from the first `count` points of `pts`; pts[0] is the query point.
-std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count)
+std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count, float centre_z)
 {
   std::array<float, kNumFeatures> f{};
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -87,16 +87,18 @@ std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count
   f[kHeightRange] = static_cast<float>(range);
   f[kHeightAboveMin] = static_cast<float>(pts[0].z() - z_min);
   f[kRelativeHeight] = range > 1e-3 ? static_cast<float>((pts[0].z() - z_min) / range) : 0.0f;
+  f[kHeightAboveSensor] = static_cast<float>(mean.z() - centre_z);
   return f;
 }
 
 }  // namespace
 
-std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood)
+std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood,
+                                                      float centre_z)
 {
   if (neighbourhood.empty())
     return {};
-  return featuresOf(neighbourhood.data(), static_cast<int>(neighbourhood.size()));
+  return featuresOf(neighbourhood.data(), static_cast<int>(neighbourhood.size()), centre_z);
 }
 
 FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre,
@@ -161,7 +163,7 @@ FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const 
       }
       if (count - 1 < k)
         continue;  // indefinite: fewer than k neighbours within the search radius
-      result.features[j] = featuresOf(hood.data(), count);
+      result.features[j] = featuresOf(hood.data(), count, centre.z());
       result.valid[j] = 1;
     }
   }

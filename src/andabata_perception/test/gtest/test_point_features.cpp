@@ -111,6 +111,19 @@ TEST(PointFeatures, WallAndGroundDifferInOrientation)
   EXPECT_GT(median(w, kHeightRange), 0.05);
 }
 
+// A smooth surface overhead (canopy underside) and the ground differ in height to the sensor.
+TEST(PointFeatures, HeightAboveSensorSeparatesOverheadFromGround)
+{
+  const Eigen::Vector3f centre(0.0f, 0.0f, 0.73f);
+  const auto ground = grid({ 1, 1, 0 }, { 0.05f, 0, 0 }, { 0, 0.05f, 0 }, 20, 20, 0.002, 8);
+  const auto canopy = grid({ 1, 1, 2.5f }, { 0.05f, 0, 0 }, { 0, 0.05f, 0 }, 20, 20, 0.002, 9);
+  const auto g = computeFeatures(ground, centre, params());
+  const auto c = computeFeatures(canopy, centre, params());
+  EXPECT_NEAR(median(g, kHeightAboveSensor), -0.73, 0.01);
+  EXPECT_NEAR(median(c, kHeightAboveSensor), 1.77, 0.01);
+  EXPECT_NEAR(median(g, kNormalVerticality), median(c, kNormalVerticality), 0.02);  // alike locally
+}
+
 TEST(PointFeatures, OnlyPointsWithinMaxRangeAreClassified)
 {
   std::vector<Eigen::Vector3f> pts;
