@@ -8,6 +8,7 @@
                           and the compact committed training data
   train_model.py fit      refit the model from the committed training data only (seconds)
   train_model.py all      collect, then evaluate
+  train_model.py tables   print the README's tables from models/*.json
 
 Seeds 1..8 train, 9..12 are held out by default. Recordings go to results/training/."""
 import argparse
@@ -143,13 +144,31 @@ def evaluate(args):
         json.dump(m, f, indent=1)
     print('held-out accuracy %.4f on %d points (seeds %s)' % (m['accuracy'], xte.shape[0], sorted(test)))
     figure(forest, test, chosen, os.path.join(models, 'classified_heldout.png'))
+    write_fixture(test, os.path.join(PKG, 'data', 'fixture_scan.npz'))
+
+
+def fixture_cloud(test):
+    """(seed, cloud index) of the held-out scan used as fixture and figure: in the first held-out
+    world, the recorded scan with the most nontraversable points (rocks, trees in view)."""
+    seed = sorted(test)[0]
+    rec = test[seed]
+    counts = [int(np.sum((rec['cloud'] == i) & (rec['label'] == 2))) if 'levelled_%d' % i in rec else -1
+              for i in range(len(rec['centres']))]
+    return seed, int(np.argmax(counts))
+
+
+def write_fixture(test, path):
+    seed, cloud = fixture_cloud(test)
+    rec = test[seed]
+    np.savez_compressed(path, xyz=rec['levelled_%d' % cloud], label=rec['levelled_label_%d' % cloud],
+                        centre=rec['centres'][cloud], seed=seed, cloud=cloud)
+    print('fixture: %s: seed %d scan %d, %d points' % (path, seed, cloud, rec['levelled_%d' % cloud].shape[0]))
 
 
 def figure(forest, test, chosen, path):
     from andabata_msgs.msg import PointLabel
-    seed = sorted(test)[0]
+    seed, cloud = fixture_cloud(test)
     rec = test[seed]
-    cloud = len(rec['centres']) // 2
     sel = rec['cloud'] == cloud
     cols = [rec['feature_names'].index(n) for n in chosen]
     labels = np.full(sel.sum(), PointLabel.INDEFINITE, np.uint32)
@@ -164,6 +183,39 @@ def figure(forest, test, chosen, path):
     print('figure: %s' % path)
 
 
+def tables(args):
+    """Markdown tables of models/ablation.json, sizing.json and metrics.json (for the README)."""
+    models = os.path.join(PKG, 'models')
+    with open(os.path.join(models, 'ablation.json')) as f:
+        ab = json.load(f)
+
+    def row(r):
+        t, n = r['classes']['traversable'], r['classes']['nontraversable']
+        return '| %s | %.4f | %.3f / %.3f | %.3f / %.3f |' % (', '.join(r['features']), r['accuracy'], t['precision'],
+                                                           t['recall'], n['precision'], n['recall'])
+    print('| features | held-out accuracy | traversable P / R | nontraversable P / R |')
+    print('|---|---|---|---|')
+    for r in ab['triples'][:args.top]:
+        print(row(r))
+    print('| ... | | | |')
+    for r in ab['plane_only']:
+        print(row(r) + ' (plane-only set)')
+    print(row(ab['triples'][-1]) + ' (worst triple)')
+    print()
+    print('| single feature | held-out accuracy |')
+    print('|---|---|')
+    for r in ab['singles']:
+        print('| %s | %.4f |' % (r['features'][0], r['accuracy']))
+    print()
+    with open(os.path.join(models, 'sizing.json')) as f:
+        sz = json.load(f)
+    print('| trees | max depth | held-out accuracy | predict 32,000 points (ms) | nodes |')
+    print('|---|---|---|---|---|')
+    for r in sz:
+        print('| %d | %d | %.4f | %.1f | %d |' % (r['n_estimators'], r['max_depth'], r['accuracy'],
+                                                r['predict_ms_32k'], r['nodes']))
+
+
 def fit_committed(data_path=None):
     data_path = data_path or os.path.join(PKG, 'data', 'training_data.npz')
     x, y, names = load_training_data(data_path)
@@ -176,7 +228,8 @@ def fit_committed(data_path=None):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument('command', choices=['collect', 'evaluate', 'fit', 'all'])
+    p.add_argument('command', choices=['collect', 'evaluate', 'fit', 'all', 'tables'])
+    p.add_argument('--top', type=int, default=8, help='tables: ablation rows shown')
     p.add_argument('--recordings', default=os.path.join(WS, 'results', 'training'))
     p.add_argument('--train-seeds', default='1-8')
     p.add_argument('--test-seeds', default='9-12')
@@ -191,6 +244,8 @@ def main():
         evaluate(args)
     if args.command == 'fit':
         fit_committed()
+    if args.command == 'tables':
+        tables(args)
 
 
 if __name__ == '__main__':
