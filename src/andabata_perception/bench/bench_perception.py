@@ -18,6 +18,7 @@ import tempfile
 import time
 
 import numpy as np
+import yaml
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PKG = os.path.dirname(HERE)
@@ -63,7 +64,8 @@ def main():
 
     forest = TraversabilityForest.load(os.path.join(PKG, 'models', 'traversability_forest.pkl.gz'),
                                        os.path.join(PKG, 'data', 'training_data.npz'))
-    forest.forest.n_jobs = 2  # as the node (config/perception.yaml)
+    with open(os.path.join(PKG, 'config', 'perception.yaml')) as f:
+        forest.forest.n_jobs = yaml.safe_load(f)['traversability_classifier']['n_jobs']  # as the node
     n = rows.shape[0]
     dtype = [('x', np.float32), ('y', np.float32), ('z', np.float32)] + \
         [(name, np.float32) for name in forest.feature_names] + [('valid', np.uint8)]

@@ -16,9 +16,9 @@ feature_extractor:
   max_range: 12.0            # m: only points closer than this to the scan centre are classified
   threads: 2                 # OpenMP threads over the points (the robot's two cores)
   # The three features chosen by the ablation (README), published in this order.
-  features: [normal_verticality, height_range, relative_height]
+  features: [normal_verticality, height_range, height_above_sensor]
 
 traversability_classifier:
   model: models/traversability_forest.pkl.gz  # relative to the package
   training_data: data/training_data.npz       # refits the model if scikit-learn's version differs
-  n_jobs: 2                  # threads for the trees' predictions
+  n_jobs: 1                  # threads for the trees' predictions (2 cost more than they save: sizing table)

@@ -25,7 +25,7 @@ class TraversabilityClassifier(object):
         data = _package_path(rospy.get_param('~training_data', 'data/training_data.npz'))
         self.forest = TraversabilityForest.load(model, data, log=rospy.logwarn)
         # Threads for the trees' predictions (both cores of the robot's computer).
-        self.forest.forest.n_jobs = int(rospy.get_param('~n_jobs', 2))
+        self.forest.forest.n_jobs = int(rospy.get_param('~n_jobs', 1))
         rospy.loginfo('traversability_classifier: %s, features %s, %d trees',
                       model, self.forest.feature_names, len(self.forest.forest.estimators_))
         self.pub = rospy.Publisher('points/classified', PointCloud2, queue_size=2)

@@ -28,7 +28,8 @@ WS = os.path.dirname(os.path.dirname(PKG))
 CANDIDATES = ['scatterness', 'linearness', 'surfaceness', 'normal_verticality', 'line_verticality',
               'height_range', 'height_above_min', 'relative_height', 'height_above_sensor']
 # Chosen by the ablation and sizing tables (README); `evaluate` prints them anew.
-FOREST_PARAMS = {'n_estimators': 10, 'max_depth': 14, 'min_samples_leaf': 5, 'random_state': 0}
+FOREST_PARAMS = {'n_estimators': 5, 'max_depth': 14, 'min_samples_leaf': 5, 'random_state': 0}
+FOREST_N_JOBS = 1  # prediction threads, as config/perception.yaml (threads cost more than they save)
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1 MB)
 
 
@@ -97,29 +98,33 @@ def evaluate(args):
     os.makedirs(models, exist_ok=True)
     tr = list(train.values())
     te = list(test.values())
-    # Ablation on a subsample (speed); final numbers on every held-out point.
-    rows = training.ablation(lambda f: training.labelled_subset(tr, f, max_points=60000, seed=1),
-                             lambda f: training.labelled_subset(te, f, max_points=60000, seed=2),
-                             CANDIDATES, size=3)
-    singles = training.ablation(lambda f: training.labelled_subset(tr, f, max_points=60000, seed=1),
-                                lambda f: training.labelled_subset(te, f, max_points=60000, seed=2),
-                                CANDIDATES, size=1)
-    plane_only = [r for r in rows if r['features'] == ['scatterness', 'linearness', 'surfaceness']]
+    ablation_path = os.path.join(models, 'ablation.json')
+    if args.reuse_ablation and os.path.exists(ablation_path):
+        with open(ablation_path) as f:
+            rows = json.load(f)['triples']
+    else:
+        # Ablation on a subsample (speed); final numbers on every held-out point.
+        sub_tr = lambda f: training.labelled_subset(tr, f, max_points=60000, seed=1)  # noqa: E731
+        sub_te = lambda f: training.labelled_subset(te, f, max_points=60000, seed=2)  # noqa: E731
+        rows = training.ablation(sub_tr, sub_te, CANDIDATES, size=3)
+        singles = training.ablation(sub_tr, sub_te, CANDIDATES, size=1)
+        plane_only = [r for r in rows if r['features'] == ['scatterness', 'linearness', 'surfaceness']]
+        with open(ablation_path, 'w') as f:
+            json.dump({'triples': rows, 'singles': singles, 'plane_only': plane_only}, f, indent=1)
     chosen = rows[0]['features'] if args.features is None else args.features.split(',')
     print('ablation (top 10 of %d):' % len(rows))
     for r in rows[:10]:
-        print('  %-60s %.4f' % (','.join(r['features']), r['accuracy']))
-    with open(os.path.join(models, 'ablation.json'), 'w') as f:
-        json.dump({'triples': rows, 'singles': singles, 'plane_only': plane_only}, f, indent=1)
+        print('  %-60s %.4f' % (','.join(r['features']), r['accuracy']), flush=True)
 
     xtr, ytr = training.labelled_subset(tr, chosen, max_points=COMMITTED_POINTS, seed=3)
     xte, yte = training.labelled_subset(te, chosen)
-    grid = [(n, d) for n in (1, 5, 10, 20, 40) for d in (8, 14, 20)]
-    size_rows = training.sizing(xtr, ytr, xte[:100000], yte[:100000], grid)
+    grid = [(n, d) for n in (1, 3, 5, 10, 20, 40) for d in (8, 14, 20)]
+    xsz, ysz = training.labelled_subset(te, chosen, max_points=200000, seed=4)
+    size_rows = training.sizing(xtr, ytr, xsz, ysz, grid, n_jobs=FOREST_N_JOBS)
     print('sizing:')
     for r in size_rows:
         print('  trees %3d depth %3d  accuracy %.4f  predict %.1f ms / 32k points' %
-              (r['n_estimators'], r['max_depth'], r['accuracy'], r['predict_ms_32k']))
+              (r['n_estimators'], r['max_depth'], r['accuracy'], r['predict_ms_32k']), flush=True)
     with open(os.path.join(models, 'sizing.json'), 'w') as f:
         json.dump(size_rows, f, indent=1)
 
@@ -189,18 +194,18 @@ def tables(args):
     with open(os.path.join(models, 'ablation.json')) as f:
         ab = json.load(f)
 
-    def row(r):
+    def row(r, note=''):
         t, n = r['classes']['traversable'], r['classes']['nontraversable']
-        return '| %s | %.4f | %.3f / %.3f | %.3f / %.3f |' % (', '.join(r['features']), r['accuracy'], t['precision'],
-                                                           t['recall'], n['precision'], n['recall'])
+        return '| %s%s | %.4f | %.3f / %.3f | %.3f / %.3f |' % (', '.join(r['features']), note, r['accuracy'],
+                                                             t['precision'], t['recall'], n['precision'], n['recall'])
     print('| features | held-out accuracy | traversable P / R | nontraversable P / R |')
     print('|---|---|---|---|')
     for r in ab['triples'][:args.top]:
         print(row(r))
     print('| ... | | | |')
     for r in ab['plane_only']:
-        print(row(r) + ' (plane-only set)')
-    print(row(ab['triples'][-1]) + ' (worst triple)')
+        print(row(r, ' (plane-only set)'))
+    print(row(ab['triples'][-1], ' (worst triple)'))
     print()
     print('| single feature | held-out accuracy |')
     print('|---|---|')
@@ -237,6 +242,7 @@ def main():
     p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
     p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')
     p.add_argument('--force', action='store_true', help='re-record worlds already recorded')
+    p.add_argument('--reuse-ablation', action='store_true', help='evaluate: keep models/ablation.json')
     args = p.parse_args()
     if args.command in ('collect', 'all'):
         collect(args)

@@ -70,7 +70,7 @@ def ablation(train, test, candidates, size=3, params=None):
     return rows
 
 
-def time_prediction(forest, x, points, repeats=5):
+def time_prediction(forest, x, points, repeats=9):
     """Median seconds to predict `points` rows (tiled from x)."""
     reps = int(np.ceil(points / max(1, x.shape[0])))
     batch = np.tile(x, (reps, 1))[:points]
@@ -89,6 +89,7 @@ def sizing(xtr, ytr, xte, yte, grid, points=32000, n_jobs=2):
         forest = train_forest(xtr, ytr, n_estimators=n_estimators, max_depth=max_depth, min_samples_leaf=5)
         acc = float(accuracy_score(yte, forest.predict(xte)))
         forest.n_jobs = n_jobs
+        forest.predict(xte[:1000])  # warm-up
         ms = 1000.0 * time_prediction(forest, xte, points)
         nodes = int(sum(t.tree_.node_count for t in forest.estimators_))
         rows.append({'n_estimators': n_estimators, 'max_depth': max_depth, 'accuracy': acc,
