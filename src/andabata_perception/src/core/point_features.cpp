@@ -136,7 +136,7 @@ FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const 
     std::vector<uint32_t> nn_index(k + 1);
     std::vector<float> nn_dist(k + 1);
     std::vector<Eigen::Vector3f> hood(k + 1);
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 512)  // dynamic: a core taken by another process does not hold back half the points
     for (int j = 0; j < n; ++j)
     {
       const Eigen::Vector3f& p = points[result.index[j]];
