@@ -1,9 +1,11 @@
 <launch>
   <!-- Perception pipeline: scan -> points/levelled -> points/features -> points/classified.
-       The two C++ stages run as nodelets in one manager so clouds are passed without copies. -->
+       By default the two C++ stages run as nodelets in one manager so clouds are passed without
+       copies; nodelets:=false starts them as standalone nodes instead. -->
   <arg name="manager" default="perception_manager"/>
+  <arg name="nodelets" default="true"/>
   <arg name="expect_labels" default="false"/>
-  <!-- Extra features for training: every candidate is published (empty = the configured three). -->
+  <!-- Training: publish every candidate feature instead of the configured three. -->
   <arg name="all_features" default="false"/>
   <arg name="classifier" default="true"/>
 
@@ -14,13 +16,19 @@
      height_above_min, relative_height, height_above_sensor]
   </rosparam>
 
-  <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
-    <param name="num_worker_threads" value="2"/>
-  </node>
-  <node pkg="nodelet" type="nodelet" name="scan_assembler"
-        args="load andabata_perception/ScanAssembler $(arg manager)" output="screen"/>
-  <node pkg="nodelet" type="nodelet" name="feature_extractor"
-        args="load andabata_perception/FeatureExtractor $(arg manager)" output="screen"/>
+  <group if="$(arg nodelets)">
+    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+      <param name="num_worker_threads" value="2"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="scan_assembler"
+          args="load andabata_perception/ScanAssembler $(arg manager)" output="screen"/>
+    <node pkg="nodelet" type="nodelet" name="feature_extractor"
+          args="load andabata_perception/FeatureExtractor $(arg manager)" output="screen"/>
+  </group>
+  <group unless="$(arg nodelets)">
+    <node pkg="andabata_perception" type="scan_assembler" name="scan_assembler" output="screen"/>
+    <node pkg="andabata_perception" type="feature_extractor" name="feature_extractor" output="screen"/>
+  </group>
   <node if="$(arg classifier)" pkg="andabata_perception" type="traversability_classifier_node.py"
         name="traversability_classifier" output="screen" required="true"/>
 </launch>

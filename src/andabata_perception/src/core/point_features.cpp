@@ -152,6 +152,8 @@ FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const 
       bool self_seen = false;
       for (size_t m = 0; m < found; ++m)
       {
+        if (nn_dist[m] > radius_sq)
+          continue;  // cannot happen with the seeding above; kept in case nanoflann changes it
         const Eigen::Vector3f& q = cloud.pts[nn_index[m]];
         if (!self_seen && q == p)
         {
