@@ -8,6 +8,15 @@ catkin_package()
 catkin_install_python(PROGRAMS
   nodes/bullet_sim_node.py
   scripts/generate_world
+  test/sim_contract_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # The ROS-free core: world files, generator, drive, GPS, lidar geometry, physics.
+  catkin_run_tests_target("pytest" "${PROJECT_NAME}_unit" "pytest-${PROJECT_NAME}.xml"
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/unit --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${PROJECT_NAME}.xml")
+  add_rostest(test/sim_contract.test)
+endif()

@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Topics, types, frames and rates of the simulator on sim time; labels; the watchdog."""
+import math
+import unittest
+
+import rospy
+import rostest
+from andabata_msgs.msg import ScanLabels
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import Imu, JointState, LaserScan, NavSatFix
+
+
+class SimContract(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        cls.msgs = {k: [] for k in ('scan', 'joint_states', 'imu', 'gps', 'gt', 'labels')}
+        topics = [('scan', LaserScan, 'scan'), ('joint_states', JointState, 'joint_states'),
+                  ('imu/data', Imu, 'imu'), ('gps/fix', NavSatFix, 'gps'),
+                  ('ground_truth/odom', Odometry, 'gt'), ('ground_truth/scan_labels', ScanLabels, 'labels')]
+        for topic, typ, key in topics:
+            rospy.Subscriber(topic, typ, cls.msgs[key].append, queue_size=1000)
+        rospy.wait_for_message('/clock', Clock, timeout=60)
+        t0 = rospy.Time.now()
+        while rospy.Time.now() - t0 < rospy.Duration(5.0) and not rospy.is_shutdown():
+            rospy.sleep(0.1)
+        cls.window = (t0, rospy.Time.now())
+
+    def rate(self, key):
+        stamps = [m.header.stamp.to_sec() for m in self.msgs[key]]
+        stamps = [t for t in stamps if stamps[0] + 1.0 <= t <= stamps[-1] - 0.5]
+        return (len(stamps) - 1) / (stamps[-1] - stamps[0])
+
+    def test_rates_on_sim_time(self):
+        self.assertAlmostEqual(self.rate('scan'), 40.0, delta=2.0)
+        self.assertGreaterEqual(self.rate('joint_states'), 95.0)
+        self.assertAlmostEqual(self.rate('imu'), 50.0, delta=3.0)
+        self.assertGreaterEqual(len(self.msgs['gps']), 2)
+
+    def test_frames_and_contents(self):
+        s = self.msgs['scan'][-1]
+        self.assertEqual(s.header.frame_id, 'laser_link')
+        self.assertEqual(len(s.ranges), 1081)
+        self.assertAlmostEqual(s.angle_increment, math.radians(0.25), places=6)
+        self.assertGreater(s.time_increment, 0.0)
+        self.assertTrue(any(math.isinf(r) for r in s.ranges))
+        self.assertTrue(any(0.7 < r < 15.0 for r in s.ranges))
+        self.assertEqual(self.msgs['imu'][-1].header.frame_id, 'imu_link')
+        self.assertEqual(self.msgs['gps'][-1].header.frame_id, 'gps_link')
+        gt = self.msgs['gt'][-1]
+        self.assertEqual((gt.header.frame_id, gt.child_frame_id), ('world', 'base_link'))
+        js = self.msgs['joint_states'][-1]
+        for name in ('laser_rotation', 'front_left_wheel', 'rear_right_wheel', 'front_left_suspension'):
+            self.assertIn(name, js.name)
+
+    def test_labels_line_up_with_scans(self):
+        scans = {m.header.stamp.to_nsec(): m for m in self.msgs["scan"]}
+        matched = 0
+        for lab in self.msgs['labels']:
+            s = scans.get(lab.header.stamp.to_nsec())
+            if s is None:
+                continue
+            matched += 1
+            self.assertEqual(len(lab.labels), len(s.ranges))
+            self.assertEqual(len(lab.object_classes), len(s.ranges))
+            for r, l in zip(s.ranges, bytearray(lab.labels)):
+                self.assertEqual(l == 0, not math.isfinite(r))
+        self.assertGreater(matched, 0.9 * len(self.msgs["labels"]))
+        self.assertGreater(matched, 50)
+
+    def test_watchdog_stops_the_robot(self):
+        pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
+        speed = []
+        rospy.Subscriber('ground_truth/odom', Odometry, lambda m: speed.append(m.twist.twist.linear.x))
+        t0 = rospy.Time.now()
+        rate = rospy.Rate(20)
+        while rospy.Time.now() - t0 < rospy.Duration(3.0) and not rospy.is_shutdown():
+            msg = Twist()
+            msg.linear.x = 0.3
+            pub.publish(msg)
+            rate.sleep()
+        self.assertGreater(max(speed[-20:]), 0.2)
+        rospy.sleep(2.0)  # no cmd_vel: the driver's watchdog (0.5 s) stops the robot
+        self.assertLess(abs(speed[-1]), 0.03)
+
+
+if __name__ == '__main__':
+    rospy.init_node('sim_contract_test')
+    rostest.rosrun('andabata_bullet_sim', 'sim_contract', SimContract)

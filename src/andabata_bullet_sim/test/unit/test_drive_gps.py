@@ -1,0 +1,49 @@
+"""Skid-steer equations (1)-(6), the tread lag, and the GPS model."""
+import math
+
+import numpy as np
+import pytest
+
+from andabata_bullet_sim import drive, geodesy
+
+Y_ICR, V_MAX = 0.45, 0.68
+
+
+@pytest.mark.parametrize('v, w', [(0.3, 0.0), (0.3, 0.5), (0.6, 1.0), (-0.5, 0.8), (0.0, 2.0)])
+def test_saturation_keeps_turning_radius(v, w):
+    vl, vr = drive.tread_setpoints(v, w, Y_ICR, V_MAX)
+    assert max(abs(vl), abs(vr)) <= V_MAX + 1e-12
+    va, wa = drive.body_velocity(vl, vr, Y_ICR)
+    if w != 0 and v != 0:
+        assert va / wa == pytest.approx(v / w)
+    if abs(v) + Y_ICR * abs(w) <= V_MAX:
+        assert (va, wa) == pytest.approx((v, w))
+    else:
+        assert abs(va) + Y_ICR * abs(wa) == pytest.approx(V_MAX)
+
+
+def test_first_order_treads_reach_63_percent_after_one_time_constant():
+    t = drive.FirstOrderTreads(0.035, 0.005)
+    for _ in range(7):
+        t.step(1.0, -1.0)
+    assert t.left == pytest.approx(1 - math.exp(-1), abs=1e-9)
+    assert t.right == pytest.approx(-(1 - math.exp(-1)), abs=1e-9)
+
+
+def test_geodesy_round_trip():
+    lat, lon = geodesy.local_to_geographic(120.0, -75.0, 36.7, -4.5)
+    e, n = geodesy.geographic_to_local(lat, lon, 36.7, -4.5)
+    assert (e, n) == pytest.approx((120.0, -75.0), abs=1e-6)
+
+
+def test_gps_is_quantised_to_one_metre():
+    gps = geodesy.GpsModel(36.7, -4.5, 0.0, 0.5, 1.0, 1.0, np.random.default_rng(1))
+    errs = []
+    for _ in range(300):
+        lat, lon, _, var = gps.measure(3.3, -7.6, 0.0)
+        e, n = geodesy.geographic_to_local(lat, lon, 36.7, -4.5)
+        assert e == pytest.approx(round(e), abs=1e-6)
+        assert n == pytest.approx(round(n), abs=1e-6)
+        errs.append(math.hypot(e - 3.3, n - 7.6 * -1))
+    assert np.mean(errs) < 1.5
+    assert var == pytest.approx(0.25 + 1 / 12)

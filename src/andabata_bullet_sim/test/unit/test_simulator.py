@@ -1,0 +1,172 @@
+"""The pybullet core on flat ground: lidar geometry, drive accuracy, watchdog, labels, hazards."""
+import math
+
+import numpy as np
+import pybullet as pb
+import pytest
+from andabata_msgs.msg import ObjectClass, PointLabel
+
+from andabata_bullet_sim import config, world
+from andabata_bullet_sim.simulator import Simulator
+
+H = 0.73
+
+
+def next_scan(sim):
+    while True:
+        out = sim.step()
+        if 'scan' in out:
+            return out['scan']
+
+
+def test_vertical_scan_hits_flat_ground_at_h_over_tan_depression(flat_sim):
+    sim = flat_sim(noise=False)
+    for _ in range(200):
+        sim.step()
+    scan = next_scan(sim)
+    dep = np.abs(sim.angles) - math.pi / 2  # beams below the horizon
+    ret = np.isfinite(scan.ranges)
+    assert not ret[np.abs(sim.angles) < math.pi / 2].any()  # nothing above the horizon
+    expect_hit = dep > math.atan(H / 15.0) + 0.005
+    assert ret[expect_hit].all()
+    horiz = scan.ranges[expect_hit] * np.cos(dep[expect_hit])
+    assert np.max(np.abs(horiz - H / np.tan(dep[expect_hit]))) < 0.03
+    assert (scan.labels[expect_hit] == PointLabel.TRAVERSABLE).all()
+    assert (scan.classes[expect_hit] == ObjectClass.GROUND).all()
+    assert (scan.labels[~ret] == PointLabel.NONE).all()
+
+
+def test_range_noise_is_a_few_centimetres(flat_sim):
+    sim = flat_sim(noise=True)
+    scan = next_scan(sim)
+    dep = np.abs(sim.angles) - math.pi / 2
+    m = (dep > 0.3) & np.isfinite(scan.ranges)
+    err = scan.ranges[m] - H / np.sin(dep[m])
+    assert 0.005 < np.std(err) < 0.03
+
+
+@pytest.mark.parametrize('v, w', [(0.3, 0.0), (0.3, 0.3), (0.0, 0.5), (0.2, -0.6), (0.6, 0.8)])
+def test_achieved_velocity_matches_equations_1_2(flat_sim, v, w):
+    sim = flat_sim(noise=False)
+    from andabata_bullet_sim import drive
+    vs, ws = [], []
+    for k in range(sim.rate * 5):
+        sim.command(v, w)
+        sim.step()
+        if k > sim.rate * 2:
+            g = sim.ground_truth()
+            vs.append(g['linear'][0])
+            ws.append(g['angular'][2])
+    vl, vr = sim.tread_setpoints()
+    ve, we = drive.body_velocity(vl, vr, 0.45)
+    assert np.mean(vs) == pytest.approx(ve, abs=0.1 * abs(ve) + 0.01)
+    assert np.mean(ws) == pytest.approx(we, abs=0.1 * abs(we) + 0.01)
+
+
+def test_watchdog_and_bad_commands_stop_the_robot(flat_sim):
+    sim = flat_sim(noise=False)
+    for _ in range(sim.rate):
+        sim.command(0.3, 0.0)
+        sim.step()
+    assert sim.ground_truth()['linear'][0] > 0.25
+    for _ in range(sim.rate):  # no cmd_vel for 1 s
+        sim.step()
+    assert abs(sim.ground_truth()['linear'][0]) < 0.02
+    for _ in range(sim.rate):
+        sim.command(0.3, 0.0)
+        sim.step()
+    assert sim.command(float('nan'), 0.0) is False
+    for _ in range(sim.rate // 2):
+        sim.step()
+    assert abs(sim.ground_truth()['linear'][0]) < 0.02
+
+
+def test_robot_rests_with_laser_at_0_73_m(flat_sim):
+    sim = flat_sim(noise=False)
+    p, r, _ = sim.base_pose()
+    assert (p + r @ sim.p_base_laser)[2] == pytest.approx(H, abs=0.005)
+    assert sim.total_mass == pytest.approx(41.0)
+
+
+def make_sim(objects, start=(0.0, 0.0, 0.0), extent=(30, 30), terrain=None):
+    data = {'extent': list(extent), 'objects': objects}
+    if terrain:
+        data['terrain'] = terrain
+    w = world.parse_world(data, 'test.yaml')
+    return Simulator(w, config.DEFAULT_URDF, config.load_robot_config(), config.load_sim_config(),
+                     noise=False, start=start)
+
+
+def drive_for(sim, seconds, v=0.4, w=0.0):
+    for _ in range(int(seconds * sim.rate)):
+        sim.command(v, w)
+        sim.step()
+    return sim.ground_truth()
+
+
+def test_rock_stops_the_robot_and_is_reported():
+    sim = make_sim([{'class': 'rock', 'x': 3.0, 'y': 0.0, 'size': [1.5, 1.5, 1.0]}])
+    names = set()
+    for _ in range(12 * sim.rate):
+        sim.command(0.4, 0.0)
+        out = sim.step()
+        names |= {c[0] for c in out.get('collisions', ())}
+    assert sim.ground_truth()['position'][0] < 2.5
+    assert 'rock_0' in names
+    sim.close()
+
+
+def test_robot_falls_into_a_ditch():
+    sim = make_sim([{'class': 'ditch', 'x': 3.0, 'y': 0.0, 'length': 1.2, 'width': 4.0,
+                     'depth': 0.7, 'yaw': 0.0}])
+    g = drive_for(sim, 12)
+    assert g['position'][2] < -0.15  # in the ditch (nose down), not across it
+    assert g['position'][0] < 4.5
+    sim.close()
+
+
+def test_robot_climbs_a_moderate_slope(tmp_path):
+    x = np.arange(101) * 0.2
+    h = np.tile(np.clip(x - 6.0, 0, None) * math.tan(math.radians(12)), (51, 1))
+    np.save(str(tmp_path / 'ramp.npy'), h[::-1])
+    p = tmp_path / 'ramp.yaml'
+    p.write_text('extent: [20, 10]\nterrain: {type: heightmap, file: ramp.npy, resolution: 0.2}\n'
+                 'start: {x: -7, y: 0, yaw: 0}\n')
+    w = world.load_world(str(p))
+    sim = Simulator(w, config.DEFAULT_URDF, config.load_robot_config(), config.load_sim_config(),
+                    noise=False)
+    g = drive_for(sim, 30)  # 12 m at 0.4 m/s, 8 of them up the 12 deg ramp starting at x = -4
+    assert g['position'][0] > 3.5
+    assert g['position'][2] > 1.4
+    sim.close()
+
+
+def test_labels_of_objects_and_puddles():
+    sim = make_sim([{'class': 'box', 'x': 0.0, 'y': 2.0, 'size': [6, 0.5, 2.0]},
+                    {'class': 'puddle', 'x': 0.0, 'y': -2.0, 'radius': 1.5}])
+    classes = set()
+    puddle_ranges = []
+    for _ in range(140):
+        s = next_scan(sim)
+        classes |= set(np.unique(s.classes).tolist())
+        box = s.classes == ObjectClass.BOX
+        assert (s.labels[box] == PointLabel.NONTRAVERSABLE).all()
+        puddle_ranges += s.ranges[s.classes == ObjectClass.PUDDLE].tolist()
+        assert len(s.labels) == len(s.ranges) == len(s.classes)
+    assert {ObjectClass.BOX, ObjectClass.GROUND, ObjectClass.PUDDLE} <= classes
+    assert puddle_ranges and all(math.isinf(r) for r in puddle_ranges)
+    sim.close()
+
+
+def test_grass_returns_a_scatter_and_blocks_the_robot():
+    sim = make_sim([{'class': 'grass', 'x': 3.0, 'y': 0.0, 'radius': 1.5, 'height': 1.0}])
+    depths = []
+    for _ in range(140):
+        s = next_scan(sim)
+        g = s.classes == ObjectClass.GRASS
+        depths += s.ranges[g].tolist()
+    assert len(depths) > 50
+    assert np.std(depths) > 0.2  # a scatter through the patch, not a wall
+    g = drive_for(sim, 12)
+    assert g['position'][0] < 2.0
+    sim.close()
