@@ -9,6 +9,8 @@
      Suspension: prismatic joints along z, q > 0 = compression, stroke 6.5 cm centred on the
      rest position; spring and damping are joint forces applied by the simulator
      (andabata_bullet_sim/config/sim.yaml), not URDF dynamics.
+     Wheels collide as spheres of the wheel radius: one contact point straight under the
+     axle on any terrain, and half the physics cost of cylinders on a height field.
      laser_link: x axis up along the spin axis, scanning plane = its xy plane (vertical),
      LaserScan angle 0 straight up, the 90 deg blind wedge straight down. -->
 <robot name="andabata">
@@ -197,7 +199,7 @@
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.1" length="0.08"/></geometry>
+      <geometry><sphere radius="0.1"/></geometry>
     </collision>
   </link>
 
@@ -238,7 +240,7 @@
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.1" length="0.08"/></geometry>
+      <geometry><sphere radius="0.1"/></geometry>
     </collision>
   </link>
 
@@ -279,7 +281,7 @@
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.1" length="0.08"/></geometry>
+      <geometry><sphere radius="0.1"/></geometry>
     </collision>
   </link>
 
@@ -320,7 +322,7 @@
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.1" length="0.08"/></geometry>
+      <geometry><sphere radius="0.1"/></geometry>
     </collision>
   </link>
 

@@ -3,8 +3,9 @@
 # geometry and masses from andabata_bringup/urdf/andabata.urdf.
 physics:
   rate: 200                     # [Hz] fixed physics step; every sensor rate must divide it
-  solver_iterations: 100        # [-] constraint solver iterations per step (fewer: wheels chatter at rest)
+  solver_iterations: 30         # [-] constraint solver iterations per step
   gravity: 9.81                 # [m/s^2]
+  terrain_tile: 5.0             # [m] side of the height-field tiles (cheaper rays)
   friction: 1.0                 # [-] Coulomb coefficient of wheels and of terrain (pybullet multiplies them)
   slip_regularisation: 0.12     # [m/s] slip speed below which wheel friction is viscous (>= 0.11 for a stable step)
   wheel_max_torque: 30.0        # [N m] per wheel motor
@@ -20,6 +21,9 @@ laser:
   range_min: 0.1                # [m]
   range_max: 15.0               # [m]
   range_noise_std: 0.015        # [m] Gaussian; +-3 cm at two sigma
+  dropout_incidence_full: 1.309 # [rad] 75 deg: returns fade beyond this angle of incidence...
+  dropout_incidence_none: 1.536 # [rad] 88 deg: ...to none here (dark ground at grazing incidence)
+  ray_threads: 2                # [-] threads of pybullet's batched ray test
   time_increment: 1.7361111e-05 # [s] between beams: 25 ms / 1440 steps per revolution
   half_turn_period: 3.3         # [s] half a turn of the spinning head = one full 3D scan
 joint_states:

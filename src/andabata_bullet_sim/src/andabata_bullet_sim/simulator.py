@@ -89,21 +89,38 @@ class Simulator:
         return uid
 
     def _build_terrain_body(self):
+        """The terrain as a plane or as tiles of height field.
+
+        Tiles have their own bounding boxes, so the broadphase drops the ones a ray passes
+        above: rays get much cheaper than against one world-sized height field.
+        """
         t = self.terrain
         c = self.cid
+        self.terrain_uids = set()
         if t.is_plane:
             shape = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
-            self.terrain_uid = self._static(shape, (0, 0, 0))
-        else:
-            ny, nx = t.heights.shape
-            shape = pb.createCollisionShape(
-                pb.GEOM_HEIGHTFIELD, meshScale=[t.res, t.res, 1.0],
-                heightfieldData=t.heights.ravel().tolist(), numHeightfieldRows=nx,
-                numHeightfieldColumns=ny, physicsClientId=c)
-            zmin, zmax = t.z_range()
-            centre = (t.x0 + (nx - 1) * t.res / 2, t.y0 + (ny - 1) * t.res / 2, (zmin + zmax) / 2)
-            self.terrain_uid = self._static(shape, centre)
-        self.body_info[self.terrain_uid] = (ObjectClass.GROUND, 'terrain')
+            uid = self._static(shape, (0, 0, 0))
+            self.terrain_uids.add(uid)
+            self.body_info[uid] = (ObjectClass.GROUND, 'terrain')
+            return
+        ny, nx = t.heights.shape
+        n = max(2, int(round(self.cfg['physics']['terrain_tile'] / t.res)))
+        for j0 in range(0, ny - 1, n):
+            for i0 in range(0, nx - 1, n):
+                h = t.heights[j0:min(j0 + n, ny - 1) + 1, i0:min(i0 + n, nx - 1) + 1]
+                th, tw = h.shape
+                shape = pb.createCollisionShape(
+                    pb.GEOM_HEIGHTFIELD, meshScale=[t.res, t.res, 1.0],
+                    heightfieldData=h.ravel().tolist(), numHeightfieldRows=tw,
+                    numHeightfieldColumns=th, physicsClientId=c)
+                zmin, zmax = float(h.min()), float(h.max())
+                if zmax - zmin < 1e-6:  # Bullet needs some height range
+                    zmax = zmin + 1e-6
+                centre = (t.x0 + (i0 + (tw - 1) / 2) * t.res, t.y0 + (j0 + (th - 1) / 2) * t.res,
+                          (zmin + zmax) / 2)
+                uid = self._static(shape, centre)
+                self.terrain_uids.add(uid)
+                self.body_info[uid] = (ObjectClass.GROUND, 'terrain')
 
     def _ground_min(self, x, y, radius):
         a = np.linspace(0, 2 * math.pi, 9)[:-1]
@@ -379,7 +396,8 @@ class Simulator:
         The normal forces are those of the previous step.
         """
         c, r = self.cid, self.robot
-        cps = pb.getContactPoints(bodyA=r, bodyB=self.terrain_uid, physicsClientId=c)
+        cps = [cp for cp in pb.getContactPoints(bodyA=r, physicsClientId=c)
+               if cp[2] in self.terrain_uids]
         if not cps:
             return
         mu = self.cfg['physics']['friction']
@@ -498,7 +516,7 @@ class Simulator:
         out = {}
         for cp in pb.getContactPoints(bodyA=self.robot, physicsClientId=self.cid):
             other = cp[2]
-            if other == self.terrain_uid or other == self.robot:
+            if other in self.terrain_uids or other == self.robot:
                 continue
             cls, name = self.body_info.get(other, (ObjectClass.NONE, 'unknown'))
             prev = out.get(name)
@@ -530,26 +548,28 @@ class Simulator:
         rmax = lc['range_max']
         n = len(origins)
         t_end = lidar.clip_to_box(origins, dirs, rmax, self.box_lo, self.box_hi)
-        cast = t_end > 1e-6
-        ends = origins + dirs * t_end[:, None]
         t_hit = np.full(n, np.inf)
         uid = np.full(n, -1)
         normal_z = np.ones(n)
-        idx = np.nonzero(cast)[0]
+        cos_inc = np.ones(n)
+        idx = np.nonzero(t_end > 1e-6)[0]
         if len(idx):
-            res = pb.rayTestBatch(origins[idx].tolist(), ends[idx].tolist(),
-                                  collisionFilterMask=SOLID, physicsClientId=self.cid)
+            res = pb.rayTestBatch(origins[idx], origins[idx] + dirs[idx] * t_end[idx, None],
+                                  numThreads=lc['ray_threads'], collisionFilterMask=SOLID,
+                                  physicsClientId=self.cid)
             uids = np.fromiter((h[0] for h in res), int, len(res))
             frac = np.fromiter((h[2] for h in res), float, len(res))
             hit = uids >= 0
             hi = idx[hit]
             t_hit[hi] = frac[hit] * t_end[hi]
             uid[hi] = uids[hit]
-            if self.labels_on:
-                normal_z[hi] = [res[k][4][2] for k in np.nonzero(hit)[0]]
+            if hit.any():
+                nrm = np.array([res[k][4] for k in np.nonzero(hit)[0]])
+                normal_z[hi] = nrm[:, 2]
+                cos_inc[hi] = np.abs(np.einsum('ij,ij->i', nrm, dirs[hi]))
         cls = np.where(uid >= 0, self.class_lut[np.maximum(uid, 0)], ObjectClass.NONE).astype(np.uint8)
         # puddles: water swallows the beam
-        ground = uid == self.terrain_uid
+        ground = cls == ObjectClass.GROUND
         puddle = np.zeros(n, bool)
         ditch = np.zeros(n, bool)
         if ground.any() and (len(self.puddle_arr) or self.ditches):
@@ -561,35 +581,46 @@ class Simulator:
                 ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.terrain.res)]] = True
         # porous volumes: tall grass and foliage
         limit = np.minimum(t_hit, t_end)
-        if len(self.cyl_arr):
-            ca = self.cyl_arr
+        reach = lc['range_max'] + 0.5
+        o0 = origins[0]
+        near_c = np.hypot(self.cyl_arr[:, 0] - o0[0], self.cyl_arr[:, 1] - o0[1]) < reach + self.cyl_arr[:, 2]
+        if near_c.any():
+            ca = self.cyl_arr[near_c]
+            cyl_class = self.cyl_class[near_c]
+            cyl_height = self.cyl_height[near_c]
             t_in, t_out = lidar.cylinder_interval(origins, dirs, ca[:, 0], ca[:, 1], ca[:, 2],
                                                   ca[:, 3], ca[:, 4])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, ca[:, 5], limit, self.rng)
             got = np.nonzero(kv >= 0)[0]
             if len(got):  # the grass top follows the terrain
                 hp = origins[got] + dirs[got] * tv[got, None]
-                top = self.terrain.height_at(hp[:, 0], hp[:, 1]) + self.cyl_height[kv[got]]
+                top = self.terrain.height_at(hp[:, 0], hp[:, 1]) + cyl_height[kv[got]]
                 bad = got[hp[:, 2] > top]
                 kv[bad] = -1
                 tv[bad] = np.inf
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = self.cyl_class[kv[take]]
+            cls[take] = cyl_class[kv[take]]
             puddle[take] = ditch[take] = False
             limit = np.minimum(limit, tv)
-        if len(self.sph_arr):
-            sa = self.sph_arr
+        near_s = np.hypot(self.sph_arr[:, 0] - o0[0], self.sph_arr[:, 1] - o0[1]) < reach + self.sph_arr[:, 3]
+        if near_s.any():
+            sa = self.sph_arr[near_s]
+            sph_class = self.sph_class[near_s]
             t_in, t_out = lidar.sphere_interval(origins, dirs, sa[:, 0:3], sa[:, 3])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, sa[:, 4], limit, self.rng)
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = self.sph_class[kv[take]]
+            cls[take] = sph_class[kv[take]]
             puddle[take] = ditch[take] = False
         cls[ditch] = ObjectClass.DITCH
         cls[puddle] = ObjectClass.PUDDLE
         ranges = t_hit.copy()
         ret = np.isfinite(ranges) & ~puddle
+        if self.noise:  # surfaces seen at grazing incidence return too little light
+            lo, hi_ = math.cos(lc['dropout_incidence_none']), math.cos(lc['dropout_incidence_full'])
+            p = np.clip((cos_inc - lo) / (hi_ - lo), 0.0, 1.0)
+            ret &= self.rng.random(n) < p
         if self.noise:
             ranges[ret] += self.rng.normal(0.0, lc['range_noise_std'], int(ret.sum()))
         ranges[~ret] = np.inf
