@@ -9,6 +9,7 @@ catkin_install_python(PROGRAMS
   nodes/bullet_sim_node.py
   scripts/generate_world
   test/sim_contract_test.py
+  test/sim_services_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -19,4 +20,5 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pytest" "${PROJECT_NAME}_unit" "pytest-${PROJECT_NAME}.xml"
     COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/unit --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${PROJECT_NAME}.xml")
   add_rostest(test/sim_contract.test)
+  add_rostest(test/sim_services.test)
 endif()
