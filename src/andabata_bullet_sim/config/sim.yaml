@@ -2,12 +2,12 @@
 # Drive constants (y_icr, v_max, tread time constant) come from andabata_bringup/config/robot.yaml,
 # geometry and masses from andabata_bringup/urdf/andabata.urdf.
 physics:
-  rate: 200                     # [Hz] fixed physics step; every sensor rate must divide it
+  rate: 100                     # [Hz] fixed physics step; every sensor rate but the laser's must divide it
   solver_iterations: 30         # [-] constraint solver iterations per step
   gravity: 9.81                 # [m/s^2]
   terrain_tile: 5.0             # [m] side of the height-field tiles (cheaper rays)
   friction: 1.0                 # [-] Coulomb coefficient of wheels and of terrain (pybullet multiplies them)
-  slip_regularisation: 0.12     # [m/s] slip speed below which wheel friction is viscous (>= 0.11 for a stable step)
+  slip_regularisation: 0.25     # [m/s] slip speed below which wheel friction is viscous (>= 0.22 at 100 Hz, for stability)
   wheel_max_torque: 30.0        # [N m] per wheel motor
   suspension_stiffness: 3976.6  # [N/m] per prismatic suspension joint (paper)
   suspension_damping: 75.76     # [kg/s] per prismatic suspension joint (paper)
@@ -23,7 +23,7 @@ laser:
   range_noise_std: 0.015        # [m] Gaussian; +-3 cm at two sigma
   dropout_incidence_full: 1.309 # [rad] 75 deg: returns fade beyond this angle of incidence...
   dropout_incidence_none: 1.536 # [rad] 88 deg: ...to none here (dark ground at grazing incidence)
-  ray_threads: 2                # [-] threads of pybullet's batched ray test
+  ray_threads: 1                # [-] threads of pybullet's batched ray test
   time_increment: 1.7361111e-05 # [s] between beams: 25 ms / 1440 steps per revolution
   half_turn_period: 3.3         # [s] half a turn of the spinning head = one full 3D scan
 joint_states:

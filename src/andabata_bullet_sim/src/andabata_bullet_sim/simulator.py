@@ -236,6 +236,8 @@ class Simulator:
         self.sph_arr = sph
         self.sph_class = np.array([s[5] for s in self.spheres], dtype=np.uint8)
         self.puddle_arr = np.array(self.puddles).reshape(-1, 3)
+        self.ditch_arr = np.array([(d['x'], d['y'], math.hypot(d['length'], d['width']) / 2)
+                                   for d in self.ditches]).reshape(-1, 3)
 
     def _world_box(self):
         hx, hy = self.world.extent[0] / 2 + 1.0, self.world.extent[1] / 2 + 1.0
@@ -330,12 +332,13 @@ class Simulator:
         self.cmd = (0.0, 0.0)
         self.cmd_time = -math.inf
         self._prev_vel = None
-        self._scan_start = None
+        self._hist = []
         if settle:
             for _ in range(int(round(self.cfg['physics']['settle_time'] * self.rate))):
                 self._physics_step(spin=False)
             pb.resetJointState(r, self.spin_j, 0.0, 0.0, physicsClientId=c)
             self.k = 0
+            self._hist = []
             self.cmd_time = -math.inf
             self.scans_completed = 0
         return True, 'robot at (%.2f, %.2f), yaw %.2f rad' % (x, y, yaw)
@@ -429,7 +432,7 @@ class Simulator:
         self.angles = lidar.beam_angles(lc['angle_min'], lc['angle_max'], lc['beams'])
         self.geom = lidar.BeamGeometry(self.angles, self.r_mount_laser, self.p_base_laser)
         self.every = {s: int(round(self.rate / self.cfg[s]['rate']))
-                      for s in ('laser', 'joint_states', 'imu', 'gps', 'ground_truth')}
+                      for s in ('joint_states', 'imu', 'gps', 'ground_truth')}
         self.every['collisions'] = int(round(self.rate / self.cfg['ground_truth']['collision_rate']))
         self.scan_period = 1.0 / lc['rate']
         self.beam_dt = lc['time_increment']
@@ -446,16 +449,23 @@ class Simulator:
     def spin_angle(self):
         return pb.getJointState(self.robot, self.spin_j, physicsClientId=self.cid)[0]
 
+    def _record(self):
+        """Keep the last few (time, base position, rotation, spin angle) for the scanner."""
+        p, r, _ = self.base_pose()
+        self._hist.append((self.time, p, r, self.spin_angle()))
+        del self._hist[:-6]
+
     def step(self):
         """Advance one physics step; return {name: reading} of what falls due now."""
-        if self._scan_start is None:
-            p, r, _ = self.base_pose()
-            self._scan_start = (p, r, self.spin_angle())
+        if not self._hist:
+            self._record()
+            self._scan_index = int(math.ceil(self.time / self.scan_period - 1e-9))
         self._physics_step()
         self.k += 1
+        self._record()
         out = {}
         e = self.every
-        if self.k % e['laser'] == 0:
+        if self.time >= (self._scan_index + 1) * self.scan_period - 1e-9:
             out['scan'] = self._scan()
         if self.k % e['joint_states'] == 0:
             out['joint_states'] = self.joint_states()
@@ -525,22 +535,41 @@ class Simulator:
         return list(out.values())
 
     def _scan(self):
-        lc = self.cfg['laser']
-        p1, r1, _ = self.base_pose()
-        phi1 = self.spin_angle()
-        p0, r0, phi0 = self._scan_start
-        self._scan_start = (p1, r1, phi1)
+        """The 2D scan that began at scan_index * scan_period and has just ended.
+
+        Beam i is fired time_increment * i after the first; each is cast from the base pose and
+        spin angle interpolated between the physics steps around the scan.
+        """
+        t0 = self._scan_index * self.scan_period
+        self._scan_index += 1
+        ta, pa, ra, phia = next(h for h in reversed(self._hist) if h[0] <= t0 + 1e-9) \
+            if self._hist[0][0] <= t0 + 1e-9 else self._hist[0]
+        tb, pb_, rb, phib = self._hist[-1]
         n = len(self.angles)
-        t_beam = np.arange(n) * self.beam_dt  # after the scan's first beam
-        s = t_beam / self.scan_period
-        phi = phi0 + (phi1 - phi0) * s
-        origins, dirs = self.geom.rays(s, phi, p0, r0, p1, r1)
+        span = max(tb - ta, 1e-9)
+        s = (t0 + np.arange(n) * self.beam_dt - ta) / span
+        phi = phia + (phib - phia) * s
+        origins, dirs = self.geom.rays(s, phi, pa, ra, pb_, rb)
         ranges, labels, classes = self.cast(origins, dirs)
-        stamp = self.time - self.scan_period
-        half_turn = int(math.floor(phi0 / math.pi + 1e-9))
-        completes = int(math.floor(phi1 / math.pi + 1e-9)) > half_turn
+        phi_start = phia + (phib - phia) * (t0 - ta) / span
+        phi_end = phia + (phib - phia) * (t0 + self.scan_period - ta) / span
+        half_turn = int(math.floor(phi_start / math.pi + 1e-9))
+        completes = int(math.floor(phi_end / math.pi + 1e-9)) > half_turn
         self.scans_completed += 1
-        return Scan(stamp, ranges, labels, classes, half_turn, completes)
+        return Scan(t0, ranges, labels, classes, half_turn, completes)
+
+    def _near(self, origins, dirs, centres, radii):
+        """Which things (centre (m, 2), radius (m,)) a scan could touch: within range of the
+        scanner and close to its vertical scanning plane (turning by < 0.05 rad per scan)."""
+        if len(centres) == 0:
+            return np.zeros(0, bool)
+        o = origins[0]
+        n = np.cross(dirs[0], dirs[len(dirs) // 2])
+        nh = n[:2] / max(np.linalg.norm(n[:2]), 1e-9)
+        rel = centres - o[:2]
+        rmax = self.cfg['laser']['range_max']
+        return ((np.hypot(rel[:, 0], rel[:, 1]) < rmax + radii + 0.5)
+                & (np.abs(rel @ nh) < radii + 0.05 * rmax + 0.5))
 
     def cast(self, origins, dirs):
         """Ranges (float32, +inf no return), PointLabel and ObjectClass per ray."""
@@ -575,15 +604,15 @@ class Simulator:
         if ground.any() and (len(self.puddle_arr) or self.ditches):
             g = np.nonzero(ground)[0]
             hp = origins[g] + dirs[g] * t_hit[g, None]
-            for x, y, rad in self.puddle_arr:
+            near_p = self._near(origins, dirs, self.puddle_arr[:, :2], self.puddle_arr[:, 2])
+            for x, y, rad in self.puddle_arr[near_p]:
                 puddle[g[(hp[:, 0] - x) ** 2 + (hp[:, 1] - y) ** 2 <= rad * rad]] = True
-            for d in self.ditches:
+            near_d = self._near(origins, dirs, self.ditch_arr[:, :2], self.ditch_arr[:, 2])
+            for d in (d for d, ok in zip(self.ditches, near_d) if ok):
                 ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.terrain.res)]] = True
         # porous volumes: tall grass and foliage
         limit = np.minimum(t_hit, t_end)
-        reach = lc['range_max'] + 0.5
-        o0 = origins[0]
-        near_c = np.hypot(self.cyl_arr[:, 0] - o0[0], self.cyl_arr[:, 1] - o0[1]) < reach + self.cyl_arr[:, 2]
+        near_c = self._near(origins, dirs, self.cyl_arr[:, :2], self.cyl_arr[:, 2])
         if near_c.any():
             ca = self.cyl_arr[near_c]
             cyl_class = self.cyl_class[near_c]
@@ -603,7 +632,7 @@ class Simulator:
             cls[take] = cyl_class[kv[take]]
             puddle[take] = ditch[take] = False
             limit = np.minimum(limit, tv)
-        near_s = np.hypot(self.sph_arr[:, 0] - o0[0], self.sph_arr[:, 1] - o0[1]) < reach + self.sph_arr[:, 3]
+        near_s = self._near(origins, dirs, self.sph_arr[:, :2], self.sph_arr[:, 3])
         if near_s.any():
             sa = self.sph_arr[near_s]
             sph_class = self.sph_class[near_s]
