@@ -74,6 +74,7 @@ class Simulator:
         self.k = 0
         self.susp_force = np.zeros(4)
         self._susp_qd_prev = np.zeros(4)
+        self._parked = False
         ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
         if not ok:
             raise ValueError('start %s' % msg)
@@ -387,7 +388,16 @@ class Simulator:
                            - ph['suspension_damping'] * qd_mean)
         pb.setJointMotorControlArray(r, self.susp_j, pb.TORQUE_CONTROL, forces=self.susp_force.tolist(),
                                      physicsClientId=c)
-        self._tyre_forces()
+        parked = sl == 0.0 and sr == 0.0 and abs(vl) < 1e-3 and abs(vr) < 1e-3
+        if parked != self._parked:
+            # stopped treads hold the robot with Bullet's static friction: the regularised
+            # law alone would let a parked robot creep down a slope
+            self._parked = parked
+            for j in self.wheel_j:
+                pb.changeDynamics(r, j, lateralFriction=ph['friction'] if parked else 0.0,
+                                  physicsClientId=c)
+        if not parked:
+            self._tyre_forces()
         pb.stepSimulation(physicsClientId=c)
 
     def _tyre_forces(self):

@@ -138,6 +138,12 @@ def test_robot_climbs_a_moderate_slope(tmp_path):
     g = drive_for(sim, 30)  # 12 m at 0.4 m/s, 8 of them up the 12 deg ramp starting at x = -4
     assert g['position'][0] > 3.5
     assert g['position'][2] > 1.4
+    for _ in range(2 * sim.rate):  # no cmd_vel: the watchdog stops it...
+        sim.step()
+    p0 = sim.ground_truth()['position']
+    for _ in range(5 * sim.rate):  # ... and it stays parked on the slope
+        sim.step()
+    assert np.linalg.norm(sim.ground_truth()['position'] - p0) < 0.05
     sim.close()
 
 
