@@ -64,6 +64,7 @@ class Simulator:
                                      physicsClientId=c)
         self.terrain = build_terrain(world)
         self.body_info = {}  # body uid -> (ObjectClass, name)
+        self._solid_bounds = []
         self.grass_bodies = set()
         self._build_terrain_body()
         self._build_objects()
@@ -83,6 +84,10 @@ class Simulator:
     def _static(self, shape, pos, quat=(0, 0, 0, 1), group=SOLID):
         uid = pb.createMultiBody(0, shape, basePosition=pos, baseOrientation=quat,
                                  physicsClientId=self.cid)
+        if group == SOLID and self.body_info:  # an object: (x, y, radius, top) for ray culling
+            lo, hi = pb.getAABB(uid, physicsClientId=self.cid)
+            self._solid_bounds.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
+                                       0.5 * math.hypot(hi[0] - lo[0], hi[1] - lo[1]), hi[2]))
         mask = (RAY_GROUP | ROBOT) if group == SOLID else ROBOT
         pb.setCollisionFilterGroupMask(uid, -1, group, mask, physicsClientId=self.cid)
         pb.changeDynamics(uid, -1, lateralFriction=self.cfg['physics']['friction'],
@@ -452,6 +457,22 @@ class Simulator:
                                     gc['noise_std'] if self.noise else 0.0, gc['resolution'],
                                     gc['altitude_noise_std'] if self.noise else 0.0, self.rng)
         self.cos_max_slope = math.cos(self.cfg['ground_truth']['max_traversable_slope'])
+        self._profile_d = np.arange(0.25, lc['range_max'] + 0.5, 0.5)
+        if self.terrain.is_plane:
+            self._zmax_grid = None
+        else:  # terrain maxima over 1 m cells, dilated by one cell
+            t = self.terrain
+            k = max(1, int(round(1.0 / t.res)))
+            h = t.heights
+            ny, nx = (h.shape[0] + k - 1) // k, (h.shape[1] + k - 1) // k
+            pad = np.full((ny * k, nx * k), -np.inf)
+            pad[:h.shape[0], :h.shape[1]] = h
+            g = pad.reshape(ny, k, nx, k).max(axis=(1, 3))
+            gp = np.pad(g, 1, mode='edge')
+            self._zmax_grid = np.max([gp[1 + dj:1 + dj + ny, 1 + di:1 + di + nx]
+                                      for dj in (-1, 0, 1) for di in (-1, 0, 1)], axis=0)
+            self._zmax_origin = (t.x0, t.y0, k * t.res)
+        self.solid_bounds = np.array(self._solid_bounds).reshape(-1, 4)
         self.class_lut = np.zeros(max(self.body_info) + 2, dtype=np.uint8)
         for uid, (cls, _) in self.body_info.items():
             self.class_lut[uid] = cls
@@ -568,14 +589,61 @@ class Simulator:
         self.scans_completed += 1
         return Scan(t0, ranges, labels, classes, half_turn, completes)
 
+    def _may_hit(self, origins, dirs, t_end):
+        """False for rising rays that pass above everything solid near the scanning plane.
+
+        pybullet spends about a microsecond on every ray, even one into the sky, so those are
+        not cast. Conservative: a height profile along each half of the scanning plane (terrain
+        maxima over +-1 m, tops of objects near the plane) must stay below the ray.
+        """
+        n = len(dirs)
+        o = origins[0]
+        u = dirs[(n - 1) * 3 // 4, :2]
+        u = u / max(np.linalg.norm(u), 1e-9)
+        d = self._profile_d
+        prof = np.full((2, len(d)), -np.inf)
+        for side, sgn in enumerate((1.0, -1.0)):
+            px = o[0] + sgn * u[0] * d
+            py = o[1] + sgn * u[1] * d
+            if self._zmax_grid is None:
+                prof[side] = 0.0
+            else:
+                g, (gx0, gy0, gres) = self._zmax_grid, self._zmax_origin
+                i = np.clip(((px - gx0) / gres).astype(int), 0, g.shape[1] - 1)
+                j = np.clip(((py - gy0) / gres).astype(int), 0, g.shape[0] - 1)
+                prof[side] = g[j, i]
+        if len(self.solid_bounds):
+            b = self.solid_bounds
+            rel = b[:, :2] - o[:2]
+            along = rel @ u
+            across = np.abs(rel @ np.array([-u[1], u[0]]))
+            near = across < b[:, 2] + 0.05 * self.cfg['laser']['range_max'] + 0.5
+            if near.any():
+                al, r, top = np.abs(along[near]), b[near, 2], b[near, 3]
+                sel = ((d[None, :] + 0.25 >= (al - r - 1.0)[:, None])
+                       & (d[None, :] - 0.25 <= (al + r + 1.0)[:, None]))
+                z = np.where(sel, top[:, None], -np.inf)
+                for side, on in enumerate((along[near] >= 0, along[near] < 0)):
+                    if on.any():
+                        prof[side] = np.maximum(prof[side], z[on].max(axis=0))
+        h = np.hypot(dirs[:, 0], dirs[:, 1])
+        side = np.where(dirs[:, :2] @ u >= 0, 0, 1)
+        with np.errstate(divide='ignore', invalid='ignore'):
+            slope = np.where(h > 1e-9, dirs[:, 2] / h, np.inf)
+        d_lo = np.maximum(d - 0.25, 0.0)
+        z_ray = origins[:, 2:3] + d_lo[None, :] * slope[:, None]
+        reach = (d_lo[None, :] <= (t_end * h)[:, None])
+        below = (z_ray <= prof[side] + 0.05) & reach
+        return (dirs[:, 2] <= 0.0) | below.any(axis=1)
+
     def _near(self, origins, dirs, centres, radii):
         """Which things (centre (m, 2), radius (m,)) a scan could touch: within range of the
         scanner and close to its vertical scanning plane (turning by < 0.05 rad per scan)."""
         if len(centres) == 0:
             return np.zeros(0, bool)
         o = origins[0]
-        n = np.cross(dirs[0], dirs[len(dirs) // 2])
-        nh = n[:2] / max(np.linalg.norm(n[:2]), 1e-9)
+        u = dirs[(len(dirs) - 1) * 3 // 4]  # a horizontal beam: the plane's normal is _|_ to it
+        nh = np.array([-u[1], u[0]]) / max(math.hypot(u[0], u[1]), 1e-9)
         rel = centres - o[:2]
         rmax = self.cfg['laser']['range_max']
         return ((np.hypot(rel[:, 0], rel[:, 1]) < rmax + radii + 0.5)
@@ -591,7 +659,7 @@ class Simulator:
         uid = np.full(n, -1)
         normal_z = np.ones(n)
         cos_inc = np.ones(n)
-        idx = np.nonzero(t_end > 1e-6)[0]
+        idx = np.nonzero((t_end > 1e-6) & self._may_hit(origins, dirs, t_end))[0]
         if len(idx):
             res = pb.rayTestBatch(origins[idx], origins[idx] + dirs[idx] * t_end[idx, None],
                                   numThreads=lc['ray_threads'], collisionFilterMask=SOLID,
