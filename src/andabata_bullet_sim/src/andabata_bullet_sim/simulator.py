@@ -628,8 +628,7 @@ class Simulator:
                         prof[side] = np.maximum(prof[side], z[on].max(axis=0))
         h = np.hypot(dirs[:, 0], dirs[:, 1])
         side = np.where(dirs[:, :2] @ u >= 0, 0, 1)
-        with np.errstate(divide='ignore', invalid='ignore'):
-            slope = np.where(h > 1e-9, dirs[:, 2] / h, np.inf)
+        slope = dirs[:, 2] / np.maximum(h, 1e-9)  # vertical rays: huge, finite
         d_lo = np.maximum(d - 0.25, 0.0)
         z_ray = origins[:, 2:3] + d_lo[None, :] * slope[:, None]
         reach = (d_lo[None, :] <= (t_end * h)[:, None])
