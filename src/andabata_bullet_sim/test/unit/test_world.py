@@ -90,3 +90,8 @@ def test_generated_objects_keep_mission_anchors_free():
                 continue
             for ax, ay in generator.ANCHORS:
                 assert np.hypot(o['x'] - ax, o['y'] - ay) > generator.ANCHOR_CLEARANCE
+
+
+def test_default_world_is_generate_world_seed_1():
+    with open(config.DEFAULT_WORLD) as f:
+        assert f.read() == generator.world_yaml(1)
