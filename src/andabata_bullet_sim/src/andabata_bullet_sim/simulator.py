@@ -626,14 +626,17 @@ class Simulator:
                 for side, on in enumerate((along[near] >= 0, along[near] < 0)):
                     if on.any():
                         prof[side] = np.maximum(prof[side], z[on].max(axis=0))
-        h = np.hypot(dirs[:, 0], dirs[:, 1])
-        side = np.where(dirs[:, :2] @ u >= 0, 0, 1)
-        slope = dirs[:, 2] / np.maximum(h, 1e-9)  # vertical rays: huge, finite
+        may = dirs[:, 2] <= 0.0  # falling rays always meet the ground
+        up = np.nonzero(~may)[0]
+        du, ou = dirs[up], origins[up]
+        h = np.hypot(du[:, 0], du[:, 1])
+        side = (du[:, :2] @ u < 0).astype(int)
+        slope = du[:, 2] / np.maximum(h, 1e-9)  # vertical rays: huge, finite
         d_lo = np.maximum(d - 0.25, 0.0)
-        z_ray = origins[:, 2:3] + d_lo[None, :] * slope[:, None]
-        reach = (d_lo[None, :] <= (t_end * h)[:, None])
-        below = (z_ray <= prof[side] + 0.05) & reach
-        return (dirs[:, 2] <= 0.0) | below.any(axis=1)
+        z_ray = ou[:, 2:3] + d_lo[None, :] * slope[:, None]
+        below = (z_ray <= prof[side] + 0.05) & (d_lo[None, :] <= (t_end[up] * h)[:, None])
+        may[up] = below.any(axis=1)
+        return may
 
     def _near(self, origins, dirs, centres, radii):
         """Which things (centre (m, 2), radius (m,)) a scan could touch: within range of the
@@ -653,7 +656,7 @@ class Simulator:
         lc = self.cfg['laser']
         rmax = lc['range_max']
         n = len(origins)
-        t_end = lidar.clip_to_box(origins, dirs, rmax, self.box_lo, self.box_hi)
+        t_end = np.full(n, rmax)
         t_hit = np.full(n, np.inf)
         uid = np.full(n, -1)
         normal_z = np.ones(n)
