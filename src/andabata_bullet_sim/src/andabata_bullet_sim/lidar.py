@@ -65,16 +65,6 @@ class BeamGeometry:
         return origins, dirs
 
 
-def clip_to_box(origins, dirs, t_max, lo, hi):
-    """Largest t <= t_max for which each ray is still inside the box [lo, hi] (0 if outside)."""
-    with np.errstate(divide='ignore', invalid='ignore'):
-        inv = 1.0 / dirs
-        t1 = (lo[None, :] - origins) * inv
-        t2 = (hi[None, :] - origins) * inv
-    t_exit = np.where(np.isnan(t1), np.inf, np.maximum(t1, t2)).min(axis=1)
-    return np.clip(t_exit, 0.0, t_max)
-
-
 def cylinder_interval(o, d, cx, cy, r, z_lo, z_hi):
     """Entry and exit t of rays in vertical cylinders; shapes (n, m); exit < entry if missed."""
     ox = o[:, 0:1] - cx[None, :]

@@ -64,13 +64,10 @@ class Simulator:
                                      physicsClientId=c)
         self.terrain = build_terrain(world)
         self.body_info = {}  # body uid -> (ObjectClass, name)
-        self._solid_bounds = []
         self.grass_bodies = set()
         self._build_terrain_body()
         self._build_objects()
         self._load_robot(urdf_path)
-        lo, hi = self._world_box()
-        self.box_lo, self.box_hi = lo, hi
         self._setup_sensors()
         self.k = 0
         self.susp_force = np.zeros(4)
@@ -84,10 +81,6 @@ class Simulator:
     def _static(self, shape, pos, quat=(0, 0, 0, 1), group=SOLID):
         uid = pb.createMultiBody(0, shape, basePosition=pos, baseOrientation=quat,
                                  physicsClientId=self.cid)
-        if group == SOLID and self.body_info:  # an object: (x, y, radius, top) for ray culling
-            lo, hi = pb.getAABB(uid, physicsClientId=self.cid)
-            self._solid_bounds.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
-                                       0.5 * math.hypot(hi[0] - lo[0], hi[1] - lo[1]), hi[2]))
         mask = (RAY_GROUP | ROBOT) if group == SOLID else ROBOT
         pb.setCollisionFilterGroupMask(uid, -1, group, mask, physicsClientId=self.cid)
         pb.changeDynamics(uid, -1, lateralFriction=self.cfg['physics']['friction'],
@@ -140,7 +133,6 @@ class Simulator:
         self.spheres = []    # porous spheres: (x, y, z, r, density, class)
         self.puddles = []
         self.ditches = []
-        self.z_top = self.terrain.z_range()[1]
         for o in self.world.objects:
             cls = o['class']
             name = o['name']
@@ -156,7 +148,6 @@ class Simulator:
                 uid = self._static(shape, (o['x'], o['y'], z),
                                    pb.getQuaternionFromEuler((0, 0, o['yaw'])))
                 self.body_info[uid] = (ObjectClass.ROCK, name)
-                self.z_top = max(self.z_top, z + o['size'][2] / 2)
             elif cls == 'tree':
                 g = float(self.terrain.height_at(o['x'], o['y']))
                 r = o['trunk_radius']
@@ -169,7 +160,6 @@ class Simulator:
                 cz = g + o['canopy_height']
                 self.spheres.append((o['x'], o['y'], cz, o['canopy_radius'], o['canopy_density'],
                                      ObjectClass.CANOPY))
-                self.z_top = max(self.z_top, cz + o['canopy_radius'])
             elif cls == 'grass':
                 g = float(self.terrain.height_at(o['x'], o['y']))
                 z_lo = self._ground_min(o['x'], o['y'], o['radius']) - 0.3
@@ -185,7 +175,6 @@ class Simulator:
                     o['y'] + o['radius'] * np.sin(np.linspace(0, 6.3, 8))))) + o['height'])
                 self.cylinders.append((o['x'], o['y'], o['radius'], z_lo, zmax, o['density'],
                                        ObjectClass.GRASS, o['height']))
-                self.z_top = max(self.z_top, zmax)
             elif cls in ('fence', 'barrier'):
                 cid = ObjectClass.FENCE if cls == 'fence' else ObjectClass.BARRIER
                 pts = np.asarray(o['points'])
@@ -209,7 +198,6 @@ class Simulator:
                         uid = self._static(shape, (m[0], m[1], (z_lo + z_hi) / 2),
                                            pb.getQuaternionFromEuler((0, 0, yaw)))
                         self.body_info[uid] = (cid, name)
-                        self.z_top = max(self.z_top, z_hi)
             elif cls == 'box':
                 sx, sy, sz = o['size']
                 g = self._ground_min(o['x'], o['y'], math.hypot(sx, sy) / 2)
@@ -220,7 +208,6 @@ class Simulator:
                 uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2),
                                    pb.getQuaternionFromEuler((0, 0, o['yaw'])))
                 self.body_info[uid] = (ObjectClass.BOX, name)
-                self.z_top = max(self.z_top, z_hi)
             elif cls == 'cylinder':
                 g = self._ground_min(o['x'], o['y'], o['radius'])
                 z_lo = g + o['z'] - (0.3 if o['z'] <= 0 else 0.0)
@@ -229,7 +216,6 @@ class Simulator:
                                                 height=z_hi - z_lo, physicsClientId=c)
                 uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
                 self.body_info[uid] = (ObjectClass.CYLINDER, name)
-                self.z_top = max(self.z_top, z_hi)
             elif cls == 'puddle':
                 self.puddles.append((o['x'], o['y'], o['radius']))
             elif cls == 'ditch':
@@ -244,11 +230,6 @@ class Simulator:
         self.puddle_arr = np.array(self.puddles).reshape(-1, 3)
         self.ditch_arr = np.array([(d['x'], d['y'], math.hypot(d['length'], d['width']) / 2)
                                    for d in self.ditches]).reshape(-1, 3)
-
-    def _world_box(self):
-        hx, hy = self.world.extent[0] / 2 + 1.0, self.world.extent[1] / 2 + 1.0
-        zmin = self.terrain.z_range()[0]
-        return (np.array([-hx, -hy, zmin - 1.0]), np.array([hx, hy, self.z_top + 0.5]))
 
     # --- robot ------------------------------------------------------------------------
     def _load_robot(self, urdf_path):
@@ -457,22 +438,6 @@ class Simulator:
                                     gc['noise_std'] if self.noise else 0.0, gc['resolution'],
                                     gc['altitude_noise_std'] if self.noise else 0.0, self.rng)
         self.cos_max_slope = math.cos(self.cfg['ground_truth']['max_traversable_slope'])
-        self._profile_d = np.arange(0.25, lc['range_max'] + 0.5, 0.5)
-        if self.terrain.is_plane:
-            self._zmax_grid = None
-        else:  # terrain maxima over 1 m cells, dilated by one cell
-            t = self.terrain
-            k = max(1, int(round(1.0 / t.res)))
-            h = t.heights
-            ny, nx = (h.shape[0] + k - 1) // k, (h.shape[1] + k - 1) // k
-            pad = np.full((ny * k, nx * k), -np.inf)
-            pad[:h.shape[0], :h.shape[1]] = h
-            g = pad.reshape(ny, k, nx, k).max(axis=(1, 3))
-            gp = np.pad(g, 1, mode='edge')
-            self._zmax_grid = np.max([gp[1 + dj:1 + dj + ny, 1 + di:1 + di + nx]
-                                      for dj in (-1, 0, 1) for di in (-1, 0, 1)], axis=0)
-            self._zmax_origin = (t.x0, t.y0, k * t.res)
-        self.solid_bounds = np.array(self._solid_bounds).reshape(-1, 4)
         self.class_lut = np.zeros(max(self.body_info) + 2, dtype=np.uint8)
         for uid, (cls, _) in self.body_info.items():
             self.class_lut[uid] = cls
@@ -589,55 +554,6 @@ class Simulator:
         self.scans_completed += 1
         return Scan(t0, ranges, labels, classes, half_turn, completes)
 
-    def _may_hit(self, origins, dirs, t_end):
-        """False for rising rays that pass above everything solid near the scanning plane.
-
-        pybullet spends about a microsecond on every ray, even one into the sky, so those are
-        not cast. Conservative: a height profile along each half of the scanning plane (terrain
-        maxima over +-1 m, tops of objects near the plane) must stay below the ray.
-        """
-        n = len(dirs)
-        o = origins[0]
-        u = dirs[(n - 1) * 3 // 4, :2]
-        u = u / max(np.linalg.norm(u), 1e-9)
-        d = self._profile_d
-        prof = np.full((2, len(d)), -np.inf)
-        for side, sgn in enumerate((1.0, -1.0)):
-            px = o[0] + sgn * u[0] * d
-            py = o[1] + sgn * u[1] * d
-            if self._zmax_grid is None:
-                prof[side] = 0.0
-            else:
-                g, (gx0, gy0, gres) = self._zmax_grid, self._zmax_origin
-                i = np.clip(((px - gx0) / gres).astype(int), 0, g.shape[1] - 1)
-                j = np.clip(((py - gy0) / gres).astype(int), 0, g.shape[0] - 1)
-                prof[side] = g[j, i]
-        if len(self.solid_bounds):
-            b = self.solid_bounds
-            rel = b[:, :2] - o[:2]
-            along = rel @ u
-            across = np.abs(rel @ np.array([-u[1], u[0]]))
-            near = across < b[:, 2] + 0.05 * self.cfg['laser']['range_max'] + 0.5
-            if near.any():
-                al, r, top = np.abs(along[near]), b[near, 2], b[near, 3]
-                sel = ((d[None, :] + 0.25 >= (al - r - 1.0)[:, None])
-                       & (d[None, :] - 0.25 <= (al + r + 1.0)[:, None]))
-                z = np.where(sel, top[:, None], -np.inf)
-                for side, on in enumerate((along[near] >= 0, along[near] < 0)):
-                    if on.any():
-                        prof[side] = np.maximum(prof[side], z[on].max(axis=0))
-        may = dirs[:, 2] <= 0.0  # falling rays always meet the ground
-        up = np.nonzero(~may)[0]
-        du, ou = dirs[up], origins[up]
-        h = np.hypot(du[:, 0], du[:, 1])
-        side = (du[:, :2] @ u < 0).astype(int)
-        slope = du[:, 2] / np.maximum(h, 1e-9)  # vertical rays: huge, finite
-        d_lo = np.maximum(d - 0.25, 0.0)
-        z_ray = ou[:, 2:3] + d_lo[None, :] * slope[:, None]
-        below = (z_ray <= prof[side] + 0.05) & (d_lo[None, :] <= (t_end[up] * h)[:, None])
-        may[up] = below.any(axis=1)
-        return may
-
     def _near(self, origins, dirs, centres, radii):
         """Which things (centre (m, 2), radius (m,)) a scan could touch: within range of the
         scanner and close to its vertical scanning plane (turning by < 0.05 rad per scan)."""
@@ -661,7 +577,7 @@ class Simulator:
         uid = np.full(n, -1)
         normal_z = np.ones(n)
         cos_inc = np.ones(n)
-        idx = np.nonzero((t_end > 1e-6) & self._may_hit(origins, dirs, t_end))[0]
+        idx = np.arange(n)
         if len(idx):
             res = pb.rayTestBatch(origins[idx], origins[idx] + dirs[idx] * t_end[idx, None],
                                   numThreads=lc['ray_threads'], collisionFilterMask=SOLID,
