@@ -4,7 +4,10 @@ Simulator.step() advances one fixed physics step and returns the sensor readings
 due at that step, as plain Python/numpy data; the ROS node only converts them to messages.
 """
 import math
+import multiprocessing
 import os
+import signal
+from operator import itemgetter
 
 import numpy as np
 import pybullet as pb
@@ -40,42 +43,27 @@ class Scan:
         self.completes_half_turn = completes_half_turn
 
 
-class Simulator:
-    def __init__(self, world, urdf_path, robot_cfg, sim_cfg, seed=0, labels=True, noise=True,
-                 start=None):
-        """start: (x, y, yaw) overriding the world's start pose."""
-        if start is None:
-            start = (world.start['x'], world.start['y'], world.start['yaw'])
+def raw_ray_test(cid, origins, ends):
+    """pybullet's batched ray test as arrays: body uid (-1 none), hit fraction, hit normal."""
+    res = pb.rayTestBatch(origins, ends, collisionFilterMask=SOLID, physicsClientId=cid)
+    n = len(res)
+    uids = np.fromiter(map(itemgetter(0), res), int, n)
+    frac = np.fromiter(map(itemgetter(2), res), float, n)
+    normals = np.array(list(map(itemgetter(4), res))).reshape(n, 3)
+    return uids, frac, normals
+
+
+class SceneBuilder:
+    """The static world (terrain tiles, objects, porous volumes) in pybullet client self.cid."""
+
+    def _build_scene(self, world, sim_cfg):
         self.world = world
         self.cfg = sim_cfg
-        self.robot_cfg = robot_cfg
-        self.labels_on = labels
-        self.noise = noise
-        self.rng = np.random.default_rng(seed)
-        ph = sim_cfg['physics']
-        self.rate = ph['rate']
-        self.dt = 1.0 / self.rate
-        self.k = 0
-        self.cid = pb.connect(pb.DIRECT)
-        c = self.cid
-        pb.setGravity(0, 0, -ph['gravity'], physicsClientId=c)
-        pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=ph['solver_iterations'],
-                                     numSubSteps=0, deterministicOverlappingPairs=1,
-                                     physicsClientId=c)
         self.terrain = build_terrain(world)
         self.body_info = {}  # body uid -> (ObjectClass, name)
         self.grass_bodies = set()
         self._build_terrain_body()
         self._build_objects()
-        self._load_robot(urdf_path)
-        self._setup_sensors()
-        self.k = 0
-        self.susp_force = np.zeros(4)
-        self._susp_qd_prev = np.zeros(4)
-        self._parked = False
-        ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
-        if not ok:
-            raise ValueError('start %s' % msg)
 
     # --- world ------------------------------------------------------------------------
     def _static(self, shape, pos, quat=(0, 0, 0, 1), group=SOLID):
@@ -231,6 +219,66 @@ class Simulator:
         self.ditch_arr = np.array([(d['x'], d['y'], math.hypot(d['length'], d['width']) / 2)
                                    for d in self.ditches]).reshape(-1, 3)
 
+
+class RayScene(SceneBuilder):
+    """The static world alone, for the ray worker process."""
+
+    def __init__(self, world, sim_cfg):
+        self.cid = pb.connect(pb.DIRECT)
+        self._build_scene(world, sim_cfg)
+        pb.performCollisionDetection(physicsClientId=self.cid)
+
+
+def ray_worker(conn, world, sim_cfg):
+    """Process body: build the same static world, answer ray batches until told to stop."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when we stop
+    scene = RayScene(world, sim_cfg)
+    conn.send(sorted(scene.body_info.items()))
+    while True:
+        msg = conn.recv()
+        if msg is None:
+            break
+        conn.send(raw_ray_test(scene.cid, *msg))
+    pb.disconnect(scene.cid)
+
+
+class Simulator(SceneBuilder):
+    def __init__(self, world, urdf_path, robot_cfg, sim_cfg, seed=0, labels=True, noise=True,
+                 start=None):
+        """start: (x, y, yaw) overriding the world's start pose."""
+        if start is None:
+            start = (world.start['x'], world.start['y'], world.start['yaw'])
+        self.world = world
+        self.cfg = sim_cfg
+        self.robot_cfg = robot_cfg
+        self.labels_on = labels
+        self.noise = noise
+        self.rng = np.random.default_rng(seed)
+        ph = sim_cfg['physics']
+        self.rate = ph['rate']
+        self.dt = 1.0 / self.rate
+        self.k = 0
+        self.cid = pb.connect(pb.DIRECT)
+        c = self.cid
+        pb.setGravity(0, 0, -ph['gravity'], physicsClientId=c)
+        pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=ph['solver_iterations'],
+                                     numSubSteps=0, deterministicOverlappingPairs=1,
+                                     physicsClientId=c)
+        self._build_scene(world, sim_cfg)
+        self._worker = None
+        self._pending = None
+        if sim_cfg['laser'].get('ray_worker', False):
+            self._start_worker()
+        self._load_robot(urdf_path)
+        self._setup_sensors()
+        self.k = 0
+        self.susp_force = np.zeros(4)
+        self._susp_qd_prev = np.zeros(4)
+        self._parked = False
+        ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
+        if not ok:
+            raise ValueError('start %s' % msg)
+
     # --- robot ------------------------------------------------------------------------
     def _load_robot(self, urdf_path):
         c = self.cid
@@ -287,6 +335,34 @@ class Simulator:
         self.treads = drive.FirstOrderTreads(self.robot_cfg['tread_time_constant'], self.dt)
         self.spin_rate = math.pi / self.cfg['laser']['half_turn_period']
 
+    def _start_worker(self):
+        """Cast rays in a second process, on its own copy of the static world, so that the
+        next physics steps run while a scan is being cast (one scan of latency)."""
+        ctx = multiprocessing.get_context('spawn')
+        self._conn, child = ctx.Pipe()
+        self._worker = ctx.Process(target=ray_worker, args=(child, self.world, self.cfg),
+                                   daemon=True, name='andabata_ray_worker')
+        self._worker.start()
+        child.close()
+        if sorted(self.body_info.items()) != self._conn.recv():
+            self._stop_worker()
+            raise RuntimeError('ray worker built a different world')
+
+    def _stop_worker(self):
+        if self._worker is None:
+            return
+        try:
+            if self._pending is not None:
+                self._conn.recv()
+            self._conn.send(None)
+        except (OSError, EOFError):
+            pass
+        self._worker.join(2.0)
+        if self._worker.is_alive():
+            self._worker.terminate()
+        self._worker = None
+        self._pending = None
+
     def base_pose(self):
         """Position (3,) and rotation matrix of the base_link frame in the world."""
         p, q = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
@@ -320,6 +396,12 @@ class Simulator:
         self.cmd_time = -math.inf
         self._prev_vel = None
         self._hist = []
+        if self._pending is not None:  # that scan saw the robot before the teleport
+            try:
+                self._conn.recv()
+            except (EOFError, OSError):
+                self._worker = None
+            self._pending = None
         if settle:
             for _ in range(int(round(self.cfg['physics']['settle_time'] * self.rate))):
                 self._physics_step(spin=False)
@@ -462,7 +544,23 @@ class Simulator:
         out = {}
         e = self.every
         if self.time >= (self._scan_index + 1) * self.scan_period - 1e-9:
-            out['scan'] = self._scan()
+            scan, origins, dirs = self._scan()
+            ends = origins + dirs * self.cfg['laser']['range_max']
+            if self._worker is None:
+                self._finish(scan, origins, dirs, raw_ray_test(self.cid, origins, ends))
+                out['scan'] = scan
+            else:  # hand this scan to the worker, publish the one it has cast meanwhile
+                try:
+                    if self._pending is not None:
+                        prev = self._pending
+                        self._finish(*prev, self._conn.recv())
+                        out['scan'] = prev[0]
+                    self._conn.send((origins, ends))
+                    self._pending = (scan, origins, dirs)
+                except (EOFError, OSError):  # the worker died: cast here from now on
+                    self._worker, self._pending = None, None
+                    self._finish(scan, origins, dirs, raw_ray_test(self.cid, origins, ends))
+                    out['scan'] = scan
         if self.k % e['joint_states'] == 0:
             out['joint_states'] = self.joint_states()
         if self.k % e['imu'] == 0:
@@ -546,13 +644,12 @@ class Simulator:
         s = (t0 + np.arange(n) * self.beam_dt - ta) / span
         phi = phia + (phib - phia) * s
         origins, dirs = self.geom.rays(s, phi, pa, ra, pb_, rb)
-        ranges, labels, classes = self.cast(origins, dirs)
         phi_start = phia + (phib - phia) * (t0 - ta) / span
         phi_end = phia + (phib - phia) * (t0 + self.scan_period - ta) / span
         half_turn = int(math.floor(phi_start / math.pi + 1e-9))
         completes = int(math.floor(phi_end / math.pi + 1e-9)) > half_turn
         self.scans_completed += 1
-        return Scan(t0, ranges, labels, classes, half_turn, completes)
+        return Scan(t0, None, None, None, half_turn, completes), origins, dirs
 
     def _near(self, origins, dirs, centres, radii):
         """Which things (centre (m, 2), radius (m,)) a scan could touch: within range of the
@@ -567,31 +664,26 @@ class Simulator:
         return ((np.hypot(rel[:, 0], rel[:, 1]) < rmax + radii + 0.5)
                 & (np.abs(rel @ nh) < radii + 0.05 * rmax + 0.5))
 
-    def cast(self, origins, dirs):
-        """Ranges (float32, +inf no return), PointLabel and ObjectClass per ray."""
+    def _finish(self, scan, origins, dirs, raw):
+        scan.ranges, scan.labels, scan.classes = self.cast(origins, dirs, raw)
+
+    def cast(self, origins, dirs, raw=None):
+        """Ranges (float32, +inf no return), PointLabel and ObjectClass per ray.
+
+        raw: the result of raw_ray_test for these rays out to range_max (cast here if None).
+        """
         lc = self.cfg['laser']
         rmax = lc['range_max']
         n = len(origins)
         t_end = np.full(n, rmax)
-        t_hit = np.full(n, np.inf)
-        uid = np.full(n, -1)
-        normal_z = np.ones(n)
-        cos_inc = np.ones(n)
-        idx = np.arange(n)
-        if len(idx):
-            res = pb.rayTestBatch(origins[idx], origins[idx] + dirs[idx] * t_end[idx, None],
-                                  numThreads=lc['ray_threads'], collisionFilterMask=SOLID,
-                                  physicsClientId=self.cid)
-            uids = np.fromiter((h[0] for h in res), int, len(res))
-            frac = np.fromiter((h[2] for h in res), float, len(res))
-            hit = uids >= 0
-            hi = idx[hit]
-            t_hit[hi] = frac[hit] * t_end[hi]
-            uid[hi] = uids[hit]
-            if hit.any():
-                nrm = np.array([res[k][4] for k in np.nonzero(hit)[0]])
-                normal_z[hi] = nrm[:, 2]
-                cos_inc[hi] = np.abs(np.einsum('ij,ij->i', nrm, dirs[hi]))
+        if raw is None:
+            raw = raw_ray_test(self.cid, origins, origins + dirs * rmax)
+        uids, frac, nrm = raw
+        hit = uids >= 0
+        t_hit = np.where(hit, frac * rmax, np.inf)
+        uid = uids
+        normal_z = np.where(hit, nrm[:, 2], 1.0)
+        cos_inc = np.where(hit, np.abs(np.einsum('ij,ij->i', nrm, dirs)), 1.0)
         cls = np.where(uid >= 0, self.class_lut[np.maximum(uid, 0)], ObjectClass.NONE).astype(np.uint8)
         # puddles: water swallows the beam
         ground = cls == ObjectClass.GROUND
@@ -660,6 +752,7 @@ class Simulator:
         return ranges.astype(np.float32), labels, cls
 
     def close(self):
+        self._stop_worker()
         if self.cid is not None and pb.isConnected(self.cid):
             pb.disconnect(self.cid)
         self.cid = None
