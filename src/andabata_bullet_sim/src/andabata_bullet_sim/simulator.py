@@ -4,7 +4,10 @@ Simulator.step() advances one fixed physics step and returns the sensor readings
 due at that step, as plain Python/numpy data; the ROS node only converts them to messages.
 """
 import math
+import multiprocessing
 import os
+import signal
+from operator import itemgetter
 
 import numpy as np
 import pybullet as pb
@@ -40,43 +43,27 @@ class Scan:
         self.completes_half_turn = completes_half_turn
 
 
-class Simulator:
-    def __init__(self, world, urdf_path, robot_cfg, sim_cfg, seed=0, labels=True, noise=True,
-                 start=None):
-        """start: (x, y, yaw) overriding the world's start pose."""
-        if start is None:
-            start = (world.start['x'], world.start['y'], world.start['yaw'])
+def raw_ray_test(cid, origins, ends):
+    """pybullet's batched ray test as arrays: body uid (-1 none), hit fraction, hit normal."""
+    res = pb.rayTestBatch(origins, ends, collisionFilterMask=SOLID, physicsClientId=cid)
+    n = len(res)
+    uids = np.fromiter(map(itemgetter(0), res), int, n)
+    frac = np.fromiter(map(itemgetter(2), res), float, n)
+    normals = np.array(list(map(itemgetter(4), res))).reshape(n, 3)
+    return uids, frac, normals
+
+
+class SceneBuilder:
+    """The static world (terrain tiles, objects, porous volumes) in pybullet client self.cid."""
+
+    def _build_scene(self, world, sim_cfg):
         self.world = world
         self.cfg = sim_cfg
-        self.robot_cfg = robot_cfg
-        self.labels_on = labels
-        self.noise = noise
-        self.rng = np.random.default_rng(seed)
-        ph = sim_cfg['physics']
-        self.rate = ph['rate']
-        self.dt = 1.0 / self.rate
-        self.k = 0
-        self.cid = pb.connect(pb.DIRECT)
-        c = self.cid
-        pb.setGravity(0, 0, -ph['gravity'], physicsClientId=c)
-        pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=ph['solver_iterations'],
-                                     numSubSteps=0, deterministicOverlappingPairs=1,
-                                     physicsClientId=c)
         self.terrain = build_terrain(world)
         self.body_info = {}  # body uid -> (ObjectClass, name)
         self.grass_bodies = set()
         self._build_terrain_body()
         self._build_objects()
-        self._load_robot(urdf_path)
-        lo, hi = self._world_box()
-        self.box_lo, self.box_hi = lo, hi
-        self._setup_sensors()
-        self.k = 0
-        self.susp_force = np.zeros(4)
-        self._susp_qd_prev = np.zeros(4)
-        ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
-        if not ok:
-            raise ValueError('start %s' % msg)
 
     # --- world ------------------------------------------------------------------------
     def _static(self, shape, pos, quat=(0, 0, 0, 1), group=SOLID):
@@ -89,21 +76,38 @@ class Simulator:
         return uid
 
     def _build_terrain_body(self):
+        """The terrain as a plane or as tiles of height field.
+
+        Tiles have their own bounding boxes, so the broadphase drops the ones a ray passes
+        above: rays get much cheaper than against one world-sized height field.
+        """
         t = self.terrain
         c = self.cid
+        self.terrain_uids = set()
         if t.is_plane:
             shape = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
-            self.terrain_uid = self._static(shape, (0, 0, 0))
-        else:
-            ny, nx = t.heights.shape
-            shape = pb.createCollisionShape(
-                pb.GEOM_HEIGHTFIELD, meshScale=[t.res, t.res, 1.0],
-                heightfieldData=t.heights.ravel().tolist(), numHeightfieldRows=nx,
-                numHeightfieldColumns=ny, physicsClientId=c)
-            zmin, zmax = t.z_range()
-            centre = (t.x0 + (nx - 1) * t.res / 2, t.y0 + (ny - 1) * t.res / 2, (zmin + zmax) / 2)
-            self.terrain_uid = self._static(shape, centre)
-        self.body_info[self.terrain_uid] = (ObjectClass.GROUND, 'terrain')
+            uid = self._static(shape, (0, 0, 0))
+            self.terrain_uids.add(uid)
+            self.body_info[uid] = (ObjectClass.GROUND, 'terrain')
+            return
+        ny, nx = t.heights.shape
+        n = max(2, int(round(self.cfg['physics']['terrain_tile'] / t.res)))
+        for j0 in range(0, ny - 1, n):
+            for i0 in range(0, nx - 1, n):
+                h = t.heights[j0:min(j0 + n, ny - 1) + 1, i0:min(i0 + n, nx - 1) + 1]
+                th, tw = h.shape
+                shape = pb.createCollisionShape(
+                    pb.GEOM_HEIGHTFIELD, meshScale=[t.res, t.res, 1.0],
+                    heightfieldData=h.ravel().tolist(), numHeightfieldRows=tw,
+                    numHeightfieldColumns=th, physicsClientId=c)
+                zmin, zmax = float(h.min()), float(h.max())
+                if zmax - zmin < 1e-6:  # Bullet needs some height range
+                    zmax = zmin + 1e-6
+                centre = (t.x0 + (i0 + (tw - 1) / 2) * t.res, t.y0 + (j0 + (th - 1) / 2) * t.res,
+                          (zmin + zmax) / 2)
+                uid = self._static(shape, centre)
+                self.terrain_uids.add(uid)
+                self.body_info[uid] = (ObjectClass.GROUND, 'terrain')
 
     def _ground_min(self, x, y, radius):
         a = np.linspace(0, 2 * math.pi, 9)[:-1]
@@ -117,7 +121,6 @@ class Simulator:
         self.spheres = []    # porous spheres: (x, y, z, r, density, class)
         self.puddles = []
         self.ditches = []
-        self.z_top = self.terrain.z_range()[1]
         for o in self.world.objects:
             cls = o['class']
             name = o['name']
@@ -133,7 +136,6 @@ class Simulator:
                 uid = self._static(shape, (o['x'], o['y'], z),
                                    pb.getQuaternionFromEuler((0, 0, o['yaw'])))
                 self.body_info[uid] = (ObjectClass.ROCK, name)
-                self.z_top = max(self.z_top, z + o['size'][2] / 2)
             elif cls == 'tree':
                 g = float(self.terrain.height_at(o['x'], o['y']))
                 r = o['trunk_radius']
@@ -146,7 +148,6 @@ class Simulator:
                 cz = g + o['canopy_height']
                 self.spheres.append((o['x'], o['y'], cz, o['canopy_radius'], o['canopy_density'],
                                      ObjectClass.CANOPY))
-                self.z_top = max(self.z_top, cz + o['canopy_radius'])
             elif cls == 'grass':
                 g = float(self.terrain.height_at(o['x'], o['y']))
                 z_lo = self._ground_min(o['x'], o['y'], o['radius']) - 0.3
@@ -162,7 +163,6 @@ class Simulator:
                     o['y'] + o['radius'] * np.sin(np.linspace(0, 6.3, 8))))) + o['height'])
                 self.cylinders.append((o['x'], o['y'], o['radius'], z_lo, zmax, o['density'],
                                        ObjectClass.GRASS, o['height']))
-                self.z_top = max(self.z_top, zmax)
             elif cls in ('fence', 'barrier'):
                 cid = ObjectClass.FENCE if cls == 'fence' else ObjectClass.BARRIER
                 pts = np.asarray(o['points'])
@@ -186,7 +186,6 @@ class Simulator:
                         uid = self._static(shape, (m[0], m[1], (z_lo + z_hi) / 2),
                                            pb.getQuaternionFromEuler((0, 0, yaw)))
                         self.body_info[uid] = (cid, name)
-                        self.z_top = max(self.z_top, z_hi)
             elif cls == 'box':
                 sx, sy, sz = o['size']
                 g = self._ground_min(o['x'], o['y'], math.hypot(sx, sy) / 2)
@@ -197,7 +196,6 @@ class Simulator:
                 uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2),
                                    pb.getQuaternionFromEuler((0, 0, o['yaw'])))
                 self.body_info[uid] = (ObjectClass.BOX, name)
-                self.z_top = max(self.z_top, z_hi)
             elif cls == 'cylinder':
                 g = self._ground_min(o['x'], o['y'], o['radius'])
                 z_lo = g + o['z'] - (0.3 if o['z'] <= 0 else 0.0)
@@ -206,7 +204,6 @@ class Simulator:
                                                 height=z_hi - z_lo, physicsClientId=c)
                 uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
                 self.body_info[uid] = (ObjectClass.CYLINDER, name)
-                self.z_top = max(self.z_top, z_hi)
             elif cls == 'puddle':
                 self.puddles.append((o['x'], o['y'], o['radius']))
             elif cls == 'ditch':
@@ -219,11 +216,68 @@ class Simulator:
         self.sph_arr = sph
         self.sph_class = np.array([s[5] for s in self.spheres], dtype=np.uint8)
         self.puddle_arr = np.array(self.puddles).reshape(-1, 3)
+        self.ditch_arr = np.array([(d['x'], d['y'], math.hypot(d['length'], d['width']) / 2)
+                                   for d in self.ditches]).reshape(-1, 3)
 
-    def _world_box(self):
-        hx, hy = self.world.extent[0] / 2 + 1.0, self.world.extent[1] / 2 + 1.0
-        zmin = self.terrain.z_range()[0]
-        return (np.array([-hx, -hy, zmin - 1.0]), np.array([hx, hy, self.z_top + 0.5]))
+
+class RayScene(SceneBuilder):
+    """The static world alone, for the ray worker process."""
+
+    def __init__(self, world, sim_cfg):
+        self.cid = pb.connect(pb.DIRECT)
+        self._build_scene(world, sim_cfg)
+        pb.performCollisionDetection(physicsClientId=self.cid)
+
+
+def ray_worker(conn, world, sim_cfg):
+    """Process body: build the same static world, answer ray batches until told to stop."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when we stop
+    scene = RayScene(world, sim_cfg)
+    conn.send(sorted(scene.body_info.items()))
+    while True:
+        msg = conn.recv()
+        if msg is None:
+            break
+        conn.send(raw_ray_test(scene.cid, *msg))
+    pb.disconnect(scene.cid)
+
+
+class Simulator(SceneBuilder):
+    def __init__(self, world, urdf_path, robot_cfg, sim_cfg, seed=0, labels=True, noise=True,
+                 start=None):
+        """start: (x, y, yaw) overriding the world's start pose."""
+        if start is None:
+            start = (world.start['x'], world.start['y'], world.start['yaw'])
+        self.world = world
+        self.cfg = sim_cfg
+        self.robot_cfg = robot_cfg
+        self.labels_on = labels
+        self.noise = noise
+        self.rng = np.random.default_rng(seed)
+        ph = sim_cfg['physics']
+        self.rate = ph['rate']
+        self.dt = 1.0 / self.rate
+        self.k = 0
+        self.cid = pb.connect(pb.DIRECT)
+        c = self.cid
+        pb.setGravity(0, 0, -ph['gravity'], physicsClientId=c)
+        pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=ph['solver_iterations'],
+                                     numSubSteps=0, deterministicOverlappingPairs=1,
+                                     physicsClientId=c)
+        self._build_scene(world, sim_cfg)
+        self._worker = None
+        self._pending = None
+        if sim_cfg['laser'].get('ray_worker', False):
+            self._start_worker()
+        self._load_robot(urdf_path)
+        self._setup_sensors()
+        self.k = 0
+        self.susp_force = np.zeros(4)
+        self._susp_qd_prev = np.zeros(4)
+        self._parked = False
+        ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
+        if not ok:
+            raise ValueError('start %s' % msg)
 
     # --- robot ------------------------------------------------------------------------
     def _load_robot(self, urdf_path):
@@ -281,6 +335,34 @@ class Simulator:
         self.treads = drive.FirstOrderTreads(self.robot_cfg['tread_time_constant'], self.dt)
         self.spin_rate = math.pi / self.cfg['laser']['half_turn_period']
 
+    def _start_worker(self):
+        """Cast rays in a second process, on its own copy of the static world, so that the
+        next physics steps run while a scan is being cast (one scan of latency)."""
+        ctx = multiprocessing.get_context('spawn')
+        self._conn, child = ctx.Pipe()
+        self._worker = ctx.Process(target=ray_worker, args=(child, self.world, self.cfg),
+                                   daemon=True, name='andabata_ray_worker')
+        self._worker.start()
+        child.close()
+        if sorted(self.body_info.items()) != self._conn.recv():
+            self._stop_worker()
+            raise RuntimeError('ray worker built a different world')
+
+    def _stop_worker(self):
+        if self._worker is None:
+            return
+        try:
+            if self._pending is not None:
+                self._conn.recv()
+            self._conn.send(None)
+        except (OSError, EOFError):
+            pass
+        self._worker.join(2.0)
+        if self._worker.is_alive():
+            self._worker.terminate()
+        self._worker = None
+        self._pending = None
+
     def base_pose(self):
         """Position (3,) and rotation matrix of the base_link frame in the world."""
         p, q = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
@@ -313,12 +395,19 @@ class Simulator:
         self.cmd = (0.0, 0.0)
         self.cmd_time = -math.inf
         self._prev_vel = None
-        self._scan_start = None
+        self._hist = []
+        if self._pending is not None:  # that scan saw the robot before the teleport
+            try:
+                self._conn.recv()
+            except (EOFError, OSError):
+                self._worker = None
+            self._pending = None
         if settle:
             for _ in range(int(round(self.cfg['physics']['settle_time'] * self.rate))):
                 self._physics_step(spin=False)
             pb.resetJointState(r, self.spin_j, 0.0, 0.0, physicsClientId=c)
             self.k = 0
+            self._hist = []
             self.cmd_time = -math.inf
             self.scans_completed = 0
         return True, 'robot at (%.2f, %.2f), yaw %.2f rad' % (x, y, yaw)
@@ -367,7 +456,16 @@ class Simulator:
                            - ph['suspension_damping'] * qd_mean)
         pb.setJointMotorControlArray(r, self.susp_j, pb.TORQUE_CONTROL, forces=self.susp_force.tolist(),
                                      physicsClientId=c)
-        self._tyre_forces()
+        parked = sl == 0.0 and sr == 0.0 and abs(vl) < 1e-3 and abs(vr) < 1e-3
+        if parked != self._parked:
+            # stopped treads hold the robot with Bullet's static friction: the regularised
+            # law alone would let a parked robot creep down a slope
+            self._parked = parked
+            for j in self.wheel_j:
+                pb.changeDynamics(r, j, lateralFriction=ph['friction'] if parked else 0.0,
+                                  physicsClientId=c)
+        if not parked:
+            self._tyre_forces()
         pb.stepSimulation(physicsClientId=c)
 
     def _tyre_forces(self):
@@ -379,7 +477,8 @@ class Simulator:
         The normal forces are those of the previous step.
         """
         c, r = self.cid, self.robot
-        cps = pb.getContactPoints(bodyA=r, bodyB=self.terrain_uid, physicsClientId=c)
+        cps = [cp for cp in pb.getContactPoints(bodyA=r, physicsClientId=c)
+               if cp[2] in self.terrain_uids]
         if not cps:
             return
         mu = self.cfg['physics']['friction']
@@ -411,7 +510,7 @@ class Simulator:
         self.angles = lidar.beam_angles(lc['angle_min'], lc['angle_max'], lc['beams'])
         self.geom = lidar.BeamGeometry(self.angles, self.r_mount_laser, self.p_base_laser)
         self.every = {s: int(round(self.rate / self.cfg[s]['rate']))
-                      for s in ('laser', 'joint_states', 'imu', 'gps', 'ground_truth')}
+                      for s in ('joint_states', 'imu', 'gps', 'ground_truth')}
         self.every['collisions'] = int(round(self.rate / self.cfg['ground_truth']['collision_rate']))
         self.scan_period = 1.0 / lc['rate']
         self.beam_dt = lc['time_increment']
@@ -428,17 +527,40 @@ class Simulator:
     def spin_angle(self):
         return pb.getJointState(self.robot, self.spin_j, physicsClientId=self.cid)[0]
 
+    def _record(self):
+        """Keep the last few (time, base position, rotation, spin angle) for the scanner."""
+        p, r, _ = self.base_pose()
+        self._hist.append((self.time, p, r, self.spin_angle()))
+        del self._hist[:-6]
+
     def step(self):
         """Advance one physics step; return {name: reading} of what falls due now."""
-        if self._scan_start is None:
-            p, r, _ = self.base_pose()
-            self._scan_start = (p, r, self.spin_angle())
+        if not self._hist:
+            self._record()
+            self._scan_index = int(math.ceil(self.time / self.scan_period - 1e-9))
         self._physics_step()
         self.k += 1
+        self._record()
         out = {}
         e = self.every
-        if self.k % e['laser'] == 0:
-            out['scan'] = self._scan()
+        if self.time >= (self._scan_index + 1) * self.scan_period - 1e-9:
+            scan, origins, dirs = self._scan()
+            ends = origins + dirs * self.cfg['laser']['range_max']
+            if self._worker is None:
+                self._finish(scan, origins, dirs, raw_ray_test(self.cid, origins, ends))
+                out['scan'] = scan
+            else:  # hand this scan to the worker, publish the one it has cast meanwhile
+                try:
+                    if self._pending is not None:
+                        prev = self._pending
+                        self._finish(*prev, self._conn.recv())
+                        out['scan'] = prev[0]
+                    self._conn.send((origins, ends))
+                    self._pending = (scan, origins, dirs)
+                except (EOFError, OSError):  # the worker died: cast here from now on
+                    self._worker, self._pending = None, None
+                    self._finish(scan, origins, dirs, raw_ray_test(self.cid, origins, ends))
+                    out['scan'] = scan
         if self.k % e['joint_states'] == 0:
             out['joint_states'] = self.joint_states()
         if self.k % e['imu'] == 0:
@@ -498,7 +620,7 @@ class Simulator:
         out = {}
         for cp in pb.getContactPoints(bodyA=self.robot, physicsClientId=self.cid):
             other = cp[2]
-            if other == self.terrain_uid or other == self.robot:
+            if other in self.terrain_uids or other == self.robot:
                 continue
             cls, name = self.body_info.get(other, (ObjectClass.NONE, 'unknown'))
             prev = out.get(name)
@@ -507,89 +629,115 @@ class Simulator:
         return list(out.values())
 
     def _scan(self):
-        lc = self.cfg['laser']
-        p1, r1, _ = self.base_pose()
-        phi1 = self.spin_angle()
-        p0, r0, phi0 = self._scan_start
-        self._scan_start = (p1, r1, phi1)
-        n = len(self.angles)
-        t_beam = np.arange(n) * self.beam_dt  # after the scan's first beam
-        s = t_beam / self.scan_period
-        phi = phi0 + (phi1 - phi0) * s
-        origins, dirs = self.geom.rays(s, phi, p0, r0, p1, r1)
-        ranges, labels, classes = self.cast(origins, dirs)
-        stamp = self.time - self.scan_period
-        half_turn = int(math.floor(phi0 / math.pi + 1e-9))
-        completes = int(math.floor(phi1 / math.pi + 1e-9)) > half_turn
-        self.scans_completed += 1
-        return Scan(stamp, ranges, labels, classes, half_turn, completes)
+        """The 2D scan that began at scan_index * scan_period and has just ended.
 
-    def cast(self, origins, dirs):
-        """Ranges (float32, +inf no return), PointLabel and ObjectClass per ray."""
+        Beam i is fired time_increment * i after the first; each is cast from the base pose and
+        spin angle interpolated between the physics steps around the scan.
+        """
+        t0 = self._scan_index * self.scan_period
+        self._scan_index += 1
+        ta, pa, ra, phia = next(h for h in reversed(self._hist) if h[0] <= t0 + 1e-9) \
+            if self._hist[0][0] <= t0 + 1e-9 else self._hist[0]
+        tb, pb_, rb, phib = self._hist[-1]
+        n = len(self.angles)
+        span = max(tb - ta, 1e-9)
+        s = (t0 + np.arange(n) * self.beam_dt - ta) / span
+        phi = phia + (phib - phia) * s
+        origins, dirs = self.geom.rays(s, phi, pa, ra, pb_, rb)
+        phi_start = phia + (phib - phia) * (t0 - ta) / span
+        phi_end = phia + (phib - phia) * (t0 + self.scan_period - ta) / span
+        half_turn = int(math.floor(phi_start / math.pi + 1e-9))
+        completes = int(math.floor(phi_end / math.pi + 1e-9)) > half_turn
+        self.scans_completed += 1
+        return Scan(t0, None, None, None, half_turn, completes), origins, dirs
+
+    def _near(self, origins, dirs, centres, radii):
+        """Which things (centre (m, 2), radius (m,)) a scan could touch: within range of the
+        scanner and close to its vertical scanning plane (turning by < 0.05 rad per scan)."""
+        if len(centres) == 0:
+            return np.zeros(0, bool)
+        o = origins[0]
+        u = dirs[(len(dirs) - 1) * 3 // 4]  # a horizontal beam: the plane's normal is _|_ to it
+        nh = np.array([-u[1], u[0]]) / max(math.hypot(u[0], u[1]), 1e-9)
+        rel = centres - o[:2]
+        rmax = self.cfg['laser']['range_max']
+        return ((np.hypot(rel[:, 0], rel[:, 1]) < rmax + radii + 0.5)
+                & (np.abs(rel @ nh) < radii + 0.05 * rmax + 0.5))
+
+    def _finish(self, scan, origins, dirs, raw):
+        scan.ranges, scan.labels, scan.classes = self.cast(origins, dirs, raw)
+
+    def cast(self, origins, dirs, raw=None):
+        """Ranges (float32, +inf no return), PointLabel and ObjectClass per ray.
+
+        raw: the result of raw_ray_test for these rays out to range_max (cast here if None).
+        """
         lc = self.cfg['laser']
         rmax = lc['range_max']
         n = len(origins)
-        t_end = lidar.clip_to_box(origins, dirs, rmax, self.box_lo, self.box_hi)
-        cast = t_end > 1e-6
-        ends = origins + dirs * t_end[:, None]
-        t_hit = np.full(n, np.inf)
-        uid = np.full(n, -1)
-        normal_z = np.ones(n)
-        idx = np.nonzero(cast)[0]
-        if len(idx):
-            res = pb.rayTestBatch(origins[idx].tolist(), ends[idx].tolist(),
-                                  collisionFilterMask=SOLID, physicsClientId=self.cid)
-            uids = np.fromiter((h[0] for h in res), int, len(res))
-            frac = np.fromiter((h[2] for h in res), float, len(res))
-            hit = uids >= 0
-            hi = idx[hit]
-            t_hit[hi] = frac[hit] * t_end[hi]
-            uid[hi] = uids[hit]
-            if self.labels_on:
-                normal_z[hi] = [res[k][4][2] for k in np.nonzero(hit)[0]]
+        t_end = np.full(n, rmax)
+        if raw is None:
+            raw = raw_ray_test(self.cid, origins, origins + dirs * rmax)
+        uids, frac, nrm = raw
+        hit = uids >= 0
+        t_hit = np.where(hit, frac * rmax, np.inf)
+        uid = uids
+        normal_z = np.where(hit, nrm[:, 2], 1.0)
+        cos_inc = np.where(hit, np.abs(np.einsum('ij,ij->i', nrm, dirs)), 1.0)
         cls = np.where(uid >= 0, self.class_lut[np.maximum(uid, 0)], ObjectClass.NONE).astype(np.uint8)
         # puddles: water swallows the beam
-        ground = uid == self.terrain_uid
+        ground = cls == ObjectClass.GROUND
         puddle = np.zeros(n, bool)
         ditch = np.zeros(n, bool)
         if ground.any() and (len(self.puddle_arr) or self.ditches):
             g = np.nonzero(ground)[0]
             hp = origins[g] + dirs[g] * t_hit[g, None]
-            for x, y, rad in self.puddle_arr:
+            near_p = self._near(origins, dirs, self.puddle_arr[:, :2], self.puddle_arr[:, 2])
+            for x, y, rad in self.puddle_arr[near_p]:
                 puddle[g[(hp[:, 0] - x) ** 2 + (hp[:, 1] - y) ** 2 <= rad * rad]] = True
-            for d in self.ditches:
+            near_d = self._near(origins, dirs, self.ditch_arr[:, :2], self.ditch_arr[:, 2])
+            for d in (d for d, ok in zip(self.ditches, near_d) if ok):
                 ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.terrain.res)]] = True
         # porous volumes: tall grass and foliage
         limit = np.minimum(t_hit, t_end)
-        if len(self.cyl_arr):
-            ca = self.cyl_arr
+        near_c = self._near(origins, dirs, self.cyl_arr[:, :2], self.cyl_arr[:, 2])
+        if near_c.any():
+            ca = self.cyl_arr[near_c]
+            cyl_class = self.cyl_class[near_c]
+            cyl_height = self.cyl_height[near_c]
             t_in, t_out = lidar.cylinder_interval(origins, dirs, ca[:, 0], ca[:, 1], ca[:, 2],
                                                   ca[:, 3], ca[:, 4])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, ca[:, 5], limit, self.rng)
             got = np.nonzero(kv >= 0)[0]
             if len(got):  # the grass top follows the terrain
                 hp = origins[got] + dirs[got] * tv[got, None]
-                top = self.terrain.height_at(hp[:, 0], hp[:, 1]) + self.cyl_height[kv[got]]
+                top = self.terrain.height_at(hp[:, 0], hp[:, 1]) + cyl_height[kv[got]]
                 bad = got[hp[:, 2] > top]
                 kv[bad] = -1
                 tv[bad] = np.inf
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = self.cyl_class[kv[take]]
+            cls[take] = cyl_class[kv[take]]
             puddle[take] = ditch[take] = False
             limit = np.minimum(limit, tv)
-        if len(self.sph_arr):
-            sa = self.sph_arr
+        near_s = self._near(origins, dirs, self.sph_arr[:, :2], self.sph_arr[:, 3])
+        if near_s.any():
+            sa = self.sph_arr[near_s]
+            sph_class = self.sph_class[near_s]
             t_in, t_out = lidar.sphere_interval(origins, dirs, sa[:, 0:3], sa[:, 3])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, sa[:, 4], limit, self.rng)
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = self.sph_class[kv[take]]
+            cls[take] = sph_class[kv[take]]
             puddle[take] = ditch[take] = False
         cls[ditch] = ObjectClass.DITCH
         cls[puddle] = ObjectClass.PUDDLE
         ranges = t_hit.copy()
         ret = np.isfinite(ranges) & ~puddle
+        if self.noise:  # surfaces seen at grazing incidence return too little light
+            lo, hi_ = math.cos(lc['dropout_incidence_none']), math.cos(lc['dropout_incidence_full'])
+            p = np.clip((cos_inc - lo) / (hi_ - lo), 0.0, 1.0)
+            ret &= self.rng.random(n) < p
         if self.noise:
             ranges[ret] += self.rng.normal(0.0, lc['range_noise_std'], int(ret.sum()))
         ranges[~ret] = np.inf
@@ -604,6 +752,7 @@ class Simulator:
         return ranges.astype(np.float32), labels, cls
 
     def close(self):
+        self._stop_worker()
         if self.cid is not None and pb.isConnected(self.cid):
             pb.disconnect(self.cid)
         self.cid = None
