@@ -1,8 +1,8 @@
 """The random forest that labels points traversable / nontraversable, and its model file.
 
-The model file is a gzip'd pickle of a dict with the forest, the names of the features it
-expects (cloud field names, in column order), its hyper-parameters and the scikit-learn
-version that wrote it. A pickled forest is only safe to load with the scikit-learn minor
+The model file is gzip'd: a pickled header dict (the names of the features the forest expects
+= cloud field names in column order, its hyper-parameters, the scikit-learn version that wrote
+it), then the pickled forest. A pickled forest is only safe to load with the scikit-learn minor
 version that wrote it (Debian 12 has 1.2, Debian 13 1.4), so `load` retrains the forest from
 the committed training data, with the recorded hyper-parameters and a fixed random_state,
 whenever the versions differ.
@@ -66,11 +66,14 @@ class TraversabilityForest(object):
         return cls(forest, feature_names, params, trained_here=True)
 
     def save(self, path):
-        record = {'format': MODEL_FORMAT, 'sklearn_version': sklearn.__version__,
-                  'feature_names': self.feature_names, 'params': self.params, 'forest': self.forest}
+        # Two pickles in one file: the plain header first, so that `load` can check the
+        # scikit-learn version before it unpickles the forest (which may fail across versions).
+        header = {'format': MODEL_FORMAT, 'sklearn_version': sklearn.__version__,
+                  'feature_names': self.feature_names, 'params': self.params}
         tmp = path + '.tmp'
         with gzip.open(tmp, 'wb', compresslevel=6) as f:
-            pickle.dump(record, f, protocol=4)
+            pickle.dump(header, f, protocol=4)
+            pickle.dump(self.forest, f, protocol=4)
         os.replace(tmp, path)
 
     @classmethod
@@ -83,15 +86,22 @@ class TraversabilityForest(object):
         try:
             with gzip.open(path, 'rb') as f:
                 header = pickle.load(f)
+                if not isinstance(header, dict) or header.get('format') != MODEL_FORMAT:
+                    raise ModelError('model file %s is not an andabata_perception model (format %d); %s'
+                                     % (path, MODEL_FORMAT, REBUILD_HINT))
+                same_version = _minor_version(header['sklearn_version']) == _minor_version(sklearn.__version__)
+                forest = pickle.load(f) if same_version else None
+        except ModelError:
+            raise
         except Exception as e:  # a corrupt or foreign file can fail in many ways
             raise ModelError('model file %s is unreadable (%s: %s); %s'
                              % (path, type(e).__name__, e, REBUILD_HINT))
-        if not isinstance(header, dict) or header.get('format') != MODEL_FORMAT:
-            raise ModelError('model file %s is not an andabata_perception model (format %d); %s'
-                             % (path, MODEL_FORMAT, REBUILD_HINT))
         names, params = header['feature_names'], header['params']
-        if _minor_version(header['sklearn_version']) == _minor_version(sklearn.__version__):
-            return cls(header['forest'], names, params)
+        if same_version:
+            if not isinstance(forest, RandomForestClassifier):
+                raise ModelError('model file %s holds a %s, not a random forest; %s'
+                                 % (path, type(forest).__name__, REBUILD_HINT))
+            return cls(forest, names, params)
         # Different scikit-learn: refit on the committed data, same hyper-parameters and seed.
         if training_data_path is None or not os.path.isfile(training_data_path):
             raise ModelError('model file %s was written by scikit-learn %s (installed: %s) and the training '

@@ -69,6 +69,16 @@ def test_corrupt_model_names_file_and_command(tmp_path):
         pickle.dump({'something': 'else'}, f)
     with pytest.raises(ModelError):
         TraversabilityForest.load(str(path))
+    # A valid header followed by a truncated forest.
+    x, y = synthetic(200)
+    TraversabilityForest.fit(x, y, NAMES, PARAMS).save(str(path))
+    with gzip.open(str(path), 'rb') as f:
+        raw = f.read()
+    with gzip.open(str(path), 'wb') as f:
+        f.write(raw[:len(raw) // 2])
+    with pytest.raises(ModelError) as e:
+        TraversabilityForest.load(str(path))
+    assert 'unreadable' in str(e.value)
 
 
 def test_other_sklearn_version_refits_from_training_data(tmp_path, monkeypatch):
@@ -77,6 +87,12 @@ def test_other_sklearn_version_refits_from_training_data(tmp_path, monkeypatch):
     write_data(data, x, y)
     path = str(tmp_path / 'model.pkl.gz')
     TraversabilityForest.fit(x, y, NAMES, PARAMS).save(path)
+    # A forest another scikit-learn pickled may not even unpickle here: it must not be touched.
+    with gzip.open(path, 'rb') as f:
+        header = pickle.load(f)
+    with gzip.open(path, 'wb') as f:
+        pickle.dump(header, f, protocol=4)
+        f.write(b'not a forest this version can read')
     # Pretend the model came from another scikit-learn (as a Debian 12 model on Debian 13).
     monkeypatch.setattr(tf_mod.sklearn, '__version__', '0.99.0')
     messages = []
