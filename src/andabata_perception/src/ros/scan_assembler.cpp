@@ -32,9 +32,9 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
 {
   fixed_frame_ = requiredParam<std::string>(pnh, "fixed_frame", "odom");
   joint_name_ = requiredParam<std::string>(pnh, "joint_name", "laser_rotation");
-  tf_wait_ = requiredParam(pnh, "tf_wait", 0.5);
+  tf_wait_ = requiredParam(pnh, "tf_wait", 1.0);
   expect_labels_ = requiredParam(pnh, "expect_labels", false);
-  label_wait_ = requiredParam(pnh, "label_wait", 0.5);
+  label_wait_ = requiredParam(pnh, "label_wait", 1.0);
   publish_partial_ = requiredParam(pnh, "publish_partial", false);
   min_scans_ = requiredParam(pnh, "min_scans", 10);
   if (tf_wait_ <= 0.0 || label_wait_ < 0.0 || min_scans_ < 1)
