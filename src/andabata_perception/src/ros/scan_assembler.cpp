@@ -39,9 +39,9 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
   min_scans_ = requiredParam(pnh, "min_scans", 10);
   if (tf_wait_ <= 0.0 || label_wait_ < 0.0 || min_scans_ < 1)
   {
-    ROS_ERROR("scan_assembler: tf_wait must be > 0, label_wait >= 0, min_scans >= 1; using 0.5 s, 0.5 s, 10");
-    tf_wait_ = 0.5;
-    label_wait_ = 0.5;
+    ROS_ERROR("scan_assembler: tf_wait must be > 0, label_wait >= 0, min_scans >= 1; using 1 s, 1 s, 10");
+    tf_wait_ = 1.0;
+    label_wait_ = 1.0;
     min_scans_ = 10;
   }
 
