@@ -4,9 +4,10 @@
 .venv/bin/python3 src/andabata_bullet_sim/bench/bench_sim.py --out FILE
 writes {"sim.rtf_sensors": ..., "sim.points_per_half_turn": ..., ...}: medians over repeats,
 headless, default world, the robot driving at 0.3 m/s on a gentle slalom, labels on.
-sim.rtf_sensors is simulated time over wall time; sim.rtf_sensors_cpu over this process's CPU
-time (what an unloaded machine would give), and sim.rtf_physics_only is the baseline of the
-same run with the sensors off.
+sim.rtf_sensors is simulated time over wall time (the target: >= 10); sim.rtf_sensors_main_cpu
+is over the CPU time of the main process only (the ray worker runs beside it), a figure less
+disturbed by other load on the machine; sim.rtf_physics_only is the baseline of the same run
+with the sensors off.
 """
 import argparse
 import json
@@ -61,7 +62,7 @@ def main():
         sim.reset_pose(w.start['x'], w.start['y'], w.start['yaw'])
         base.append(run(sim, args.seconds / 2, sensors=False)[0])
     result = {'sim.rtf_sensors': round(float(np.median(rtf)), 2),
-              'sim.rtf_sensors_cpu': round(float(np.median(rtf_cpu)), 2),
+              'sim.rtf_sensors_main_cpu': round(float(np.median(rtf_cpu)), 2),
               'sim.rtf_physics_only': round(float(np.median(base)), 2),
               'sim.points_per_half_turn': int(np.median(points)) if points else 0}
     sim.close()
