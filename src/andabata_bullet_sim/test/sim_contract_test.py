@@ -56,19 +56,22 @@ class SimContract(unittest.TestCase):
             self.assertIn(name, js.name)
 
     def test_labels_line_up_with_scans(self):
-        scans = {m.header.stamp.to_nsec(): m for m in self.msgs["scan"]}
-        matched = 0
-        for lab in self.msgs['labels']:
-            s = scans.get(lab.header.stamp.to_nsec())
-            if s is None:
-                continue
-            matched += 1
+        scan_list, label_list = list(self.msgs['scan']), list(self.msgs['labels'])
+        scans = {m.header.stamp.to_nsec(): m for m in scan_list}
+        labels = {m.header.stamp.to_nsec(): m for m in label_list}
+        # both streams are still arriving: compare where both snapshots overlap
+        lo = max(min(scans), min(labels))
+        hi = min(max(scans), max(labels))
+        window = [t for t in labels if lo <= t <= hi]
+        self.assertGreater(len(window), 50)
+        self.assertEqual(sorted(window), sorted(t for t in scans if lo <= t <= hi))
+        for t in window:
+            s, lab = scans[t], labels[t]
+            self.assertEqual(lab.header.frame_id, s.header.frame_id)
             self.assertEqual(len(lab.labels), len(s.ranges))
             self.assertEqual(len(lab.object_classes), len(s.ranges))
-            for r, l in zip(s.ranges, bytearray(lab.labels)):
-                self.assertEqual(l == 0, not math.isfinite(r))
-        self.assertGreater(matched, 0.9 * len(self.msgs["labels"]))
-        self.assertGreater(matched, 50)
+            for r, label in zip(s.ranges, bytearray(lab.labels)):
+                self.assertEqual(label == 0, not math.isfinite(r))
 
     def test_watchdog_stops_the_robot(self):
         pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)

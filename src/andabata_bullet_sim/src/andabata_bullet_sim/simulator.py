@@ -4,9 +4,12 @@ Simulator.step() advances one fixed physics step and returns the sensor readings
 due at that step, as plain Python/numpy data; the ROS node only converts them to messages.
 """
 import math
-import multiprocessing
 import os
 import signal
+import socket
+import subprocess
+import sys
+from multiprocessing.connection import Connection
 from operator import itemgetter
 
 import numpy as np
@@ -229,17 +232,21 @@ class RayScene(SceneBuilder):
         pb.performCollisionDetection(physicsClientId=self.cid)
 
 
-def ray_worker(conn, world, sim_cfg):
-    """Process body: build the same static world, answer ray batches until told to stop."""
+def ray_worker(fd):
+    """Body of the ray worker process (started by Simulator with `python -c`): receive the
+    world, build the same static scene, answer ray batches until told to stop or orphaned."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when we stop
-    scene = RayScene(world, sim_cfg)
-    conn.send(sorted(scene.body_info.items()))
-    while True:
-        msg = conn.recv()
-        if msg is None:
-            break
-        conn.send(raw_ray_test(scene.cid, *msg))
-    pb.disconnect(scene.cid)
+    conn = Connection(fd)
+    try:
+        scene = RayScene(*conn.recv())
+        conn.send(sorted(scene.body_info.items()))
+        while True:
+            msg = conn.recv()
+            if msg is None:
+                break
+            conn.send(raw_ray_test(scene.cid, *msg))
+    except (EOFError, OSError):
+        pass
 
 
 class Simulator(SceneBuilder):
@@ -338,12 +345,16 @@ class Simulator(SceneBuilder):
     def _start_worker(self):
         """Cast rays in a second process, on its own copy of the static world, so that the
         next physics steps run while a scan is being cast (one scan of latency)."""
-        ctx = multiprocessing.get_context('spawn')
-        self._conn, child = ctx.Pipe()
-        self._worker = ctx.Process(target=ray_worker, args=(child, self.world, self.cfg),
-                                   daemon=True, name='andabata_ray_worker')
-        self._worker.start()
-        child.close()
+        # a fresh interpreter, not multiprocessing: spawn would re-run the caller's __main__,
+        # fork is unsafe in a node with threads
+        mine, theirs = socket.socketpair()
+        env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+        code = 'from andabata_bullet_sim.simulator import ray_worker; ray_worker(%d)' % theirs.fileno()
+        self._worker = subprocess.Popen([sys.executable, '-c', code], pass_fds=(theirs.fileno(),),
+                                        env=env, stdin=subprocess.DEVNULL)
+        theirs.close()
+        self._conn = Connection(mine.detach())
+        self._conn.send((self.world, self.cfg))
         if sorted(self.body_info.items()) != self._conn.recv():
             self._stop_worker()
             raise RuntimeError('ray worker built a different world')
@@ -357,9 +368,12 @@ class Simulator(SceneBuilder):
             self._conn.send(None)
         except (OSError, EOFError):
             pass
-        self._worker.join(2.0)
-        if self._worker.is_alive():
-            self._worker.terminate()
+        try:
+            self._worker.wait(2.0)
+        except subprocess.TimeoutExpired:
+            self._worker.kill()
+            self._worker.wait()
+        self._conn.close()
         self._worker = None
         self._pending = None
 
