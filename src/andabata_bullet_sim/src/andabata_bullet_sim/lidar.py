@@ -17,7 +17,9 @@ def rodrigues(v, axis, angle):
     """Rotate row vectors v (n, 3) about a unit axis (3,) by angles (n,) [rad]."""
     c = np.cos(angle)[:, None]
     s = np.sin(angle)[:, None]
-    kxv = np.cross(axis, v)
+    kx, ky, kz = axis
+    kxv = np.stack([ky * v[:, 2] - kz * v[:, 1], kz * v[:, 0] - kx * v[:, 2],
+                    kx * v[:, 1] - ky * v[:, 0]], axis=1)  # np.cross is slow on this shape
     kdv = (v @ axis)[:, None]
     return v * c + kxv * s + axis[None, :] * kdv * (1.0 - c)
 
