@@ -176,3 +176,32 @@ def test_grass_returns_a_scatter_and_blocks_the_robot():
     g = drive_for(sim, 12)
     assert g['position'][0] < 2.0
     sim.close()
+
+
+def test_ray_worker_gives_the_same_scans_one_period_later():
+    objects = [{'class': 'box', 'x': 3.0, 'y': 1.0, 'size': [1, 1, 1.5]},
+               {'class': 'rock', 'x': -3.0, 'y': -2.0, 'size': [1.2, 1.0, 0.8]}]
+    w = world.parse_world({'extent': [20, 20], 'objects': objects,
+                           'terrain': {'type': 'procedural', 'seed': 2, 'relief': 1.0,
+                                       'resolution': 0.2}}, 'w.yaml')
+    sims = []
+    for worker in (False, True):
+        cfg = config.load_sim_config(overrides={'laser': {'ray_worker': worker}})
+        sims.append(Simulator(w, config.DEFAULT_URDF, config.load_robot_config(), cfg,
+                              noise=False))
+    scans = ([], [])
+    for _ in range(2 * sims[0].rate):
+        for k, sim in enumerate(sims):
+            sim.command(0.3, 0.2)
+            s = sim.step().get('scan')
+            if s is not None:
+                scans[k].append(s)
+    inline, worker = scans
+    assert len(worker) == len(inline) - 1
+    for a, b in zip(inline, worker):
+        assert a.stamp == b.stamp
+        np.testing.assert_allclose(a.ranges, b.ranges, atol=1e-5)
+        assert (a.classes == b.classes).all()
+    for sim in sims:
+        sim.close()
+    assert sims[1]._worker is None
