@@ -8,13 +8,20 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend>python3-setuptools</buildtool_depend>
   <exec_depend>andabata_bullet_sim</exec_depend>
   <exec_depend>andabata_msgs</exec_depend>
   <exec_depend>andabata_navigation</exec_depend>
   <exec_depend>andabata_perception</exec_depend>
+  <exec_depend>python3-geographiclib</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rospy</exec_depend>
+  <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
 </package>

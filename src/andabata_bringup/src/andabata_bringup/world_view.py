@@ -1,0 +1,128 @@
+"""What the report needs to know about a world: terrain heights and obstacle footprints.
+
+The simulator owns the world file format; `from_sim_world` adapts its loaded world to this
+small, plotting- and geometry-friendly view, so the metrics and figures can be tested on
+hand-built worlds without pybullet.
+"""
+from dataclasses import dataclass, field
+from typing import List, Optional, Tuple
+
+import numpy as np
+
+# Classes the robot must not touch (clearance, collisions). Canopy overhangs the robot and puddles
+# are harmless water, so they are drawn but do not count for clearance.
+HAZARD_CLASSES = ('rock', 'tree', 'trunk', 'grass', 'fence', 'barrier', 'ditch', 'box',
+                  'cylinder')
+
+
+@dataclass
+class Obstacle:
+    """One object seen from above: a convex footprint polygon (counter-clockwise, metres)."""
+    cls: str
+    polygon: np.ndarray                  # (V, 2) east, north [m]
+    height: float = 0.0                  # [m] above ground (negative: depth of a ditch)
+    canopy: Optional[np.ndarray] = None  # (V, 2) canopy footprint for trees [m]
+
+    @property
+    def is_hazard(self):
+        return self.cls in HAZARD_CLASSES
+
+
+@dataclass
+class WorldView:
+    """Extent (xmin, xmax, ymin, ymax) [m], optional terrain grid, obstacles, GPS datum."""
+    extent: Tuple[float, float, float, float]
+    heights: Optional[np.ndarray] = None      # (rows, cols) [m]; row 0 at ymin
+    obstacles: List[Obstacle] = field(default_factory=list)
+    datum: Optional[Tuple[float, float]] = None  # latitude, longitude of the origin [deg]
+    start: Optional[Tuple[float, float, float]] = None  # x, y [m], yaw [rad]
+
+    def height_at(self, x, y):
+        """Terrain height [m] at points (nearest grid cell; 0 on flat worlds)."""
+        x = np.asarray(x, dtype=float)
+        y = np.asarray(y, dtype=float)
+        if self.heights is None:
+            return np.zeros(np.broadcast(x, y).shape)
+        rows, cols = self.heights.shape
+        xmin, xmax, ymin, ymax = self.extent
+        c = np.clip(np.round((x - xmin) / (xmax - xmin) * (cols - 1)), 0, cols - 1).astype(int)
+        r = np.clip(np.round((y - ymin) / (ymax - ymin) * (rows - 1)), 0, rows - 1).astype(int)
+        return self.heights[r, c]
+
+    def hazards(self):
+        return [o for o in self.obstacles if o.is_hazard]
+
+    def ditches(self):
+        return [o for o in self.obstacles if o.cls == 'ditch']
+
+
+def rectangle(cx, cy, length, width, yaw=0.0):
+    """Counter-clockwise corners of a length x width rectangle centred at (cx, cy)."""
+    half = np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]], dtype=float) * [length / 2, width / 2]
+    c, s = np.cos(yaw), np.sin(yaw)
+    return half @ np.array([[c, s], [-s, c]]) + [cx, cy]
+
+
+def circle(cx, cy, radius, vertices=24):
+    """Counter-clockwise regular polygon circumscribing a circle (conservative footprint)."""
+    a = np.linspace(0, 2 * np.pi, vertices, endpoint=False)
+    r = radius / np.cos(np.pi / vertices)
+    return np.column_stack([cx + r * np.cos(a), cy + r * np.sin(a)])
+
+
+def segment(x0, y0, x1, y1, thickness):
+    """Footprint of a straight wall (fence, barrier) of the given thickness."""
+    length = np.hypot(x1 - x0, y1 - y0)
+    return rectangle((x0 + x1) / 2, (y0 + y1) / 2, length, thickness, np.arctan2(y1 - y0, x1 - x0))
+
+
+def _edges(poly):
+    """Edge start points and vectors, (..., V, 2) each."""
+    return poly, np.roll(poly, -1, axis=-2) - poly
+
+
+def points_in_polygon(points, poly):
+    """Boolean per point: inside (or on) a convex counter-clockwise polygon."""
+    points = np.atleast_2d(points)
+    start, vec = _edges(poly)
+    rel = points[:, None, :] - start[None, :, :]
+    cross = vec[None, :, 0] * rel[..., 1] - vec[None, :, 1] * rel[..., 0]
+    return np.all(cross >= -1e-12, axis=1)
+
+
+def _point_segment_distance(p, a, d):
+    """Distances between points p (..., P, 1, 2) and segments a + t d (..., 1, E, 2)."""
+    dd = np.maximum(np.sum(d * d, axis=-1), 1e-18)
+    t = np.clip(np.sum((p - a) * d, axis=-1) / dd, 0.0, 1.0)
+    return np.linalg.norm(p - (a + t[..., None] * d), axis=-1)
+
+
+def polygon_distances(polys, obstacle):
+    """Distance [m] from each convex polygon in polys (S, V, 2) to one convex polygon (W, 2).
+
+    Zero where they overlap (separating-axis test), else the smallest vertex-to-edge distance.
+    """
+    polys = np.asarray(polys, dtype=float)
+    obstacle = np.asarray(obstacle, dtype=float)
+    a_start, a_vec = _edges(polys)                       # (S, V, 2)
+    b_start, b_vec = _edges(obstacle)                    # (W, 2)
+    # a's vertices to b's edges and b's vertices to a's edges.
+    d1 = _point_segment_distance(polys[:, :, None, :], b_start[None, None], b_vec[None, None])
+    d2 = _point_segment_distance(obstacle[None, :, None, :], a_start[:, None], a_vec[:, None])
+    dist = np.minimum(d1.min(axis=(1, 2)), d2.min(axis=(1, 2)))
+    # Separating axes: the edge normals of both polygons.
+    normals = np.concatenate([
+        np.stack([a_vec[..., 1], -a_vec[..., 0]], axis=-1),
+        np.broadcast_to(np.stack([b_vec[:, 1], -b_vec[:, 0]], axis=-1),
+                        (polys.shape[0],) + b_vec.shape)], axis=1)     # (S, V+W, 2)
+    pa = np.einsum('svd,snd->snv', polys, normals)
+    pb = np.einsum('wd,snd->snw', obstacle, normals)
+    separated = (pa.max(axis=2) < pb.min(axis=2)) | (pb.max(axis=2) < pa.min(axis=2))
+    overlap = ~np.any(separated, axis=1)
+    dist[overlap] = 0.0
+    return dist
+
+
+def from_sim_world(world):
+    """WorldView of a world loaded by andabata_bullet_sim (see that package's README)."""
+    raise NotImplementedError('adapter written once the simulator world format has landed')
