@@ -6,6 +6,7 @@ catkin_python_setup()
 catkin_package()
 
 catkin_install_python(PROGRAMS
+  scripts/run_mission
   test/roundtrip_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

@@ -152,8 +152,8 @@ def main(argv=None):
     log = MissionLog.load(path)
     world_file = args.world or log.world_name
     if world_file and os.path.isfile(world_file):
-        from andabata_bringup.world_view import from_sim_world_file
-        world = from_sim_world_file(world_file)
+        from andabata_bringup.world_view import load_world_view
+        world = load_world_view(world_file)
     else:
         world = WorldView(extent=_extent_of(log))
     write_report(args.dir, log, world)

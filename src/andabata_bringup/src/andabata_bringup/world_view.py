@@ -123,6 +123,57 @@ def polygon_distances(polys, obstacle):
     return dist
 
 
-def from_sim_world(world):
-    """WorldView of a world loaded by andabata_bullet_sim (see that package's README)."""
-    raise NotImplementedError('adapter written once the simulator world format has landed')
+def _polyline(points, thickness):
+    return [segment(a[0], a[1], b[0], b[1], thickness) for a, b in zip(points[:-1], points[1:])]
+
+
+def from_sim_world(world, terrain=None):
+    """WorldView of a world loaded by andabata_bullet_sim.world (schema in its README)."""
+    obstacles = []
+    for o in world.objects:
+        cls = o['class']
+        if cls in ('rock', 'box'):
+            obstacles.append(Obstacle(cls, rectangle(o['x'], o['y'], o['size'][0], o['size'][1],
+                                                     o['yaw']), o['size'][2]))
+        elif cls == 'tree':
+            obstacles.append(Obstacle('tree', circle(o['x'], o['y'], o['trunk_radius']),
+                                      o['trunk_height'],
+                                      canopy=circle(o['x'], o['y'], o['canopy_radius'])))
+        elif cls in ('grass', 'puddle'):
+            obstacles.append(Obstacle(cls, circle(o['x'], o['y'], o['radius']),
+                                      o.get('height', 0.0)))
+        elif cls == 'cylinder':
+            obstacles.append(Obstacle(cls, circle(o['x'], o['y'], o['radius']), o['height']))
+        elif cls in ('fence', 'barrier'):
+            obstacles += [Obstacle(cls, poly, o['height'])
+                          for poly in _polyline(o['points'], o['thickness'])]
+        elif cls == 'ditch':
+            obstacles.append(Obstacle('ditch', rectangle(o['x'], o['y'], o['length'], o['width'],
+                                                         o['yaw']), -o['depth']))
+    half_x, half_y = world.extent[0] / 2.0, world.extent[1] / 2.0
+    extent = (-half_x, half_x, -half_y, half_y)
+    heights = None
+    if terrain is not None and terrain.heights is not None:
+        ny, nx = terrain.heights.shape
+        heights = terrain.heights
+        extent = (terrain.x0, terrain.x0 + (nx - 1) * terrain.res,
+                  terrain.y0, terrain.y0 + (ny - 1) * terrain.res)
+    start = world.start
+    return WorldView(extent=extent, heights=heights, obstacles=obstacles,
+                     datum=(world.datum['latitude'], world.datum['longitude']),
+                     start=(start['x'], start['y'], start['yaw']))
+
+
+def load_world_view(path):
+    """Loads and validates a world file with the simulator's own loader.
+
+    Raises mission_spec.InputError naming the file and field (the simulator's message).
+    """
+    from andabata_bringup.mission_spec import InputError
+    from andabata_bullet_sim import world as sim_world
+    try:
+        world = sim_world.load_world(path)
+        terrain = sim_world.build_terrain(world)
+    except sim_world.WorldError as err:
+        raise InputError('world file %s' % err)
+    return from_sim_world(world, terrain)

@@ -1,0 +1,42 @@
+<!-- A whole simulated mission, headless: simulator, perception, navigation, the mission client
+     and, with record:=true, rosbag record of the sensor topics (and of the stack's outputs, for
+     comparing a playback) into $(arg out)/mission.bag.
+     run_mission starts this on a private master and follows the mission; by hand:
+       roslaunch andabata_bringup mission.launch mission:=$(rospack find andabata_bringup)/missions/short.yaml -->
+<launch>
+  <arg name="world" default="$(find andabata_bullet_sim)/worlds/default.yaml"/>
+  <arg name="mission" default="$(find andabata_bringup)/missions/three_waypoints.yaml"/>
+  <arg name="seed" default="0"/>
+  <arg name="real_time_factor" default="1"/>
+  <arg name="synchronous" default="false"/>
+  <arg name="publish_labels" default="true"/>
+  <arg name="out" default="."/>
+  <arg name="record" default="false"/>
+  <arg name="client" default="true"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <include file="$(find andabata_bringup)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="mission" value="$(arg mission)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="real_time_factor" value="$(arg real_time_factor)"/>
+    <arg name="synchronous" value="$(arg synchronous)"/>
+    <arg name="publish_labels" value="$(arg publish_labels)"/>
+  </include>
+  <include file="$(find andabata_bringup)/launch/perception.launch"/>
+  <include file="$(find andabata_bringup)/launch/navigation.launch">
+    <arg name="world" value="$(arg world)"/>
+  </include>
+
+  <include if="$(arg client)" file="$(find andabata_bringup)/launch/mission_client.launch">
+    <arg name="mission" value="$(arg mission)"/>
+  </include>
+
+  <!-- Sensors (what the real robot's drivers publish) plus ground truth and the stack's outputs;
+       /clock and /tf are not recorded: playback makes its own from the bag and the odometry. -->
+  <node if="$(arg record)" pkg="rosbag" type="record" name="rosbag_record"
+        args="-O $(arg out)/mission.bag --lz4 scan joint_states imu/data gps/fix
+              ground_truth/odom ground_truth/collisions ground_truth/scan_labels
+              points/classified traversability_map motion_direction"/>
+</launch>

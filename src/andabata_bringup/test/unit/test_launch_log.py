@@ -1,0 +1,48 @@
+from andabata_bringup.launch_log import LaunchLog, LogFollower, node_name
+
+OUTPUT = """started roslaunch server http://localhost:40000/
+process[robot_state_publisher-1]: started with pid [101]
+process[sim-2]: started with pid [102]
+process[traversability_classifier-3]: started with pid [103]
+[traversability_classifier-3] process has died [pid 103, exit code 1, cmd /x/y __name:=c].
+log file: /root/.ros/log/x/traversability_classifier-3*.log
+process[mission_client-4]: started with pid [104]
+[mission_client-4] process has finished cleanly
+[sim-2] process has died without exit code [pid 102, cmd a b].
+"""
+
+
+def test_started_died_and_finished():
+    log = LaunchLog()
+    log.feed(OUTPUT)
+    assert log.pids() == [101, 102, 103, 104]
+    assert log.died == [('traversability_classifier', 1), ('sim', None)]
+    assert log.finished == ['mission_client']
+
+
+def test_lines_split_across_reads_and_required_nodes():
+    log = LaunchLog()
+    text = ('process[a-1]: started with pid [7]\n' + '=' * 20 +
+            'REQUIRED process [rosbag_play-2] has died!\nprocess has died [pid 8, exit code 0')
+    for i in range(0, len(text), 5):
+        log.feed(text[i:i + 5])
+    log.feed('\n')
+    assert log.started == {'a-1': 7}
+    assert log.died == [('rosbag_play', None)]
+
+
+def test_follower_reads_only_new_text(tmp_path):
+    path = tmp_path / 'roslaunch.log'
+    follower = LogFollower(str(path))
+    assert follower.poll().pids() == []
+    path.write_text('process[a-1]: started with pid [7]\n')
+    assert follower.poll().pids() == [7]
+    with open(path, 'a') as f:
+        f.write('[a-1] process has died [pid 7, exit code -9, cmd a].\n')
+    assert follower.poll().died == [('a', -9)]
+    assert follower.poll().died == [('a', -9)]
+
+
+def test_node_name_strips_the_counter():
+    assert node_name('scan_assembler-12') == 'scan_assembler'
+    assert node_name('ns/odometry-3') == 'ns/odometry'
