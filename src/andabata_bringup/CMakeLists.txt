@@ -7,15 +7,29 @@ catkin_package()
 
 catkin_install_python(PROGRAMS
   scripts/run_mission
+  scripts/world_datum
   test/roundtrip_test.py
+  test/mission_outcome_test.py
+  test/playback_test.py
+  test/run_mission_robustness_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(DIRECTORY config launch rviz
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(test)
+  roslaunch_add_file_check(launch)
   add_rostest(test/master_roundtrip.test)
   # ROS-free core: mission outcome, metrics, figures and the report on synthetic data.
   catkin_run_tests_target("pytest" "${PROJECT_NAME}_unit" "pytest-${PROJECT_NAME}.xml"
     COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/unit --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${PROJECT_NAME}.xml")
+  # Whole missions through run_mission (each on its own master, synchronous sim, sim time).
+  add_rostest(test/run_mission_robustness.test)
+  add_rostest(test/short_mission.test)
+  add_rostest(test/ditch_mission.test)
+  add_rostest(test/unreachable_mission.test)
+  add_rostest(test/playback.test)
 endif()

@@ -10,10 +10,11 @@ startup:
   master_timeout: 20.0        # [s] wall time for the private master to answer
   goal_timeout: 180.0         # [s] wall time for the mission client's goal to be accepted
   clock_stall_timeout: 60.0   # [s] wall time without /clock advancing -> the simulator is stuck
+  playback_drain: 8.0         # [s] wall time after the bag ends for the last scan to come through
 shutdown:
   roslaunch_sigint_timeout: 25.0  # [s] wall time roslaunch gets to stop its nodes after SIGINT
   process_kill_timeout: 5.0       # [s] wall time after SIGTERM before SIGKILL
 log:
-  cloud_stride: 1             # [-] keep every n-th classified cloud in the mission log (figures)
+  cloud_stride: 5             # [-] keep every n-th classified cloud in mission_log.npz (figures)
   truth_rate: 20.0            # [Hz] ground-truth samples kept for the report
 action: follow_waypoints      # FollowWaypoints action namespace of the waypoint navigator

@@ -119,3 +119,30 @@ def check_out_dir(path):
     if not os.access(parent if not os.path.isdir(path) else path, os.W_OK):
         raise InputError('--out %s is not writable' % path)
     return path
+
+
+def declared_args(launch_file):
+    """Names of the <arg> a launch file declares at its top level."""
+    import xml.etree.ElementTree as ElementTree
+    try:
+        root = ElementTree.parse(launch_file).getroot()
+    except (OSError, ElementTree.ParseError) as err:
+        raise InputError('cannot read launch file %s: %s' % (launch_file, err))
+    return {a.get('name') for a in root.findall('arg')}
+
+
+def check_launch_args(extra, declared, reserved):
+    """name:=value pairs for the launch file; each must be declared and not set by the tool."""
+    out = []
+    for item in extra:
+        name, sep, value = item.partition(':=')
+        if not sep or not name:
+            raise InputError('launch argument %r is not name:=value' % item)
+        if name in reserved:
+            raise InputError('launch argument %r is set by run_mission itself (use its option)'
+                             % name)
+        if name not in declared:
+            raise InputError('unknown launch argument %r (known: %s)'
+                             % (name, ', '.join(sorted(declared - set(reserved)))))
+        out.append('%s:=%s' % (name, value))
+    return out

@@ -20,6 +20,7 @@ class Limits:
     stuck_distance: float = 0.5   # [m] ... at least this far (horizontally)
     stop_on_collision: bool = True
     stop_on_ditch: bool = True
+    judge: bool = True            # False (playback): only node deaths, Ctrl-C and finish() end it
 
 
 def time_limit_for(start, waypoints, speed, factor=3.0, margin=60.0):
@@ -73,7 +74,7 @@ class MissionMonitor:
             self.distance += float(np.hypot(*(xy - self._last_xy)))
         self._last_xy = xy
         self.xy = xy
-        if self.t_start is None or not self.running:
+        if self.t_start is None or not self.running or not self.limits.judge:
             return
         if self.limits.stop_on_ditch:
             for poly in self.ditches:
@@ -95,13 +96,15 @@ class MissionMonitor:
     def on_clock(self, t):
         """Sim time advances even when no pose arrives (the time limit still applies)."""
         self.t = t
-        if self.t_start is not None and self.running and t - self.t_start > self.limits.time_limit:
+        if self.t_start is not None and self.running and self.limits.judge and \
+                t - self.t_start > self.limits.time_limit:
             self._end(False, 'timeout: %.0f s of sim time without reaching waypoint %d of %d' % (
                 self.limits.time_limit, self.waypoint_index + 1, len(self.waypoints)))
 
     def on_collision(self, t, what):
         self.collisions += 1
-        if self.t_start is not None and self.running and self.limits.stop_on_collision:
+        if self.t_start is not None and self.running and self.limits.stop_on_collision and \
+                self.limits.judge:
             self._end(False, 'collision with %s at t=%.1f s' % (what, t - self.t_start))
 
     def on_feedback(self, current_index):
@@ -110,6 +113,8 @@ class MissionMonitor:
 
     def on_result(self, success, reason, waypoints_reached):
         self.waypoints_reached = max(self.waypoints_reached, int(waypoints_reached))
+        if not self.limits.judge:
+            return
         if success:
             self.waypoints_reached = len(self.waypoints) or self.waypoints_reached
             self._end(True, reason or 'all_reached')
@@ -119,6 +124,10 @@ class MissionMonitor:
     def on_node_died(self, name, exit_code=None):
         code = '' if exit_code is None else ' (exit code %s)' % exit_code
         self._end(False, 'node died: %s%s' % (name, code))
+
+    def finish(self, success, reason):
+        """Ends the mission from outside (e.g. the end of a playback)."""
+        self._end(success, reason)
 
     def on_interrupt(self):
         self._end(False, 'interrupted by the user')

@@ -76,3 +76,18 @@ def test_out_dir(tmp_path):
     with pytest.raises(InputError, match='not a folder'):
         mission_spec.check_out_dir(str(f))
     assert mission_spec.check_out_dir(str(tmp_path / 'new' / 'dir'))
+
+
+def test_launch_arguments(tmp_path):
+    launch = write(tmp_path, '<launch>\n  <arg name="world"/>\n  <arg name="record" default="0"/>'
+                   '\n  <group><arg name="inner"/></group>\n</launch>\n', 'x.launch')
+    declared = mission_spec.declared_args(launch)
+    assert declared == {'world', 'record'}
+    assert mission_spec.check_launch_args(['record:=true'], declared, ('world',)) == \
+        ['record:=true']
+    with pytest.raises(InputError, match="unknown launch argument 'inner'"):
+        mission_spec.check_launch_args(['inner:=1'], declared, ())
+    with pytest.raises(InputError, match='set by run_mission'):
+        mission_spec.check_launch_args(['world:=a'], declared, ('world',))
+    with pytest.raises(InputError, match='name:=value'):
+        mission_spec.check_launch_args(['record'], declared, ())

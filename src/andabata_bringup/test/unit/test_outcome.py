@@ -95,3 +95,16 @@ def test_distance_to_current_waypoint():
     assert m.distance_to_waypoint() == pytest.approx(5.0)
     m.on_feedback(1)
     assert m.distance_to_waypoint() == pytest.approx(10.0)
+
+
+def test_playback_is_not_judged():
+    m = MissionMonitor(Limits(judge=False, time_limit=1.0), ditches=[rectangle(5, 0, 2, 4)],
+                       waypoints=[[5, 0]])
+    m.start(0.0)
+    drive(m, np.linspace(0, 5, 50), np.zeros(50))
+    m.on_collision(2.0, 'rock')
+    m.on_result(True, 'all_reached', 1)
+    m.on_clock(500.0)
+    assert m.running and m.collisions == 1 and m.waypoints_reached == 1
+    m.finish(True, 'playback finished')
+    assert m.outcome == (True, 'playback finished')
