@@ -1,0 +1,100 @@
+"""Choice of the motion direction on a polar map: minimise J = G / T (paper eqs. 8-10).
+
+Candidate d_i is the centre line of sector i. n(i) counts the traversable (green) cells of sector
+i from the inside out and stops at the first nontraversable (red) cell or at the outer edge;
+empty (white) and indefinite (grey) cells are neither counted nor stop the count. Sector indices
+wrap around (sector -1 is sector num_sectors - 1).
+
+Admissibility (our rule, the paper has none): a sector is blocked, J = +inf, when
+  * its count stopped at a red cell before any green one (n(i) = 0 and the sector has red), or
+  * one of its innermost `blocked_annuli` cells is red (an obstacle right next to the robot).
+When every sector is blocked - e.g. a map that is all red - there is no valid direction and
+the robot stops instead of driving into the least bad obstacle. A map with no points at all
+(all white) blocks nothing: every sector is admissible with n = 0 and the goal decides.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from andabata_navigation.labels import CELL_NONTRAVERSABLE, CELL_TRAVERSABLE
+
+TWO_PI = 2.0 * np.pi
+
+
+def wrap_angle(a):
+    """Wrap angle(s) to [-pi, pi)."""
+    return (np.asarray(a, dtype=float) + np.pi) % TWO_PI - np.pi
+
+
+def sector_centres(num_sectors):
+    """Centre-line direction of each sector [rad], wrapped to [-pi, pi)."""
+    return wrap_angle((np.arange(num_sectors) + 0.5) * (TWO_PI / num_sectors))
+
+
+def count_clear(labels):
+    """n(i) per sector and whether the count was stopped by a red cell.
+
+    labels: (num_sectors, num_annuli) cell labels, annulus 0 innermost."""
+    labels = np.asarray(labels)
+    red = labels == CELL_NONTRAVERSABLE
+    has_red = red.any(axis=1)
+    first_red = np.where(has_red, red.argmax(axis=1), labels.shape[1])
+    before = np.arange(labels.shape[1])[None, :] < first_red[:, None]
+    n = np.count_nonzero((labels == CELL_TRAVERSABLE) & before, axis=1)
+    return n, has_red
+
+
+def traversability(n, k3, k4):
+    """T(i) = k3 (1 + n(i)) + k4 (n(i+1) + n(i-1) - |n(i+1) - n(i-1)|), indices circular."""
+    n = np.asarray(n, dtype=float)
+    nxt = np.roll(n, -1)   # n(i + 1)
+    prv = np.roll(n, 1)    # n(i - 1)
+    return k3 * (1.0 + n) + k4 * (nxt + prv - np.abs(nxt - prv))
+
+
+def goal_match(d, goal, heading, previous, k1, k2):
+    """G(d_i) = |Delta_i| + k1 |delta_i| + k2 |gamma_i| with wrapped angular differences."""
+    return (np.abs(wrap_angle(d - goal)) + k1 * np.abs(wrap_angle(d - heading))
+            + k2 * np.abs(wrap_angle(d - previous)))
+
+
+@dataclass
+class Choice:
+    valid: bool
+    sector: int           # -1 when not valid
+    direction: float      # [rad]; previous direction when not valid
+    g: np.ndarray
+    t: np.ndarray
+    j: np.ndarray         # +inf for blocked sectors
+    n: np.ndarray
+    blocked: np.ndarray
+
+
+class DirectionChooser:
+
+    def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, blocked_annuli=1):
+        if k3 <= 0.0 or k4 < 0.0 or k1 < 0.0 or k2 < 0.0:
+            raise ValueError('gains must satisfy k1, k2, k4 >= 0 and k3 > 0 (got %r, %r, %r, %r)'
+                             % (k1, k2, k3, k4))
+        if blocked_annuli < 0:
+            raise ValueError('blocked_annuli must be >= 0, got %r' % blocked_annuli)
+        self.k1, self.k2, self.k3, self.k4 = float(k1), float(k2), float(k3), float(k4)
+        self.blocked_annuli = int(blocked_annuli)
+
+    def choose(self, labels, goal, heading, previous):
+        """Direction on a map of cell labels (num_sectors, num_annuli); angles in rad."""
+        labels = np.asarray(labels)
+        for name, value in (('goal', goal), ('heading', heading), ('previous', previous)):
+            if not np.isfinite(value):
+                raise ValueError('%s direction must be finite, got %r' % (name, value))
+        d = sector_centres(labels.shape[0])
+        n, has_red = count_clear(labels)
+        near_red = (labels[:, :self.blocked_annuli] == CELL_NONTRAVERSABLE).any(axis=1)
+        blocked = ((n == 0) & has_red) | near_red
+        g = goal_match(d, goal, heading, previous, self.k1, self.k2)
+        t = traversability(n, self.k3, self.k4)
+        j = np.where(blocked, np.inf, g / t)
+        if blocked.all():
+            return Choice(False, -1, float(wrap_angle(previous)), g, t, j, n, blocked)
+        best = int(np.argmin(j))
+        return Choice(True, best, float(d[best]), g, t, j, n, blocked)

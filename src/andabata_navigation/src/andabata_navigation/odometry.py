@@ -1,0 +1,112 @@
+"""Dead reckoning of Andabata from the tread encoders (eqs. 1-2) and the IMU attitude.
+
+Speed comes from the encoders, attitude from the IMU: roll and pitch from the inclinometers,
+yaw from the compass (counter-clockwise from east, so odom is x east, y north). The body
+velocity (v, 0, 0) is rotated by the attitude, which makes the dead reckoning 3D: driving up a
+slope raises z.
+"""
+import math
+from dataclasses import dataclass
+
+
+def body_twist(v_left, v_right, y_icr):
+    """v = (v_l + v_r) / 2, omega = (v_r - v_l) / (2 y_icr)  (eqs. 1-2)."""
+    if not y_icr > 0.0:
+        raise ValueError('y_icr must be > 0, got %r' % (y_icr,))
+    return 0.5 * (v_left + v_right), (v_right - v_left) / (2.0 * y_icr)
+
+
+def treads_from_joints(names, velocities, left_joints, right_joints, wheel_radius):
+    """Mean tread speeds [m/s] from wheel joint velocities [rad/s] of a JointState.
+
+    Raises ValueError naming the missing joint or a non-finite velocity."""
+    if len(velocities) != len(names):
+        raise ValueError('joint_states has %d names but %d velocities'
+                         % (len(names), len(velocities)))
+    index = {n: i for i, n in enumerate(names)}
+    speeds = []
+    for side in (left_joints, right_joints):
+        total = 0.0
+        for joint in side:
+            if joint not in index:
+                raise ValueError('wheel joint %r not in joint_states (has %s)'
+                                 % (joint, ', '.join(names)))
+            w = velocities[index[joint]]
+            if not math.isfinite(w):
+                raise ValueError('wheel joint %r velocity is %r' % (joint, w))
+            total += w
+        speeds.append(wheel_radius * total / len(side))
+    return speeds[0], speeds[1]
+
+
+def euler_from_quaternion(x, y, z, w):
+    """(roll, pitch, yaw) [rad] of a unit quaternion, ZYX convention (REP 103)."""
+    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
+    pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
+    yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
+def quaternion_from_euler(roll, pitch, yaw):
+    """Unit quaternion (x, y, z, w) of ZYX Euler angles [rad]."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
+
+
+def _wrap(a):
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@dataclass
+class Pose:
+    stamp: float = 0.0   # [s]
+    x: float = 0.0       # [m] east
+    y: float = 0.0       # [m] north
+    z: float = 0.0       # [m] up
+    roll: float = 0.0    # [rad]
+    pitch: float = 0.0   # [rad]
+    yaw: float = 0.0     # [rad] ccw from east
+    v: float = 0.0       # [m/s] forward speed, eq. (1)
+    omega: float = 0.0   # [rad/s] yaw rate, eq. (2)
+
+
+class DeadReckoning:
+    """Integrates the encoder speed along the IMU attitude at each attitude update."""
+
+    def __init__(self, y_icr, max_step=0.5):
+        body_twist(0.0, 0.0, y_icr)  # validates y_icr
+        self.y_icr = float(y_icr)
+        self.max_step = float(max_step)  # [s] a longer gap is not integrated (sensor outage)
+        self.pose = None
+        self._v = 0.0
+        self._omega = 0.0
+
+    def set_treads(self, v_left, v_right):
+        self._v, self._omega = body_twist(v_left, v_right, self.y_icr)
+
+    def update(self, stamp, roll, pitch, yaw):
+        """New attitude at time stamp [s]; returns the integrated Pose (a copy)."""
+        for name, value in (('roll', roll), ('pitch', pitch), ('yaw', yaw), ('stamp', stamp)):
+            if not math.isfinite(value):
+                raise ValueError('IMU %s is %r' % (name, value))
+        if self.pose is None:
+            self.pose = Pose(stamp, 0.0, 0.0, 0.0, roll, pitch, yaw, self._v, self._omega)
+            return Pose(**vars(self.pose))
+        p = self.pose
+        dt = stamp - p.stamp
+        if dt < 0.0:
+            raise ValueError('IMU stamp went back by %.3f s' % -dt)
+        if dt <= self.max_step:
+            # Midpoint attitude over the step: second-order accurate while turning.
+            yaw_m = p.yaw + 0.5 * _wrap(yaw - p.yaw)
+            pitch_m = 0.5 * (p.pitch + pitch)
+            ds = self._v * dt
+            p.x += ds * math.cos(pitch_m) * math.cos(yaw_m)
+            p.y += ds * math.cos(pitch_m) * math.sin(yaw_m)
+            p.z -= ds * math.sin(pitch_m)   # REP 103: positive pitch points the nose down
+        p.stamp, p.roll, p.pitch, p.yaw = stamp, roll, pitch, yaw
+        p.v, p.omega = self._v, self._omega
+        return Pose(**vars(p))

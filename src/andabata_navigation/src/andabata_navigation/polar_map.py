@@ -1,0 +1,139 @@
+"""Polar traversability map of the paper (section 4.2, eq. 7), vectorised with numpy.
+
+The grid is world-aligned: sector i spans [i, i+1) * 2 pi / num_sectors counter-clockwise from
+east, so sector edges fall on east, north, west and south. Annulus a spans [r_{a+1}, r_{a+2});
+points inside the central circle r < r_1 or beyond the last radius are not mapped.
+"""
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
+                                        CELL_TRAVERSABLE, POINT_INDEFINITE,
+                                        POINT_NONTRAVERSABLE, POINT_TRAVERSABLE)
+
+TWO_PI = 2.0 * np.pi
+
+
+def paper_radii(tau=1.0682, num_radii=10, max_radius=10.0):
+    """Radii r_j = R (tau^j - 1) / (tau^N - 1), j = 1..N, of eq. (7) [m]."""
+    if not tau > 1.0 or num_radii < 2 or not max_radius > 0.0:
+        raise ValueError('need tau > 1, num_radii >= 2, max_radius > 0 (got %r, %r, %r)'
+                         % (tau, num_radii, max_radius))
+    j = np.arange(1, num_radii + 1, dtype=float)
+    return max_radius * (tau ** j - 1.0) / (tau ** num_radii - 1.0)
+
+
+@dataclass
+class PolarMap:
+    """Cell arrays are shaped (num_sectors, num_annuli); annulus 0 is the innermost ring."""
+    center: tuple
+    radii: np.ndarray
+    labels: np.ndarray
+    point_counts: np.ndarray
+    traversable_counts: np.ndarray
+    nontraversable_counts: np.ndarray
+
+    @property
+    def num_sectors(self):
+        return self.labels.shape[0]
+
+    @property
+    def num_annuli(self):
+        return self.labels.shape[1]
+
+    @property
+    def sector_width(self):
+        return TWO_PI / self.num_sectors
+
+
+class PolarMapBuilder:
+    """Builds polar maps from classified points (x, y[, z]) and PointLabel labels."""
+
+    def __init__(self, radii, num_sectors=32, nontraversable_fraction=0.15,
+                 traversable_fraction=0.85):
+        radii = np.asarray(radii, dtype=float)
+        if radii.ndim != 1 or radii.size < 2 or np.any(np.diff(radii) <= 0) or radii[0] <= 0:
+            raise ValueError('radii must be positive and strictly increasing, got %r' % (radii,))
+        if num_sectors < 1:
+            raise ValueError('num_sectors must be >= 1, got %r' % num_sectors)
+        if not 0.0 < nontraversable_fraction <= 1.0 or not 0.0 <= traversable_fraction < 1.0:
+            raise ValueError('fractions must lie in (0, 1]: %r, %r'
+                             % (nontraversable_fraction, traversable_fraction))
+        self.radii = radii
+        self.num_sectors = int(num_sectors)
+        self.num_annuli = radii.size - 1
+        # Exact rationals: integer comparisons keep the 15 % / 85 % edges free of rounding.
+        self.nontraversable_fraction = Fraction(nontraversable_fraction).limit_denominator(10000)
+        self.traversable_fraction = Fraction(traversable_fraction).limit_denominator(10000)
+
+    def cell_index(self, points, center):
+        """Flat cell index (sector * num_annuli + annulus) per point, -1 where unmapped.
+
+        NaN or infinite coordinates are unmapped."""
+        pts = np.asarray(points, dtype=float)
+        dx = pts[:, 0] - center[0]
+        dy = pts[:, 1] - center[1]
+        r = np.hypot(dx, dy)
+        annulus = np.searchsorted(self.radii, r, side='right') - 1
+        # arctan2 in (-pi, pi]; shift to [0, 2 pi) so sector 0 starts at east.
+        angle = np.arctan2(dy, dx)
+        angle = np.where(angle < 0.0, angle + TWO_PI, angle)
+        angle[~np.isfinite(angle)] = 0.0  # NaN points: dropped below by the finite-r test
+        sector = np.floor(angle * (self.num_sectors / TWO_PI)).astype(np.int64)
+        np.minimum(sector, self.num_sectors - 1, out=sector)  # angle rounding to exactly 2 pi
+        ok = (annulus >= 0) & (annulus < self.num_annuli) & np.isfinite(r)
+        return np.where(ok, sector * self.num_annuli + annulus, -1)
+
+    def build(self, points, labels, center):
+        """Map of the points around center (x, y) [m]; labels are PointLabel constants."""
+        pts = np.asarray(points)
+        lab = np.asarray(labels)
+        if pts.ndim != 2 or pts.shape[1] < 2:
+            raise ValueError('points must be shaped (N, 2 or 3), got %r' % (pts.shape,))
+        if lab.shape != (pts.shape[0],):
+            raise ValueError('labels must be shaped (%d,), got %r' % (pts.shape[0], lab.shape))
+        if not np.all(np.isfinite(center[:2])):
+            raise ValueError('map centre must be finite, got %r' % (center,))
+        cells = self.cell_index(pts, center)
+        classified = ((lab == POINT_TRAVERSABLE) | (lab == POINT_NONTRAVERSABLE)
+                      | (lab == POINT_INDEFINITE))
+        keep = (cells >= 0) & classified
+        cells = cells[keep]
+        lab = lab[keep]
+        n_cells = self.num_sectors * self.num_annuli
+        total = np.bincount(cells, minlength=n_cells)
+        trav = np.bincount(cells[lab == POINT_TRAVERSABLE], minlength=n_cells)
+        nontrav = np.bincount(cells[lab == POINT_NONTRAVERSABLE], minlength=n_cells)
+        shape = (self.num_sectors, self.num_annuli)
+        return PolarMap(center=(float(center[0]), float(center[1])), radii=self.radii.copy(),
+                        labels=self.label_cells(total, trav, nontrav).reshape(shape),
+                        point_counts=total.reshape(shape),
+                        traversable_counts=trav.reshape(shape),
+                        nontraversable_counts=nontrav.reshape(shape))
+
+    def label_cells(self, total, trav, nontrav):
+        """Paper rules: empty; >= 15 % nontraversable -> red; > 85 % traversable -> green;
+        otherwise grey. Red wins over green (both cannot hold with the default fractions)."""
+        tf, nf = self.traversable_fraction, self.nontraversable_fraction
+        labels = np.full(total.shape, CELL_INDEFINITE, dtype=np.uint8)
+        labels[trav * tf.denominator > tf.numerator * total] = CELL_TRAVERSABLE
+        labels[nontrav * nf.denominator >= nf.numerator * total] = CELL_NONTRAVERSABLE
+        labels[total == 0] = CELL_EMPTY
+        return labels
+
+
+def cell_corners(radii, num_sectors, steps=2):
+    """Outline vertices (x, y) of every cell relative to the centre, for display.
+
+    Returns an array shaped (num_sectors, num_annuli, 2 * (steps + 1), 2): the inner arc
+    counter-clockwise followed by the outer arc clockwise."""
+    radii = np.asarray(radii, dtype=float)
+    width = TWO_PI / num_sectors
+    frac = np.linspace(0.0, 1.0, steps + 1)
+    ang = (np.arange(num_sectors)[:, None] + frac[None, :]) * width         # (S, steps+1)
+    unit = np.stack([np.cos(ang), np.sin(ang)], -1)[:, None]                # (S, 1, steps+1, 2)
+    inner = radii[None, :-1, None, None] * unit
+    outer = radii[None, 1:, None, None] * unit
+    return np.concatenate([inner, outer[:, :, ::-1]], axis=2)

@@ -1,0 +1,90 @@
+"""Steering of the paper (eqs. 5-6 and 11) and the watchdogs that stop the robot.
+
+At each compass update: omega = g * delta toward the chosen direction, v = v_sp, then the
+saturation of eqs. (5)-(6): when a tread setpoint v_sp -/+ y_icr * omega exceeds v_max, both
+v and omega are divided by e = (|v| + y_icr |omega|) / v_max, which keeps the turning radius.
+"""
+import math
+from dataclasses import dataclass
+
+STOP_NO_MISSION = 'no_mission'
+STOP_NO_DIRECTION = 'no_direction'
+STOP_STALE_MAP = 'stale_map'
+STOP_IMU_SILENT = 'imu_silent'
+STOP_STALE_GOAL = 'stale_goal'
+DRIVING = 'driving'
+
+
+def saturate(v, omega, y_icr, v_max):
+    """Eqs. (5)-(6): scale (v, omega) so that no tread exceeds v_max; the ratio v / omega stays."""
+    e = (abs(v) + y_icr * abs(omega)) / v_max
+    if e > 1.0:
+        return v / e, omega / e
+    return v, omega
+
+
+def wrap_angle(a):
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@dataclass
+class SteeringParams:
+    v_sp: float = 0.3          # [m/s]
+    g: float = 1.0             # [1/s]
+    map_timeout: float = 6.6   # [s]
+    imu_timeout: float = 0.2   # [s]
+    goal_timeout: float = 2.0  # [s]
+
+
+class Steering:
+    """Keeps the latest direction, goal state and IMU time; commands (v, omega, reason)."""
+
+    def __init__(self, y_icr, v_max, params=None):
+        if not y_icr > 0.0 or not v_max > 0.0:
+            raise ValueError('y_icr and v_max must be > 0, got %r, %r' % (y_icr, v_max))
+        self.y_icr, self.v_max = float(y_icr), float(v_max)
+        self.params = params or SteeringParams()
+        self.direction = None        # [rad] chosen direction, None when the last one was invalid
+        self.map_stamp = None        # [s] stamp of the map it was chosen on
+        self.mission_active = False
+        self.mission_speed = 0.0     # [m/s] 0 = params.v_sp
+        self.goal_time = None        # [s] when the last goal message was received
+        self.imu_time = None         # [s] when the last IMU message was received
+
+    def set_direction(self, valid, direction, map_stamp):
+        self.direction = float(direction) if valid and math.isfinite(direction) else None
+        self.map_stamp = float(map_stamp)
+
+    def set_goal(self, active, speed, now):
+        self.mission_active = bool(active)
+        self.mission_speed = float(speed) if math.isfinite(speed) and speed > 0.0 else 0.0
+        self.goal_time = float(now)
+
+    def stop_reason(self, now):
+        """Why the robot must stand still at time now, or None."""
+        p = self.params
+        if self.imu_time is None or now - self.imu_time > p.imu_timeout:
+            return STOP_IMU_SILENT
+        if self.goal_time is None or now - self.goal_time > p.goal_timeout:
+            return STOP_STALE_GOAL
+        if not self.mission_active:
+            return STOP_NO_MISSION
+        if self.map_stamp is None or now - self.map_stamp > p.map_timeout:
+            return STOP_STALE_MAP
+        if self.direction is None:
+            return STOP_NO_DIRECTION
+        return None
+
+    def on_imu(self, now, heading):
+        """Command at an IMU update: (v, omega, reason), zero unless reason is DRIVING."""
+        self.imu_time = float(now)
+        return self.command(now, heading)
+
+    def command(self, now, heading):
+        reason = self.stop_reason(now)
+        if reason is not None or not math.isfinite(heading):
+            return 0.0, 0.0, reason or STOP_IMU_SILENT
+        v = self.mission_speed or self.params.v_sp
+        omega = self.params.g * wrap_angle(self.direction - heading)
+        v, omega = saturate(v, omega, self.y_icr, self.v_max)
+        return v, omega, DRIVING

@@ -1,0 +1,155 @@
+"""GPS waypoint missions: validation, local-to-geographic conversion, progress along the list.
+
+Geodesy comes from geographiclib (WGS84 geodesics), never from hand-written formulas. Local
+waypoints are metres east/north of a datum; they are turned into latitude/longitude once, then
+every distance and goal direction is a geodesic from the GPS fix.
+"""
+import math
+from dataclasses import dataclass
+
+from geographiclib.geodesic import Geodesic
+
+WGS84 = Geodesic.WGS84
+MAX_LOCAL_RANGE = 100e3   # [m] a local waypoint farther from the datum is surely a typo
+
+
+class MissionError(ValueError):
+    """A mission that must be rejected; the message names the offending entry."""
+
+
+@dataclass
+class Geo:
+    latitude: float   # [deg]
+    longitude: float  # [deg]
+
+
+def check_geo(lat, lon, what):
+    if not (math.isfinite(lat) and math.isfinite(lon)):
+        raise MissionError('%s: latitude/longitude must be finite, got %r, %r' % (what, lat, lon))
+    if not -90.0 <= lat <= 90.0:
+        raise MissionError('%s: latitude %r outside [-90, 90] deg' % (what, lat))
+    if not -180.0 <= lon <= 180.0:
+        raise MissionError('%s: longitude %r outside [-180, 180] deg' % (what, lon))
+
+
+def local_to_geo(datum, east, north):
+    """Latitude/longitude of a point east/north [m] of the datum (geodesic from the datum)."""
+    dist = math.hypot(east, north)
+    azimuth = math.degrees(math.atan2(east, north))  # clockwise from north
+    g = WGS84.Direct(datum.latitude, datum.longitude, azimuth, dist)
+    return Geo(g['lat2'], g['lon2'])
+
+
+def range_and_direction(frm, to):
+    """Geodesic distance [m] and direction [rad, ccw from east] from frm to to."""
+    g = WGS84.Inverse(frm.latitude, frm.longitude, to.latitude, to.longitude)
+    direction = math.radians(90.0 - g['azi1'])
+    return g['s12'], (direction + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def resolve_waypoints(entries, datum):
+    """entries: sequence of (frame, latitude, longitude, east, north) with frame 'geo'/'local'.
+
+    Returns a list of Geo; raises MissionError naming the first bad entry (1-based)."""
+    if len(entries) == 0:
+        raise MissionError('empty waypoint list')
+    out = []
+    for k, (frame, lat, lon, east, north) in enumerate(entries, start=1):
+        what = 'waypoint %d' % k
+        if frame == 'geo':
+            check_geo(lat, lon, what)
+            out.append(Geo(float(lat), float(lon)))
+        elif frame == 'local':
+            if not (math.isfinite(east) and math.isfinite(north)):
+                raise MissionError('%s: east/north must be finite, got %r, %r' % (what, east, north))
+            if math.hypot(east, north) > MAX_LOCAL_RANGE:
+                raise MissionError('%s: %.0f m from the datum (more than %.0f km)'
+                                   % (what, math.hypot(east, north), MAX_LOCAL_RANGE / 1e3))
+            if datum is None:
+                raise MissionError('%s: local waypoint but the navigator has no datum' % what)
+            out.append(local_to_geo(datum, east, north))
+        else:
+            raise MissionError('%s: unknown frame %r (geographic or local)' % (what, frame))
+    return out
+
+
+def check_radius_and_speed(proximity_radius, speed, default_radius, default_speed, v_max):
+    """Resolved (radius [m], speed [m/s]); 0 means default; bad values raise MissionError."""
+    if not math.isfinite(proximity_radius) or proximity_radius < 0.0:
+        raise MissionError('proximity_radius %r must be >= 0 m (0 = default %.1f m)'
+                           % (proximity_radius, default_radius))
+    if not math.isfinite(speed) or speed < 0.0:
+        raise MissionError('speed %r must be >= 0 m/s (0 = default %.2f m/s)' % (speed, default_speed))
+    if speed > v_max:
+        raise MissionError('speed %.2f m/s exceeds v_max %.2f m/s' % (speed, v_max))
+    return proximity_radius or default_radius, speed or default_speed
+
+
+class Mission:
+    """Progress along an ordered list of geographic waypoints."""
+
+    def __init__(self, waypoints, proximity_radius):
+        if not waypoints:
+            raise MissionError('empty waypoint list')
+        if not proximity_radius > 0.0:
+            raise MissionError('proximity_radius must be > 0 m, got %r' % (proximity_radius,))
+        self.waypoints = list(waypoints)
+        self.radius = float(proximity_radius)
+        self.index = 0
+        self.distance = float('nan')
+        self.direction = float('nan')
+
+    @property
+    def finished(self):
+        return self.index >= len(self.waypoints)
+
+    def update(self, fix):
+        """New GPS position (Geo): advances past every waypoint within the proximity radius.
+
+        Returns (distance [m], goal direction [rad]) to the current waypoint; NaN when finished."""
+        while not self.finished:
+            self.distance, self.direction = range_and_direction(fix, self.waypoints[self.index])
+            if self.distance > self.radius:
+                return self.distance, self.direction
+            self.index += 1
+        self.distance = self.direction = float('nan')
+        return self.distance, self.direction
+
+
+def parse_mission_file(data):
+    """A mission YAML already loaded: {waypoints: [{east, north} | {latitude, longitude}],
+    proximity_radius?, speed?} -> (entries for resolve_waypoints, radius, speed).
+
+    Raises MissionError naming the entry; 0 radius/speed mean the navigator's defaults."""
+    if not isinstance(data, dict) or 'waypoints' not in data:
+        raise MissionError('mission file needs a top-level "waypoints" list')
+    unknown = set(data) - {'waypoints', 'proximity_radius', 'speed'}
+    if unknown:
+        raise MissionError('mission file: unknown keys %s' % ', '.join(sorted(unknown)))
+    wps = data['waypoints']
+    if not isinstance(wps, list) or not wps:
+        raise MissionError('empty waypoint list')
+    entries = []
+    for k, wp in enumerate(wps, start=1):
+        what = 'waypoint %d' % k
+        if not isinstance(wp, dict):
+            raise MissionError('%s: expected a mapping, got %r' % (what, wp))
+        keys = set(wp)
+        try:
+            if keys == {'east', 'north'}:
+                entries.append(('local', 0.0, 0.0, float(wp['east']), float(wp['north'])))
+            elif keys == {'latitude', 'longitude'}:
+                entries.append(('geo', float(wp['latitude']), float(wp['longitude']), 0.0, 0.0))
+            else:
+                raise MissionError('%s: needs exactly {east, north} or {latitude, longitude}, '
+                                   'got %s' % (what, sorted(keys)))
+        except (TypeError, ValueError) as err:
+            if isinstance(err, MissionError):
+                raise
+            raise MissionError('%s: values must be numbers (%s)' % (what, err))
+    try:
+        radius = float(data.get('proximity_radius', 0.0))
+        speed = float(data.get('speed', 0.0))
+    except (TypeError, ValueError) as err:
+        raise MissionError('proximity_radius/speed must be numbers (%s)' % err)
+    return entries, radius, speed

@@ -1,0 +1,75 @@
+import math
+
+import pytest
+
+from andabata_navigation.odometry import (DeadReckoning, body_twist, euler_from_quaternion,
+                                          quaternion_from_euler, treads_from_joints)
+
+
+def test_equations_1_and_2(robot):
+    v, w = body_twist(0.2, 0.4, robot['y_icr'])
+    assert v == pytest.approx(0.3)
+    assert w == pytest.approx(0.2 / (2 * robot['y_icr']))
+
+
+def test_treads_from_joints(robot):
+    names = ['fl', 'rl', 'fr', 'rr', 'laser_rotation']
+    vel = [2.0, 4.0, 1.0, 1.0, 30.0]
+    vl, vr = treads_from_joints(names, vel, ['fl', 'rl'], ['fr', 'rr'], robot['wheel_radius'])
+    assert vl == pytest.approx(3.0 * robot['wheel_radius'])
+    assert vr == pytest.approx(1.0 * robot['wheel_radius'])
+    with pytest.raises(ValueError, match="'xx' not in joint_states"):
+        treads_from_joints(names, vel, ['xx'], ['fr'], 0.1)
+    with pytest.raises(ValueError, match='velocities'):
+        treads_from_joints(names, vel[:2], ['fl'], ['fr'], 0.1)
+    with pytest.raises(ValueError, match='nan'):
+        treads_from_joints(['a', 'b'], [float('nan'), 1.0], ['a'], ['b'], 0.1)
+
+
+def test_quaternion_round_trip():
+    for rpy in [(0.1, -0.2, 2.5), (0.0, 0.0, -3.0), (-0.3, 0.4, 0.0)]:
+        q = quaternion_from_euler(*rpy)
+        assert euler_from_quaternion(*q) == pytest.approx(rpy)
+
+
+def test_straight_line_north_east_and_up_a_slope(robot):
+    dr = DeadReckoning(robot['y_icr'])
+    dr.set_treads(0.3, 0.3)
+    yaw, pitch = math.radians(30.0), math.radians(-10.0)   # nose up 10 deg
+    for k in range(501):
+        p = dr.update(k * 0.02, 0.0, pitch, yaw)
+    dist = 0.3 * 10.0
+    assert p.x == pytest.approx(dist * math.cos(pitch) * math.cos(yaw), rel=1e-6)
+    assert p.y == pytest.approx(dist * math.cos(pitch) * math.sin(yaw), rel=1e-6)
+    assert p.z == pytest.approx(dist * math.sin(-pitch), rel=1e-6)
+    assert p.v == pytest.approx(0.3)
+
+
+def test_circle_from_compass_heading_closes(robot):
+    dr = DeadReckoning(robot['y_icr'])
+    v, w = 0.3, 0.2
+    dr.set_treads(v - robot['y_icr'] * w, v + robot['y_icr'] * w)   # eqs. 3-4
+    period = 2 * math.pi / w
+    steps = int(round(period / 0.02))
+    for k in range(steps + 1):
+        t = k * period / steps
+        p = dr.update(t, 0.0, 0.0, math.atan2(math.sin(w * t), math.cos(w * t)))
+    assert math.hypot(p.x, p.y) < 1e-3          # back at the start
+    assert p.omega == pytest.approx(w)
+
+
+def test_backwards_stamp_and_nan_raise(robot):
+    dr = DeadReckoning(robot['y_icr'])
+    dr.update(1.0, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match='back'):
+        dr.update(0.5, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match='yaw'):
+        dr.update(1.5, 0.0, 0.0, float('nan'))
+
+
+def test_long_gap_is_not_integrated(robot):
+    dr = DeadReckoning(robot['y_icr'], max_step=0.5)
+    dr.set_treads(0.3, 0.3)
+    dr.update(0.0, 0.0, 0.0, 0.0)
+    p = dr.update(5.0, 0.0, 0.0, 0.0)
+    assert p.x == 0.0

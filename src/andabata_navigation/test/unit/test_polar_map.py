@@ -1,0 +1,156 @@
+import math
+
+import numpy as np
+import pytest
+
+from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
+                                        CELL_TRAVERSABLE, POINT_INDEFINITE, POINT_NONE,
+                                        POINT_NONTRAVERSABLE, POINT_TRAVERSABLE)
+from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
+
+PAPER_RADII = [0.730, 1.510, 2.343, 3.232, 4.183, 5.198, 6.282, 7.441, 8.678, 10.000]
+
+
+@pytest.fixture
+def builder(nav_config):
+    c = nav_config['polar_map']
+    return PolarMapBuilder(paper_radii(c['tau'], c['num_radii'], c['max_radius']),
+                           c['num_sectors'], c['nontraversable_fraction'],
+                           c['traversable_fraction'])
+
+
+def polar(center, bearing_deg, rng, z=0.0):
+    b = math.radians(bearing_deg)
+    return [center[0] + rng * math.cos(b), center[1] + rng * math.sin(b), z]
+
+
+def test_radii_match_equation_7_to_1_mm(nav_config):
+    c = nav_config['polar_map']
+    r = paper_radii(c['tau'], c['num_radii'], c['max_radius'])
+    assert np.allclose(r, PAPER_RADII, atol=1e-3, rtol=0)
+    assert r[0] == pytest.approx(0.73, abs=1e-3)  # r_1 ~ h, the scanner height
+
+
+def test_bad_radii_rejected():
+    with pytest.raises(ValueError, match='increasing'):
+        PolarMapBuilder([1.0, 0.5, 2.0])
+    with pytest.raises(ValueError, match='tau'):
+        paper_radii(tau=1.0)
+
+
+@pytest.mark.parametrize('bearing, rng, sector, annulus', [
+    (5.0, 1.0, 0, 0),          # just north of east, first ring
+    (95.0, 5.0, 8, 4),         # 95 deg: sector 8 spans [90, 101.25); [4.183, 5.198)
+    (185.0, 9.9, 16, 8),       # just past west, outer ring
+    (-5.0, 3.0, 31, 2),        # just south of east wraps to the last sector
+    (269.0, 2.0, 23, 1),       # just before south
+    (271.0, 2.0, 24, 1),       # just after south
+])
+def test_point_at_known_bearing_and_range_lands_in_its_cell(builder, bearing, rng, sector,
+                                                            annulus):
+    center = (12.3, -4.5)      # a map centred away from the origin: current robot position
+    m = builder.build(np.array([polar(center, bearing, rng)]),
+                      np.array([POINT_TRAVERSABLE]), center)
+    assert m.point_counts[sector, annulus] == 1
+    assert m.point_counts.sum() == 1
+    assert m.labels[sector, annulus] == CELL_TRAVERSABLE
+
+
+def test_sector_edges_fall_on_east_north_west_south(builder):
+    center = (0.0, 0.0)
+    pts = np.array([polar(center, b, 4.5) for b in (0.0, 90.0, 180.0, 270.0)])
+    cells = builder.cell_index(pts, center)
+    assert list(cells // builder.num_annuli) == [0, 8, 16, 24]
+
+
+def test_central_circle_and_outside_are_not_mapped(builder):
+    center = (1.0, 1.0)
+    pts = np.array([polar(center, 30.0, 0.5), polar(center, 30.0, 10.5),
+                    polar(center, 30.0, 0.0)])
+    m = builder.build(pts, np.full(3, POINT_NONTRAVERSABLE), center)
+    assert m.point_counts.sum() == 0
+    assert np.all(m.labels == CELL_EMPTY)
+
+
+def test_nan_points_are_ignored(builder):
+    center = (0.0, 0.0)
+    pts = np.array([polar(center, 10.0, 2.0), [np.nan, 1.0, 0.0], [1.0, np.inf, 0.0],
+                    [np.nan, np.nan, np.nan]])
+    m = builder.build(pts, np.full(4, POINT_TRAVERSABLE), center)
+    assert m.point_counts.sum() == 1
+
+
+def test_map_is_centred_at_the_given_position(builder):
+    pts = np.array([polar((0.0, 0.0), 50.0, 2.0)])
+    at_origin = builder.build(pts, np.array([POINT_TRAVERSABLE]), (0.0, 0.0))
+    moved = builder.build(pts, np.array([POINT_TRAVERSABLE]), (3.0, 0.5))  # now at 149 deg, 2.0 m
+    assert at_origin.point_counts[4, 1] == 1
+    assert moved.point_counts[13, 1] == 1
+
+
+def cell_of(builder, counts):
+    """Label of one cell filled with {label: count} points."""
+    center = (0.0, 0.0)
+    labels = np.concatenate([np.full(n, lab) for lab, n in counts.items()])
+    pts = np.array([polar(center, 50.0, 4.5)] * len(labels))
+    m = builder.build(pts, labels, center)
+    return m.labels[4, 4]
+
+
+@pytest.mark.parametrize('counts, expected', [
+    ({POINT_NONTRAVERSABLE: 3, POINT_TRAVERSABLE: 17}, CELL_NONTRAVERSABLE),   # exactly 15 %
+    ({POINT_NONTRAVERSABLE: 14, POINT_TRAVERSABLE: 86}, CELL_TRAVERSABLE),     # 14 % red, 86 % green
+    ({POINT_TRAVERSABLE: 17, POINT_INDEFINITE: 3}, CELL_INDEFINITE),           # exactly 85 %: not more
+    ({POINT_TRAVERSABLE: 18, POINT_INDEFINITE: 2}, CELL_TRAVERSABLE),          # 90 %
+    ({POINT_TRAVERSABLE: 171, POINT_INDEFINITE: 29}, CELL_TRAVERSABLE),        # 85.5 %
+    ({POINT_NONTRAVERSABLE: 29, POINT_INDEFINITE: 171}, CELL_INDEFINITE),      # 14.5 % red
+    ({POINT_INDEFINITE: 5}, CELL_INDEFINITE),
+    ({POINT_TRAVERSABLE: 1}, CELL_TRAVERSABLE),
+])
+def test_15_and_85_percent_rules_at_their_edges(builder, counts, expected):
+    assert cell_of(builder, counts) == expected
+
+
+def test_one_in_seven_nontraversable_is_red(builder):
+    # 1/7 = 14.29 % < 15 %: not red; 6/7 = 85.7 % > 85 %: green.
+    assert cell_of(builder, {POINT_NONTRAVERSABLE: 1, POINT_TRAVERSABLE: 6}) == CELL_TRAVERSABLE
+
+
+def test_unlabelled_points_do_not_count(builder):
+    assert cell_of(builder, {POINT_NONE: 10, POINT_TRAVERSABLE: 1}) == CELL_TRAVERSABLE
+
+
+def test_vectorised_equals_per_point_definition(builder):
+    rng = np.random.default_rng(3)
+    center = (3.0, -2.0)
+    n = 5000
+    pts = np.column_stack([rng.uniform(-12, 12, n) + center[0], rng.uniform(-12, 12, n) + center[1],
+                           rng.normal(0, 0.3, n)])
+    labels = rng.choice([POINT_TRAVERSABLE, POINT_NONTRAVERSABLE, POINT_INDEFINITE], n,
+                        p=[0.8, 0.1, 0.1])
+    m = builder.build(pts, labels, center)
+    counts = np.zeros_like(m.point_counts)
+    for (x, y, _), lab in zip(pts, labels):
+        r = math.hypot(x - center[0], y - center[1])
+        if not builder.radii[0] <= r < builder.radii[-1]:
+            continue
+        a = max(k for k in range(builder.num_annuli) if builder.radii[k] <= r)
+        s = int((math.degrees(math.atan2(y - center[1], x - center[0])) % 360.0) // 11.25)
+        counts[s, a] += 1
+    assert np.array_equal(counts, m.point_counts)
+
+
+def test_bad_shapes_raise_clear_errors(builder):
+    with pytest.raises(ValueError, match='labels must be shaped'):
+        builder.build(np.zeros((3, 3)), np.zeros(2), (0.0, 0.0))
+    with pytest.raises(ValueError, match='points must be shaped'):
+        builder.build(np.zeros(3), np.zeros(3), (0.0, 0.0))
+    with pytest.raises(ValueError, match='centre'):
+        builder.build(np.zeros((1, 3)), np.zeros(1), (np.nan, 0.0))
+
+
+def test_cell_corners_shape_and_radii(builder):
+    c = cell_corners(builder.radii, 32, steps=2)
+    assert c.shape == (32, 9, 6, 2)
+    assert np.hypot(*c[5, 3, 0]) == pytest.approx(builder.radii[3])
+    assert np.hypot(*c[5, 3, -1]) == pytest.approx(builder.radii[4])

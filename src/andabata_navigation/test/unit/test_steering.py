@@ -1,0 +1,87 @@
+import math
+
+import pytest
+
+from andabata_navigation import steering as st
+from andabata_navigation.steering import Steering, SteeringParams, saturate
+
+
+@pytest.fixture
+def params(nav_config):
+    c = nav_config['steering']
+    return SteeringParams(c['v_sp'], c['g'], c['map_timeout'], c['imu_timeout'],
+                          c['goal_timeout'])
+
+
+def driving(robot, params, now=10.0, direction=1.0):
+    s = Steering(robot['y_icr'], robot['v_max'], params)
+    s.set_goal(True, 0.0, now)
+    s.set_direction(True, direction, now)
+    return s
+
+
+@pytest.mark.parametrize('v, w', [(0.3, 2.0), (0.3, -3.0), (0.6, 0.5), (-0.5, 1.5)])
+def test_saturation_keeps_the_turning_radius_and_the_tread_limit(robot, v, w):
+    y, vmax = robot['y_icr'], robot['v_max']
+    vs, ws = saturate(v, w, y, vmax)
+    assert vs / ws == pytest.approx(v / w)
+    assert max(abs(vs - y * ws), abs(vs + y * ws)) == pytest.approx(vmax)
+
+
+def test_no_saturation_within_limits(robot):
+    assert saturate(0.3, 0.5, robot['y_icr'], robot['v_max']) == (0.3, 0.5)
+
+
+def test_omega_is_g_times_heading_error(robot, params):
+    s = driving(robot, params, direction=0.2)
+    v, w, why = s.on_imu(10.02, 0.1)
+    assert why == st.DRIVING
+    assert v == pytest.approx(params.v_sp)
+    assert w == pytest.approx(params.g * 0.1)
+
+
+def test_large_error_is_saturated_and_wraps(robot, params):
+    s = driving(robot, params, direction=math.radians(170.0))
+    v, w, _ = s.on_imu(10.02, math.radians(-170.0))     # error is -20 deg, not +340
+    assert w < 0
+    s = driving(robot, params, direction=math.pi - 0.01)
+    v, w, _ = s.on_imu(10.02, 0.0)
+    y = robot['y_icr']
+    assert abs(v) + y * abs(w) == pytest.approx(robot['v_max'])
+    assert v / w == pytest.approx(params.v_sp / (params.g * (math.pi - 0.01)))
+
+
+def test_mission_speed_overrides_v_sp(robot, params):
+    s = driving(robot, params, direction=0.0)
+    s.set_goal(True, 0.5, 10.0)
+    assert s.on_imu(10.02, 0.0)[0] == pytest.approx(0.5)
+
+
+def test_zero_without_mission(robot, params):
+    s = driving(robot, params)
+    s.set_goal(False, 0.0, 10.0)
+    assert s.on_imu(10.02, 1.0) == (0.0, 0.0, st.STOP_NO_MISSION)
+
+
+def test_zero_when_map_is_stale(robot, params):
+    s = driving(robot, params)
+    s.set_goal(True, 0.0, 10.0 + params.map_timeout)
+    assert s.on_imu(10.0 + params.map_timeout + 0.1, 1.0)[2] == st.STOP_STALE_MAP
+    s.set_direction(True, 1.0, 10.0 + params.map_timeout)
+    assert s.on_imu(10.0 + params.map_timeout + 0.1, 1.0)[2] == st.DRIVING
+
+
+def test_zero_when_imu_silent(robot, params):
+    s = driving(robot, params)
+    assert s.on_imu(10.0, 1.0)[2] == st.DRIVING
+    assert s.command(10.0 + params.imu_timeout + 0.01, 1.0) == (0.0, 0.0, st.STOP_IMU_SILENT)
+    assert Steering(robot['y_icr'], robot['v_max'], params).command(1.0, 0.0)[2] == \
+        st.STOP_IMU_SILENT
+
+
+def test_zero_when_goal_stale_or_direction_invalid(robot, params):
+    s = driving(robot, params)
+    assert s.on_imu(10.0 + params.goal_timeout + 0.1, 1.0)[2] == st.STOP_STALE_GOAL
+    s = driving(robot, params)
+    s.set_direction(False, 0.0, 10.0)
+    assert s.on_imu(10.02, 1.0) == (0.0, 0.0, st.STOP_NO_DIRECTION)

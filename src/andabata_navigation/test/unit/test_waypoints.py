@@ -1,0 +1,84 @@
+import math
+
+import pytest
+
+from andabata_navigation.waypoints import (Geo, Mission, MissionError, check_radius_and_speed,
+                                           local_to_geo, parse_mission_file, range_and_direction,
+                                           resolve_waypoints)
+
+DATUM = Geo(36.7213, -4.4214)   # any datum; the navigator's comes from a parameter
+
+
+def test_local_waypoint_round_trip_with_geodesics():
+    for east, north in [(20.0, 0.0), (0.0, 35.0), (-12.0, -7.5), (100.0, 250.0)]:
+        g = local_to_geo(DATUM, east, north)
+        dist, direction = range_and_direction(DATUM, g)
+        assert dist == pytest.approx(math.hypot(east, north), abs=1e-6)
+        assert direction == pytest.approx(math.atan2(north, east), abs=1e-9)
+
+
+def test_goal_direction_is_ccw_from_east():
+    assert range_and_direction(DATUM, local_to_geo(DATUM, 0.0, 10.0))[1] == \
+        pytest.approx(math.pi / 2)
+    assert range_and_direction(DATUM, local_to_geo(DATUM, 10.0, 0.0))[1] == \
+        pytest.approx(0.0, abs=1e-9)
+
+
+def test_direction_west_wraps():
+    d = range_and_direction(DATUM, local_to_geo(DATUM, -10.0, -0.01))[1]
+    assert abs(abs(d) - math.pi) < 1e-2
+
+
+def test_mission_switches_within_the_proximity_radius():
+    wps = [local_to_geo(DATUM, 0.0, 20.0), local_to_geo(DATUM, 20.0, 20.0)]
+    m = Mission(wps, 3.0)
+    d, _ = m.update(DATUM)
+    assert m.index == 0 and d == pytest.approx(20.0, abs=1e-6)
+    m.update(local_to_geo(DATUM, 0.0, 17.5))     # 2.5 m from waypoint 1
+    assert m.index == 1
+    assert m.distance == pytest.approx(math.hypot(20.0, 2.5), abs=1e-3)
+    m.update(local_to_geo(DATUM, 18.0, 19.0))
+    assert m.finished and math.isnan(m.distance)
+
+
+def test_resolve_rejects_naming_the_entry():
+    good = ('local', 0.0, 0.0, 5.0, 5.0)
+    with pytest.raises(MissionError, match='empty'):
+        resolve_waypoints([], DATUM)
+    with pytest.raises(MissionError, match='waypoint 2: latitude 95'):
+        resolve_waypoints([good, ('geo', 95.0, 0.0, 0, 0)], DATUM)
+    with pytest.raises(MissionError, match='waypoint 3: longitude'):
+        resolve_waypoints([good, good, ('geo', 10.0, 200.0, 0, 0)], DATUM)
+    with pytest.raises(MissionError, match='waypoint 1: east/north must be finite'):
+        resolve_waypoints([('local', 0, 0, float('nan'), 1.0)], DATUM)
+    with pytest.raises(MissionError, match='waypoint 1: unknown frame'):
+        resolve_waypoints([('polar', 0, 0, 1.0, 1.0)], DATUM)
+    with pytest.raises(MissionError, match='no datum'):
+        resolve_waypoints([good], None)
+
+
+def test_radius_and_speed():
+    assert check_radius_and_speed(0.0, 0.0, 3.0, 0.3, 0.68) == (3.0, 0.3)
+    assert check_radius_and_speed(5.0, 0.4, 3.0, 0.3, 0.68) == (5.0, 0.4)
+    with pytest.raises(MissionError, match='proximity_radius -1'):
+        check_radius_and_speed(-1.0, 0.0, 3.0, 0.3, 0.68)
+    with pytest.raises(MissionError, match='exceeds v_max'):
+        check_radius_and_speed(3.0, 0.9, 3.0, 0.3, 0.68)
+    with pytest.raises(MissionError, match='speed'):
+        check_radius_and_speed(3.0, -0.1, 3.0, 0.3, 0.68)
+
+
+def test_parse_mission_file():
+    entries, r, v = parse_mission_file({'waypoints': [{'east': 1, 'north': 2},
+                                                      {'latitude': 36.7, 'longitude': -4.4}],
+                                        'proximity_radius': 2.5})
+    assert entries == [('local', 0.0, 0.0, 1.0, 2.0), ('geo', 36.7, -4.4, 0.0, 0.0)]
+    assert (r, v) == (2.5, 0.0)
+    with pytest.raises(MissionError, match='waypoint 2: needs exactly'):
+        parse_mission_file({'waypoints': [{'east': 1, 'north': 2}, {'east': 1}]})
+    with pytest.raises(MissionError, match='waypoint 1: values must be numbers'):
+        parse_mission_file({'waypoints': [{'east': 'far', 'north': 2}]})
+    with pytest.raises(MissionError, match='empty'):
+        parse_mission_file({'waypoints': []})
+    with pytest.raises(MissionError, match='unknown keys'):
+        parse_mission_file({'waypoints': [{'east': 1, 'north': 2}], 'sped': 1})
