@@ -10,6 +10,7 @@ find_package(catkin REQUIRED COMPONENTS
 
 add_message_files(FILES
   MotionDirection.msg
+  NavigationGoal.msg
   ObjectClass.msg
   PointLabel.msg
   PolarTraversabilityMap.msg

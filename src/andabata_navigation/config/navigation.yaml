@@ -1,46 +1,47 @@
-# Tunable numbers of andabata_navigation (paper sections 4-5; SPEC.md). Drive constants
-# (y_icr, v_max, wheel_radius) are NOT here: they live in andabata_bringup/config/robot.yaml.
-# navigation.launch loads each section into the private namespace of its node.
+# Tunable numbers of andabata_navigation (paper sections 4-5; SPEC.md), one section per node:
+# navigation.launch loads this file so that each section becomes that node's private parameters.
+# Drive constants (y_icr, v_max, wheel_radius) are NOT here: andabata_bringup/config/robot.yaml.
+# Parameters marked (live) can be changed with dynamic_reconfigure (cfg/*.cfg).
 
-odometry:
-  left_wheel_joints: [front_left_wheel_joint, rear_left_wheel_joint]    # encoder joints of the left tread
-  right_wheel_joints: [front_right_wheel_joint, rear_right_wheel_joint] # encoder joints of the right tread
+odometry_node:
+  left_wheel_joints: [front_left_wheel_joint, rear_left_wheel_joint]    # encoders, left tread
+  right_wheel_joints: [front_right_wheel_joint, rear_right_wheel_joint] # encoders, right tread
   odom_frame: odom
   base_frame: base_link
-  encoder_timeout: 0.5          # [s] older joint_states are treated as standstill
+  encoder_timeout: 0.5          # [s] joint_states older than this -> the treads count as stopped
+  max_step: 0.5                 # [s] an IMU gap longer than this is not integrated
 
-polar_map:
+reactive_navigator:
   num_sectors: 32               # [-] world-aligned sectors of 11.25 deg, edges on E/N/W/S
   tau: 1.0682                   # [-] expansion ratio of the radii, eq. (7)
-  num_radii: 10                 # [-] radii r_1..r_10, eq. (7): 9 annuli
+  num_radii: 10                 # [-] radii r_1..r_10 of eq. (7): 9 annuli
   max_radius: 10.0              # [m] r_10
   nontraversable_fraction: 0.15 # [-] at least this fraction of nontraversable points -> red
   traversable_fraction: 0.85    # [-] more than this fraction of traversable points -> green
-
-direction:
-  k1: 0.15                      # [-] weight of the heading difference, eq. (9)
-  k2: 0.15                      # [-] weight of the previous-direction difference, eq. (9)
-  k3: 1.0                       # [-] weight of the sector's own clear cells, eq. (10)
-  k4: 0.3                       # [-] weight of the neighbouring sectors' clear cells, eq. (10)
-  blocked_annuli: 1             # [-] a red cell in the innermost this-many annuli blocks the sector
-
-schedule:
-  t_d: 0.95                     # [s] delay between the three maps of one scan, eq. (12)
+  k1: 0.15                      # [-] (live) weight of the heading difference, eq. (9)
+  k2: 0.15                      # [-] (live) weight of the previous-direction difference, eq. (9)
+  k3: 1.0                       # [-] (live) weight of the sector's own clear cells, eq. (10)
+  k4: 0.3                       # [-] (live) weight of the neighbours' clear cells, eq. (10)
+  blocked_annuli: 1             # [-] (live) a red cell in the innermost this-many annuli blocks a sector
+  t_d: 0.95                     # [s] (live) delay between the three maps of one scan, eq. (12)
   maps_per_scan: 3              # [-]
-  t_s: 3.3                      # [s] period of the 3D scans (used for the default timeouts)
+  goal_timeout: 2.0             # [s] navigation_goal older than this -> no goal direction
+  odom_timeout: 0.5             # [s] odom older than this when a map is due -> map skipped
+  frame_id: odom                # frame of the classified clouds and of the maps
 
-steering:
-  v_sp: 0.3                     # [m/s] linear setpoint when the mission gives none
-  g: 1.0                        # [1/s] proportional heading gain, eq. (11)
-  map_timeout: 6.6              # [s] newest map older than this -> stop (2 * t_s)
-  imu_timeout: 0.2              # [s] imu/data silent this long -> stop
-  goal_timeout: 2.0             # [s] navigation_goal older than this -> stop
-  rate: 50.0                    # [Hz] watchdog check rate (commands follow imu/data)
+steering_node:
+  v_sp: 0.3                     # [m/s] (live) linear setpoint when the mission gives none
+  g: 1.0                        # [1/s] (live) proportional heading gain, eq. (11)
+  map_timeout: 6.6              # [s] (live) newest map older than this -> stop (2 t_s, t_s = 3.3 s)
+  imu_timeout: 0.2              # [s] (live) imu/data silent this long -> stop
+  goal_timeout: 2.0             # [s] (live) navigation_goal older than this -> stop
+  watchdog_rate: 10.0           # [Hz] checks for a silent IMU (commands follow imu/data)
 
-waypoints:
+waypoint_navigator:
   proximity_radius: 3.0         # [m] switch to the next waypoint within this distance
-  datum_latitude: 0.0           # [deg] origin of local (east/north) waypoints; set from the world file
-  datum_longitude: 0.0          # [deg]
+  # datum_latitude, datum_longitude [deg]: origin of local waypoints, set by navigation.launch
+  # from its args (the world file's datum); without them local waypoints are rejected.
   gps_timeout: 10.0             # [s] no valid fix this long during a mission -> abort (no_gps)
-  mission_timeout: 1800.0       # [s] a mission lasting longer is aborted (timeout); 0 = none
+  fix_timeout: 2.0              # [s] a fix older than this gives no goal direction
+  mission_timeout: 1800.0       # [s] a longer mission is aborted (timeout); 0 = none
   rate: 5.0                     # [Hz] feedback and navigation_goal rate

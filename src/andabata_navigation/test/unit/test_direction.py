@@ -14,12 +14,12 @@ S, A = 32, 9
 
 @pytest.fixture
 def chooser(nav_config):
-    c = nav_config['direction']
+    c = nav_config['reactive_navigator']
     return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'])
 
 
 def test_gains_come_from_yaml_with_paper_values(nav_config):
-    c = nav_config['direction']
+    c = nav_config['reactive_navigator']
     assert (c['k1'], c['k2'], c['k3'], c['k4']) == (0.15, 0.15, 1.0, 0.3)
 
 

@@ -13,7 +13,7 @@ PAPER_RADII = [0.730, 1.510, 2.343, 3.232, 4.183, 5.198, 6.282, 7.441, 8.678, 10
 
 @pytest.fixture
 def builder(nav_config):
-    c = nav_config['polar_map']
+    c = nav_config['reactive_navigator']
     return PolarMapBuilder(paper_radii(c['tau'], c['num_radii'], c['max_radius']),
                            c['num_sectors'], c['nontraversable_fraction'],
                            c['traversable_fraction'])
@@ -25,7 +25,7 @@ def polar(center, bearing_deg, rng, z=0.0):
 
 
 def test_radii_match_equation_7_to_1_mm(nav_config):
-    c = nav_config['polar_map']
+    c = nav_config['reactive_navigator']
     r = paper_radii(c['tau'], c['num_radii'], c['max_radius'])
     assert np.allclose(r, PAPER_RADII, atol=1e-3, rtol=0)
     assert r[0] == pytest.approx(0.73, abs=1e-3)  # r_1 ~ h, the scanner height

@@ -19,7 +19,7 @@ def run(schedule, events, t_end, dt=0.01):
 
 
 def test_three_maps_per_scan_at_the_right_times(nav_config):
-    t_d = nav_config['schedule']['t_d']
+    t_d = nav_config['reactive_navigator']['t_d']
     assert t_d == 0.95
     built = run(MapSchedule(t_d, 3), {1.0: 'a', 4.3: 'b'}, 8.0)
     assert built == [(1.0, 'a', 0), (1.95, 'a', 1), (2.9, 'a', 2),

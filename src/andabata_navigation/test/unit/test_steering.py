@@ -8,7 +8,7 @@ from andabata_navigation.steering import Steering, SteeringParams, saturate
 
 @pytest.fixture
 def params(nav_config):
-    c = nav_config['steering']
+    c = nav_config['steering_node']
     return SteeringParams(c['v_sp'], c['g'], c['map_timeout'], c['imu_timeout'],
                           c['goal_timeout'])
 

@@ -1,0 +1,29 @@
+<!-- Andabata navigation: odometry, reactive navigator (polar map + direction), steering and the
+     waypoint mission server. Bringup's launch files include this one. -->
+<launch>
+  <!-- Origin of local (east/north) waypoints, normally the world file's datum [deg]. -->
+  <arg name="datum_latitude" default=""/>
+  <arg name="datum_longitude" default=""/>
+  <!-- Drive constants (robot/*): loaded here unless the including launch already does. -->
+  <arg name="load_robot_params" default="true"/>
+  <arg name="config" default="$(find andabata_navigation)/config/navigation.yaml"/>
+  <!-- false: something else publishes navigation_goal (tests, a teleoperation tool). -->
+  <arg name="waypoint_navigator" default="true"/>
+
+  <rosparam if="$(arg load_robot_params)" command="load"
+            file="$(find andabata_bringup)/config/robot.yaml"/>
+  <!-- One section per node name: each becomes that node's private parameters. -->
+  <rosparam command="load" file="$(arg config)"/>
+
+  <node pkg="andabata_navigation" type="odometry_node.py" name="odometry_node" output="screen"/>
+  <node pkg="andabata_navigation" type="reactive_navigator.py" name="reactive_navigator"
+        output="screen"/>
+  <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen"/>
+  <node if="$(arg waypoint_navigator)" pkg="andabata_navigation" type="waypoint_navigator.py"
+        name="waypoint_navigator" output="screen">
+    <param if="$(eval arg('datum_latitude') != '')" name="datum_latitude" type="double"
+           value="$(arg datum_latitude)"/>
+    <param if="$(eval arg('datum_longitude') != '')" name="datum_longitude" type="double"
+           value="$(arg datum_longitude)"/>
+  </node>
+</launch>

@@ -1,0 +1,206 @@
+#!/usr/bin/env python3
+"""reactive_navigator: points/classified + odom + navigation_goal -> traversability_map,
+motion_direction and traversability_markers (paper section 4.2 and Fig. 6).
+
+Map 0 of a scan is built as soon as its classified cloud arrives, maps 1 and 2 each ~t_d later,
+every one centred at the robot's position (odom) at that moment.
+"""
+import math
+import sys
+import threading
+
+import numpy as np
+import rospy
+from dynamic_reconfigure.server import Server
+from geometry_msgs.msg import Point
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import ColorRGBA
+from visualization_msgs.msg import Marker, MarkerArray
+
+from andabata_msgs.msg import MotionDirection, NavigationGoal, PolarTraversabilityMap
+from andabata_navigation.cfg import NavigatorConfig
+from andabata_navigation.cloud import CloudError, classified_points
+from andabata_navigation.direction import DirectionChooser
+from andabata_navigation.odometry import euler_from_quaternion
+from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
+from andabata_navigation.schedule import MapSchedule
+
+CELL_COLOURS = {PolarTraversabilityMap.EMPTY: (1.0, 1.0, 1.0, 0.15),
+                PolarTraversabilityMap.TRAVERSABLE: (0.1, 0.8, 0.1, 0.6),
+                PolarTraversabilityMap.NONTRAVERSABLE: (0.9, 0.1, 0.1, 0.7),
+                PolarTraversabilityMap.INDEFINITE: (0.5, 0.5, 0.5, 0.6)}
+
+
+class Scan:
+    def __init__(self, scan_id, stamp, points, labels):
+        self.scan_id, self.stamp, self.points, self.labels = scan_id, stamp, points, labels
+
+
+class ReactiveNavigator:
+
+    def __init__(self):
+        gp = lambda k: rospy.get_param('~' + k)  # noqa: E731 - required private parameter
+        self.builder = PolarMapBuilder(
+            paper_radii(float(gp('tau')), int(gp('num_radii')), float(gp('max_radius'))),
+            int(gp('num_sectors')), float(gp('nontraversable_fraction')),
+            float(gp('traversable_fraction')))
+        self.chooser = DirectionChooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
+                                        gp('blocked_annuli'))
+        self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
+        self.goal_timeout = float(gp('goal_timeout'))
+        self.frame_id = rospy.get_param('~frame_id', 'odom')
+        self.corners = cell_corners(self.builder.radii, self.builder.num_sectors, steps=2)
+        self.lock = threading.RLock()
+        self.scan_count = 0
+        self.odom = None
+        self.goal = None
+        self.goal_rx = None
+        self.previous = None
+        self.pub_map = rospy.Publisher('traversability_map', PolarTraversabilityMap, queue_size=5)
+        self.pub_dir = rospy.Publisher('motion_direction', MotionDirection, queue_size=5)
+        self.pub_markers = rospy.Publisher('traversability_markers', MarkerArray, queue_size=2)
+        self.dyn = Server(NavigatorConfig, self.on_reconfigure)
+        rospy.Subscriber('odom', Odometry, self.on_odom, queue_size=5, tcp_nodelay=True)
+        rospy.Subscriber('navigation_goal', NavigationGoal, self.on_goal, queue_size=5)
+        rospy.Subscriber('points/classified', PointCloud2, self.on_cloud, queue_size=1,
+                         buff_size=2 ** 24)
+        self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer)
+
+    def on_reconfigure(self, config, _level):
+        with self.lock:
+            self.chooser = DirectionChooser(config.k1, config.k2, config.k3, config.k4,
+                                            config.blocked_annuli)
+            self.schedule.t_d = config.t_d
+        return config
+
+    def on_odom(self, msg):
+        with self.lock:
+            self.odom = msg
+
+    def on_goal(self, msg):
+        with self.lock:
+            self.goal, self.goal_rx = msg, rospy.Time.now()
+
+    def on_cloud(self, msg):
+        if msg.header.frame_id.lstrip('/') != self.frame_id:
+            rospy.logerr_throttle(5.0, 'points/classified dropped: frame %r, expected %r'
+                                  % (msg.header.frame_id, self.frame_id))
+            return
+        try:
+            points, labels = classified_points(msg)
+        except CloudError as err:
+            rospy.logerr_throttle(5.0, 'points/classified dropped: %s' % err)
+            return
+        with self.lock:
+            self.scan_count += 1
+            self.schedule.new_scan(Scan(self.scan_count, msg.header.stamp, points, labels),
+                                   rospy.Time.now().to_sec())
+            self.step()   # map 0 right away: the simulator's synchronous mode waits for it
+
+    def on_timer(self, _event):
+        with self.lock:
+            self.step()
+
+    def goal_direction(self, now):
+        g = self.goal
+        if (g is None or not (g.active and g.valid) or not math.isfinite(g.direction)
+                or (now - self.goal_rx).to_sec() > self.goal_timeout):
+            return None
+        return g.direction
+
+    def step(self):
+        now = rospy.Time.now()
+        due = self.schedule.due(now.to_sec())
+        if due is None:
+            return
+        if self.odom is None:
+            rospy.logwarn_throttle(5.0, 'map due but no odom yet: waiting')
+            return
+        scan, index = due
+        pos = self.odom.pose.pose.position
+        q = self.odom.pose.pose.orientation
+        heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
+        grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y))
+        goal = self.goal_direction(now)
+        previous = heading if self.previous is None else self.previous
+        # Without a goal the map is still evaluated (for display) toward the heading, but the
+        # direction is not valid: no goal direction, no motion.
+        choice = self.chooser.choose(grid.labels, heading if goal is None else goal, heading,
+                                     previous)
+        valid = choice.valid and goal is not None
+        if valid:
+            self.previous = choice.direction
+        self.schedule.done(now.to_sec())
+        self.publish(now, scan, index, pos, grid, choice, valid, goal, heading, previous)
+
+    def publish(self, now, scan, index, pos, grid, choice, valid, goal, heading, previous):
+        m = PolarTraversabilityMap()
+        m.header.stamp, m.header.frame_id = now, self.frame_id
+        m.scan_id, m.map_index, m.scan_stamp = scan.scan_id, index, scan.stamp
+        m.center = Point(pos.x, pos.y, pos.z)
+        m.num_sectors, m.sector_width = grid.num_sectors, grid.sector_width
+        m.radii = grid.radii.tolist()
+        m.labels = grid.labels.astype(np.uint8).ravel().tobytes()
+        m.point_counts = grid.point_counts.ravel().tolist()
+        m.traversable_counts = grid.traversable_counts.ravel().tolist()
+        m.nontraversable_counts = grid.nontraversable_counts.ravel().tolist()
+        d = MotionDirection()
+        d.header = m.header
+        d.scan_id, d.map_index, d.valid = scan.scan_id, index, valid
+        d.sector = choice.sector if valid else -1
+        d.direction = choice.direction if valid else previous
+        d.goal_direction = float('nan') if goal is None else goal
+        d.heading, d.previous_direction = heading, previous
+        d.g, d.t, d.j = choice.g.tolist(), choice.t.tolist(), choice.j.tolist()
+        d.n = np.minimum(choice.n, 255).astype(np.uint8).tobytes()
+        self.pub_map.publish(m)
+        self.pub_dir.publish(d)
+        if self.pub_markers.get_num_connections() > 0:
+            self.pub_markers.publish(self.markers(m.header, pos, grid, d))
+
+    def markers(self, header, pos, grid, d):
+        cells = Marker(header=header, ns='polar_map', id=0, type=Marker.TRIANGLE_LIST,
+                       action=Marker.ADD)
+        cells.pose.orientation.w = 1.0
+        cells.scale.x = cells.scale.y = cells.scale.z = 1.0
+        # Each cell outline is inner arc (3 vertices) + outer arc reversed (3): two quads.
+        c = self.corners + np.array([pos.x, pos.y])
+        quads = [(0, 1, 4, 5), (1, 2, 3, 4)]
+        tri = np.concatenate([c[:, :, [a, b, cc, a, cc, dd]] for a, b, cc, dd in quads], axis=2)
+        z = pos.z + 0.05
+        cells.points = [Point(x, y, z) for x, y in tri.reshape(-1, 2)]
+        colours = [ColorRGBA(*CELL_COLOURS[int(lab)]) for lab in grid.labels.ravel()]
+        per_cell = tri.shape[2]
+        cells.colors = [col for col in colours for _ in range(per_cell)]
+        out = MarkerArray(markers=[cells])
+        for k, (angle, rgba, show) in enumerate([(d.direction, (0.1, 0.3, 1.0, 1.0), d.valid),
+                                                  (d.goal_direction, (1.0, 0.8, 0.0, 1.0),
+                                                   math.isfinite(d.goal_direction))]):
+            arrow = Marker(header=header, ns='direction', id=k, type=Marker.ARROW,
+                           action=Marker.ADD if show else Marker.DELETE)
+            arrow.pose.orientation.w = 1.0
+            if show:
+                start = Point(pos.x, pos.y, pos.z + 0.1)
+                end = Point(pos.x + 3.0 * math.cos(angle), pos.y + 3.0 * math.sin(angle),
+                            pos.z + 0.1)
+                arrow.points = [start, end]
+                arrow.scale.x, arrow.scale.y, arrow.scale.z = 0.08, 0.2, 0.2
+                arrow.color = ColorRGBA(*rgba)
+            out.markers.append(arrow)
+        return out
+
+
+def main():
+    rospy.init_node('reactive_navigator')
+    try:
+        ReactiveNavigator()
+    except (KeyError, ValueError) as err:
+        rospy.logfatal('reactive_navigator: bad or missing parameter %s (navigation.launch '
+                       'loads config/navigation.yaml)' % err)
+        sys.exit(1)
+    rospy.spin()
+
+
+if __name__ == '__main__':
+    main()

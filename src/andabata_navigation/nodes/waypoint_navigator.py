@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""waypoint_navigator: actionlib server `follow_waypoints` (andabata_msgs/FollowWaypoints).
+
+Goal direction and proximity come from gps/fix only (geodesics, geographiclib). The mission state
+goes to reactive_navigator and steering_node on `navigation_goal` (andabata_msgs/NavigationGoal)
+at ~rate, with active = a mission runs and valid = a recent GPS fix gives the goal direction.
+Results: all_reached | preempted | no_gps | timeout | rejected: <why> (the goal is aborted
+before anything moves).
+"""
+import math
+import sys
+import threading
+
+import actionlib
+import rospy
+from sensor_msgs.msg import NavSatFix, NavSatStatus
+
+from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsFeedback,
+                               FollowWaypointsResult, NavigationGoal, Waypoint)
+from andabata_navigation.waypoints import (Geo, Mission, MissionError, check_geo,
+                                           check_radius_and_speed, resolve_waypoints)
+
+FRAMES = {Waypoint.FRAME_GEOGRAPHIC: 'geo', Waypoint.FRAME_LOCAL: 'local'}
+
+
+class WaypointNavigator:
+
+    def __init__(self):
+        self.default_radius = float(rospy.get_param('~proximity_radius'))
+        self.v_max = float(rospy.get_param('robot/v_max'))
+        self.gps_timeout = float(rospy.get_param('~gps_timeout'))
+        self.fix_timeout = float(rospy.get_param('~fix_timeout'))
+        self.mission_timeout = float(rospy.get_param('~mission_timeout'))
+        self.rate = float(rospy.get_param('~rate'))
+        if rospy.has_param('~datum_latitude') and rospy.has_param('~datum_longitude'):
+            self.datum = Geo(float(rospy.get_param('~datum_latitude')),
+                             float(rospy.get_param('~datum_longitude')))
+            check_geo(self.datum.latitude, self.datum.longitude, 'datum')
+        else:
+            self.datum = None
+            rospy.logwarn('no ~datum_latitude/~datum_longitude: local waypoints will be rejected')
+        self.lock = threading.Lock()
+        self.fix = None          # latest valid fix (Geo)
+        self.fix_rx = None       # when it was received
+        self.state = NavigationGoal(active=False, valid=False, direction=float('nan'),
+                                    distance=float('nan'))
+        self.pub = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=5)
+        rospy.Subscriber('gps/fix', NavSatFix, self.on_fix, queue_size=5)
+        self.server = actionlib.SimpleActionServer('follow_waypoints', FollowWaypointsAction,
+                                                   execute_cb=self.execute, auto_start=False)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer)
+        self.server.start()
+
+    def on_fix(self, msg):
+        if (msg.status.status < NavSatStatus.STATUS_FIX or not math.isfinite(msg.latitude)
+                or not math.isfinite(msg.longitude)):
+            rospy.logwarn_throttle(10.0, 'gps/fix without a fix (status %d)' % msg.status.status)
+            return
+        with self.lock:
+            self.fix, self.fix_rx = Geo(msg.latitude, msg.longitude), rospy.Time.now()
+
+    def on_timer(self, _event):
+        self.publish_state()
+
+    def publish_state(self):
+        with self.lock:
+            self.state.header.stamp = rospy.Time.now()
+            self.state.header.frame_id = 'odom'
+            self.pub.publish(self.state)
+
+    def set_state(self, **fields):
+        with self.lock:
+            for k, v in fields.items():
+                setattr(self.state, k, v)
+        self.publish_state()
+
+    def finish(self, how, success, reason, reached):
+        self.set_state(active=False, valid=False, direction=float('nan'), distance=float('nan'),
+                       speed=0.0)
+        result = FollowWaypointsResult(success=success, reason=reason, waypoints_reached=reached)
+        (rospy.loginfo if success else rospy.logwarn)('mission: %s' % reason)
+        how(result, reason)
+
+    def execute(self, goal):
+        try:
+            entries = []
+            for wp in goal.waypoints:
+                entries.append((FRAMES.get(wp.frame, 'frame %d' % wp.frame), wp.latitude,
+                                wp.longitude, wp.east, wp.north))
+            radius, speed = check_radius_and_speed(goal.proximity_radius, goal.speed,
+                                                   self.default_radius, 0.0, self.v_max)
+            mission = Mission(resolve_waypoints(entries, self.datum), radius)
+        except MissionError as err:
+            self.finish(self.server.set_aborted, False, 'rejected: %s' % err, 0)
+            return
+        rospy.loginfo('mission: %d waypoints, proximity %.1f m' % (len(mission.waypoints), radius))
+        start = rospy.Time.now()
+        last_fix_seen = start
+        self.set_state(active=True, valid=False, waypoint_index=0, speed=speed)
+        rate = rospy.Rate(self.rate)
+        total = len(mission.waypoints)
+        while not rospy.is_shutdown():
+            now = rospy.Time.now()
+            if self.server.is_preempt_requested():
+                self.finish(self.server.set_preempted, False, 'preempted', mission.index)
+                return
+            if self.mission_timeout > 0 and (now - start).to_sec() > self.mission_timeout:
+                self.finish(self.server.set_aborted, False, 'timeout', mission.index)
+                return
+            with self.lock:
+                fix, fix_rx = self.fix, self.fix_rx
+            fresh = fix is not None and (now - fix_rx).to_sec() <= self.fix_timeout
+            if fresh:
+                last_fix_seen = now
+                distance, direction = mission.update(fix)
+                if mission.finished:
+                    self.finish(self.server.set_succeeded, True, 'all_reached', total)
+                    return
+                self.set_state(active=True, valid=True, waypoint_index=mission.index,
+                               direction=direction, distance=distance)
+            else:
+                if (now - last_fix_seen).to_sec() > self.gps_timeout:
+                    self.finish(self.server.set_aborted, False, 'no_gps', mission.index)
+                    return
+                # No fix: no goal direction, no motion.
+                self.set_state(active=True, valid=False, direction=float('nan'),
+                               distance=float('nan'))
+            self.server.publish_feedback(FollowWaypointsFeedback(
+                current_index=mission.index, waypoints_total=total,
+                distance=mission.distance if fresh else float('nan'),
+                goal_direction=mission.direction if fresh else float('nan')))
+            try:
+                rate.sleep()
+            except rospy.ROSInterruptException:
+                return
+
+
+def main():
+    rospy.init_node('waypoint_navigator')
+    try:
+        WaypointNavigator()
+    except (KeyError, ValueError) as err:
+        rospy.logfatal('waypoint_navigator: bad or missing parameter %s (navigation.launch '
+                       'loads config/navigation.yaml and robot.yaml)' % err)
+        sys.exit(1)
+    rospy.spin()
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""steering_node's watchdogs zero cmd_vel: IMU silent, stale map, no mission, no GPS direction."""
+import os
+import sys
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import Twist
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from sim_harness import SimRobot, wait_for, wait_sim  # noqa: E402
+
+from andabata_msgs.msg import MotionDirection, NavigationGoal  # noqa: E402
+
+
+class Watchdogs(unittest.TestCase):
+
+    def setUp(self):
+        self.cmds = []
+        rospy.Subscriber('cmd_vel', Twist, self.cmds.append)
+        self.dir_pub = rospy.Publisher('motion_direction', MotionDirection, queue_size=2)
+        self.goal_pub = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=2)
+        self.goal = dict(active=True, valid=True, direction=0.5)
+        self.maps_on = True
+        self.robot = SimRobot(speed=4.0)
+        self.robot.hooks.append(self.publish)
+        self.robot.start()
+
+    def tearDown(self):
+        self.robot.running = False
+
+    def publish(self, now):
+        tick = int(round(now.to_sec() * 100))
+        if tick % 20 == 0:
+            self.goal_pub.publish(NavigationGoal(header=rospy.Header(stamp=now), **self.goal))
+        if self.maps_on and tick % 100 == 0:
+            self.dir_pub.publish(MotionDirection(header=rospy.Header(stamp=now), valid=True,
+                                                 sector=1, direction=0.3))
+
+    def last_cmd_after(self, seconds):
+        """The last cmd_vel received after `seconds` more of sim time."""
+        del self.cmds[:]
+        wait_sim(self.robot, seconds)
+        self.assertTrue(wait_for(lambda: self.cmds), 'no cmd_vel at all')
+        return self.cmds[-1]
+
+    def assertDriving(self):
+        c = self.last_cmd_after(1.5)
+        self.assertGreater(c.linear.x, 0.0)
+        self.assertGreater(c.angular.z, 0.0)       # heading 0, direction 0.3 rad: turn left
+
+    def assertStopped(self, seconds):
+        c = self.last_cmd_after(seconds)
+        self.assertEqual((c.linear.x, c.angular.z), (0.0, 0.0))
+
+    def test_watchdogs(self):
+        self.assertTrue(wait_for(lambda: self.dir_pub.get_num_connections() > 0
+                                 and self.goal_pub.get_num_connections() > 0))
+        self.assertDriving()
+
+        self.robot.imu_on = False                       # IMU silent -> the timer sends zero
+        self.assertStopped(1.0)
+        self.robot.imu_on = True
+        self.assertDriving()
+
+        self.maps_on = False                            # no new map for > map_timeout
+        self.assertStopped(rospy.get_param('/steering_node/map_timeout') + 1.0)
+        self.maps_on = True
+        self.assertDriving()
+
+        self.goal['active'] = False                     # mission over
+        self.assertStopped(1.0)
+        self.goal.update(active=True, valid=False)      # mission runs but no GPS fix
+        self.assertStopped(1.0)
+        self.goal['valid'] = True
+        self.assertDriving()
+
+
+if __name__ == '__main__':
+    rospy.init_node('watchdog_test')
+    rostest.rosrun('andabata_navigation', 'watchdogs', Watchdogs)
