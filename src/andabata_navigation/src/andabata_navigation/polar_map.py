@@ -14,6 +14,10 @@ from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRA
                                         POINT_NONTRAVERSABLE, POINT_TRAVERSABLE)
 
 TWO_PI = 2.0 * np.pi
+# Point labels that count in a cell: TRAVERSABLE, NONTRAVERSABLE, INDEFINITE (NONE does not).
+_MIN_LABEL = min(POINT_TRAVERSABLE, POINT_NONTRAVERSABLE, POINT_INDEFINITE)
+_MAX_LABEL = max(POINT_TRAVERSABLE, POINT_NONTRAVERSABLE, POINT_INDEFINITE)
+_NUM_LABELS = _MAX_LABEL + 1
 
 
 def paper_radii(tau=1.0682, num_radii=10, max_radius=10.0):
@@ -64,6 +68,7 @@ class PolarMapBuilder:
         self.radii = radii
         self.num_sectors = int(num_sectors)
         self.num_annuli = radii.size - 1
+        self._radii2 = radii ** 2
         # Exact rationals: integer comparisons keep the 15 % / 85 % edges free of rounding.
         self.nontraversable_fraction = Fraction(nontraversable_fraction).limit_denominator(10000)
         self.traversable_fraction = Fraction(traversable_fraction).limit_denominator(10000)
@@ -72,18 +77,22 @@ class PolarMapBuilder:
         """Flat cell index (sector * num_annuli + annulus) per point, -1 where unmapped.
 
         NaN or infinite coordinates are unmapped."""
-        pts = np.asarray(points, dtype=float)
+        pts = np.asarray(points)
         dx = pts[:, 0] - center[0]
         dy = pts[:, 1] - center[1]
-        r = np.hypot(dx, dy)
-        annulus = np.searchsorted(self.radii, r, side='right') - 1
-        # arctan2 in (-pi, pi]; shift to [0, 2 pi) so sector 0 starts at east.
-        angle = np.arctan2(dy, dx)
-        angle = np.where(angle < 0.0, angle + TWO_PI, angle)
-        angle[~np.isfinite(angle)] = 0.0  # NaN points: dropped below by the finite-r test
-        sector = np.floor(angle * (self.num_sectors / TWO_PI)).astype(np.int64)
-        np.minimum(sector, self.num_sectors - 1, out=sector)  # angle rounding to exactly 2 pi
-        ok = (annulus >= 0) & (annulus < self.num_annuli) & np.isfinite(r)
+        r2 = dx * dx + dy * dy
+        # Annulus = number of radii at or below r, minus one: ten vectorised comparisons are
+        # much cheaper than searchsorted, and NaN compares False (-> -1, unmapped).
+        annulus = np.full(r2.shape, -1, dtype=np.int32)
+        for edge in self._radii2:
+            annulus += r2 >= edge
+        # arctan2 lies in [-pi, pi]: floor to a signed sector, then fold negatives up by S
+        # (sector 0 starts at east). NaN angles cast to garbage, unmapped by their annulus -1.
+        with np.errstate(invalid='ignore'):
+            sector = np.floor(np.arctan2(dy, dx) * (self.num_sectors / TWO_PI)).astype(np.int32)
+        sector = np.where(sector < 0, sector + self.num_sectors, sector)
+        np.minimum(sector, self.num_sectors - 1, out=sector)  # +pi and rounding to exactly 2 pi
+        ok = (annulus >= 0) & (annulus < self.num_annuli)
         return np.where(ok, sector * self.num_annuli + annulus, -1)
 
     def build(self, points, labels, center):
@@ -97,15 +106,14 @@ class PolarMapBuilder:
         if not np.all(np.isfinite(center[:2])):
             raise ValueError('map centre must be finite, got %r' % (center,))
         cells = self.cell_index(pts, center)
-        classified = ((lab == POINT_TRAVERSABLE) | (lab == POINT_NONTRAVERSABLE)
-                      | (lab == POINT_INDEFINITE))
-        keep = (cells >= 0) & classified
-        cells = cells[keep]
-        lab = lab[keep]
+        keep = (cells >= 0) & (lab >= _MIN_LABEL) & (lab <= _MAX_LABEL)  # classified points only
         n_cells = self.num_sectors * self.num_annuli
-        total = np.bincount(cells, minlength=n_cells)
-        trav = np.bincount(cells[lab == POINT_TRAVERSABLE], minlength=n_cells)
-        nontrav = np.bincount(cells[lab == POINT_NONTRAVERSABLE], minlength=n_cells)
+        # One histogram over (cell, label) pairs gives every per-cell count at once.
+        hist = np.bincount(cells[keep] * _NUM_LABELS + lab[keep].astype(np.int64),
+                           minlength=n_cells * _NUM_LABELS).reshape(n_cells, _NUM_LABELS)
+        trav = hist[:, POINT_TRAVERSABLE]
+        nontrav = hist[:, POINT_NONTRAVERSABLE]
+        total = trav + nontrav + hist[:, POINT_INDEFINITE]
         shape = (self.num_sectors, self.num_annuli)
         return PolarMap(center=(float(center[0]), float(center[1])), radii=self.radii.copy(),
                         labels=self.label_cells(total, trav, nontrav).reshape(shape),

@@ -58,9 +58,11 @@ def test_point_at_known_bearing_and_range_lands_in_its_cell(builder, bearing, rn
 
 def test_sector_edges_fall_on_east_north_west_south(builder):
     center = (0.0, 0.0)
-    pts = np.array([polar(center, b, 4.5) for b in (0.0, 90.0, 180.0, 270.0)])
+    pts = np.array([[4.5, 0.0, 0.0], [0.0, 4.5, 0.0], [-4.5, 0.0, 0.0], [0.0, -4.5, 0.0],
+                    [-4.5, 1e-12, 0.0], [-4.5, -1e-12, 0.0], [4.5, -1e-12, 0.0]])
+    # exactly on E, N, W, S; then just north of west, just south of west, just south of east
     cells = builder.cell_index(pts, center)
-    assert list(cells // builder.num_annuli) == [0, 8, 16, 24]
+    assert list(cells // builder.num_annuli) == [0, 8, 16, 24, 15, 16, 31]
 
 
 def test_central_circle_and_outside_are_not_mapped(builder):

@@ -1,0 +1,168 @@
+"""Benchmark of the polar map and the direction choice on a 32,000-point classified scan.
+
+  .venv/bin/python3 src/andabata_navigation/bench/bench_navigation.py --out FILE
+
+Writes one flat JSON object: navigation.map_ms, navigation.direction_ms (medians, vectorised
+core) and, measured in the same run, navigation.baseline_map_ms and
+navigation.baseline_direction_ms (straightforward per-point / per-cell Python loops);
+navigation.parse_ms is the PointCloud2 -> numpy conversion the node does first.
+"""
+import argparse
+import json
+import math
+import os
+import statistics
+import sys
+import time
+
+import numpy as np
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', 'src'))
+
+from sensor_msgs.msg import PointCloud2  # noqa: E402
+
+from andabata_navigation.cloud import (classified_points, make_classified_fields,  # noqa: E402
+                                       pack_classified)
+from andabata_navigation.direction import DirectionChooser  # noqa: E402
+from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE,  # noqa: E402
+                                        CELL_NONTRAVERSABLE, CELL_TRAVERSABLE,
+                                        POINT_INDEFINITE, POINT_NONTRAVERSABLE,
+                                        POINT_TRAVERSABLE)
+from andabata_navigation.polar_map import PolarMapBuilder, paper_radii  # noqa: E402
+
+
+def scan(n=32000, seed=1):
+    """A natural-looking classified scan: ground to 12 m, denser near the scanner, rocks and
+    trees as nontraversable clusters, some indefinite points and a few NaN returns."""
+    rng = np.random.default_rng(seed)
+    r = 12.0 * rng.uniform(0.0, 1.0, n) ** 0.8
+    a = rng.uniform(-math.pi, math.pi, n)
+    pts = np.column_stack([r * np.cos(a), r * np.sin(a), rng.normal(0.0, 0.05, n)])
+    labels = rng.choice([POINT_TRAVERSABLE, POINT_INDEFINITE], n, p=[0.95, 0.05])
+    centres = rng.uniform(-10, 10, (12, 2))
+    near = np.min(np.hypot(pts[:, None, 0] - centres[None, :, 0],
+                           pts[:, None, 1] - centres[None, :, 1]), axis=1) < 1.0
+    labels[near] = POINT_NONTRAVERSABLE
+    pts[rng.choice(n, 100, replace=False)] = np.nan
+    return pts + np.array([2.0, -1.0, 0.0]), labels.astype(np.uint32)
+
+
+def baseline_map(points, labels, center, radii, num_sectors):
+    """Per-point loop: what the map costs without numpy vectorisation."""
+    num_annuli = len(radii) - 1
+    width = 2.0 * math.pi / num_sectors
+    total = [[0] * num_annuli for _ in range(num_sectors)]
+    trav = [[0] * num_annuli for _ in range(num_sectors)]
+    nontrav = [[0] * num_annuli for _ in range(num_sectors)]
+    for (x, y, _), lab in zip(points.tolist(), labels.tolist()):
+        if not (math.isfinite(x) and math.isfinite(y)):
+            continue
+        dx, dy = x - center[0], y - center[1]
+        r = math.hypot(dx, dy)
+        if not radii[0] <= r < radii[-1]:
+            continue
+        a = 0
+        while radii[a + 1] <= r:
+            a += 1
+        s = min(int((math.atan2(dy, dx) % (2.0 * math.pi)) / width), num_sectors - 1)
+        total[s][a] += 1
+        if lab == POINT_TRAVERSABLE:
+            trav[s][a] += 1
+        elif lab == POINT_NONTRAVERSABLE:
+            nontrav[s][a] += 1
+    cells = [[CELL_EMPTY] * num_annuli for _ in range(num_sectors)]
+    for s in range(num_sectors):
+        for a in range(num_annuli):
+            t = total[s][a]
+            if t == 0:
+                continue
+            if 100 * nontrav[s][a] >= 15 * t:
+                cells[s][a] = CELL_NONTRAVERSABLE
+            elif 100 * trav[s][a] > 85 * t:
+                cells[s][a] = CELL_TRAVERSABLE
+            else:
+                cells[s][a] = CELL_INDEFINITE
+    return cells
+
+
+def baseline_direction(cells, goal, heading, previous, k1, k2, k3, k4):
+    """Per-sector loop of eqs. (8)-(10), without the admissibility rule."""
+    ns = len(cells)
+    width = 2.0 * math.pi / ns
+    wrap = lambda a: (a + math.pi) % (2.0 * math.pi) - math.pi  # noqa: E731
+    n = []
+    for row in cells:
+        count = 0
+        for c in row:
+            if c == CELL_NONTRAVERSABLE:
+                break
+            count += c == CELL_TRAVERSABLE
+        n.append(count)
+    best, best_j = -1, math.inf
+    for i in range(ns):
+        d = wrap((i + 0.5) * width)
+        g = abs(wrap(d - goal)) + k1 * abs(wrap(d - heading)) + k2 * abs(wrap(d - previous))
+        nn, np_ = n[(i + 1) % ns], n[(i - 1) % ns]
+        t = k3 * (1 + n[i]) + k4 * (nn + np_ - abs(nn - np_))
+        if g / t < best_j:
+            best, best_j = i, g / t
+    return best
+
+
+def median_ms(fn, repeats):
+    fn()  # warm-up
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append((time.perf_counter() - t0) * 1e3)
+    return statistics.median(times)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--out', required=True, help='JSON file to write')
+    parser.add_argument('--repeats', type=int, default=200)
+    args = parser.parse_args()
+    with open(os.path.join(HERE, '..', 'config', 'navigation.yaml')) as f:
+        c = yaml.safe_load(f)['reactive_navigator']
+    radii = paper_radii(c['tau'], c['num_radii'], c['max_radius'])
+    builder = PolarMapBuilder(radii, c['num_sectors'], c['nontraversable_fraction'],
+                              c['traversable_fraction'])
+    chooser = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'])
+    pts, labels = scan()
+    center = (2.3, -0.8)
+    grid = builder.build(pts, labels, center)
+    base_cells = baseline_map(pts, labels, center, radii.tolist(), c['num_sectors'])
+    if not np.array_equal(np.array(base_cells), grid.labels):
+        sys.exit('bench: baseline and vectorised maps differ')
+    goal, heading, prev = 1.0, 0.8, 0.9
+    cloud = PointCloud2(height=1, width=len(pts), fields=make_classified_fields(),
+                        point_step=16, row_step=16 * len(pts), data=pack_classified(pts, labels))
+    args_dir = (goal, heading, prev, c['k1'], c['k2'], c['k3'], c['k4'])
+    result = {
+        'navigation.map_ms': median_ms(lambda: builder.build(pts, labels, center), args.repeats),
+        'navigation.direction_ms': median_ms(lambda: chooser.choose(grid.labels, goal, heading,
+                                                                    prev), args.repeats),
+        'navigation.baseline_map_ms': median_ms(
+            lambda: baseline_map(pts, labels, center, radii.tolist(), c['num_sectors']),
+            max(5, args.repeats // 20)),
+        'navigation.baseline_direction_ms': median_ms(
+            lambda: baseline_direction(base_cells, *args_dir), args.repeats),
+        'navigation.parse_ms': median_ms(lambda: classified_points(cloud), args.repeats),
+        'navigation.scan_points': int(len(pts)),
+    }
+    result['navigation.map_direction_ms'] = (result['navigation.map_ms']
+                                             + result['navigation.direction_ms'])
+    result['navigation.map_speedup'] = (result['navigation.baseline_map_ms']
+                                        / result['navigation.map_ms'])
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    with open(args.out, 'w') as f:
+        json.dump(result, f, indent=2, sort_keys=True)
+    print(json.dumps(result, indent=2, sort_keys=True))
+
+
+if __name__ == '__main__':
+    main()
