@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # make demo: the three-waypoint mission in the default natural world, report in results/demo/.
+# Synchronous mode with real_time_factor 0: the simulator runs as fast as the machine allows
+# but waits for each 3D scan's first map, so the machine's speed never changes the outcome.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if ! rospack find andabata_bringup >/dev/null 2>&1 || [ ! -e devel/lib/andabata_bringup/run_mission ]; then
-  echo "demo: run_mission is not built yet (issue: missions end to end)" >&2
+  echo "demo: run_mission is not built yet: run make build" >&2
   exit 1
 fi
-exec rosrun andabata_bringup run_mission --out results/demo "$@"
+status=0
+rosrun andabata_bringup run_mission --out results/demo --rtf 0 --sync "$@" || status=$?
+if [ -f results/demo/report.html ]; then
+  echo "demo: report in $PWD/results/demo/report.html (metrics: results/demo/metrics.json)"
+fi
+exit $status

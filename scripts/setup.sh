@@ -17,6 +17,7 @@ debian_packages=(
   # ROS 1 core, build and test tools
   ros-base-dev ros-message-generation ros-message-runtime python3-rostest librostest-dev
   python3-roslaunch python3-rosbag librosbag-dev python3-rosnode python3-rostopic catkin-lint
+  rosbash  # rosrun, for `rosrun andabata_bringup run_mission`
   # messages
   libstd-msgs-dev python3-std-msgs libstd-srvs-dev python3-std-srvs libgeometry-msgs-dev
   python3-geometry-msgs libsensor-msgs-dev python3-sensor-msgs libnav-msgs-dev python3-nav-msgs
