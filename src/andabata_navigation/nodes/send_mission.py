@@ -21,7 +21,10 @@ from andabata_navigation.waypoints import MissionError, parse_mission_file
 
 def goal_from_file(path):
     with open(path) as f:
-        entries, radius, speed = parse_mission_file(yaml.safe_load(f))
+        entries, radius, speed, ignored = parse_mission_file(yaml.safe_load(f))
+    if ignored:
+        print('send_mission: %s: ignoring keys %s (not for the navigator)'
+              % (path, ', '.join(ignored)), file=sys.stderr)
     wps = []
     for frame, lat, lon, east, north in entries:
         if frame == 'geo':

@@ -13,12 +13,14 @@ import threading
 
 import actionlib
 import rospy
+import yaml
 from sensor_msgs.msg import NavSatFix, NavSatStatus
 
 from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsFeedback,
                                FollowWaypointsResult, NavigationGoal, Waypoint)
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, check_geo,
-                                           check_radius_and_speed, resolve_waypoints)
+                                           check_radius_and_speed, datum_from_world,
+                                           resolve_waypoints)
 
 FRAMES = {Waypoint.FRAME_GEOGRAPHIC: 'geo', Waypoint.FRAME_LOCAL: 'local'}
 
@@ -32,13 +34,7 @@ class WaypointNavigator:
         self.fix_timeout = float(rospy.get_param('~fix_timeout'))
         self.mission_timeout = float(rospy.get_param('~mission_timeout'))
         self.rate = float(rospy.get_param('~rate'))
-        if rospy.has_param('~datum_latitude') and rospy.has_param('~datum_longitude'):
-            self.datum = Geo(float(rospy.get_param('~datum_latitude')),
-                             float(rospy.get_param('~datum_longitude')))
-            check_geo(self.datum.latitude, self.datum.longitude, 'datum')
-        else:
-            self.datum = None
-            rospy.logwarn('no ~datum_latitude/~datum_longitude: local waypoints will be rejected')
+        self.datum = self.read_datum()
         self.lock = threading.Lock()
         self.fix = None          # latest valid fix (Geo)
         self.fix_rx = None       # when it was received
@@ -50,6 +46,25 @@ class WaypointNavigator:
                                                    execute_cb=self.execute, auto_start=False)
         self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer)
         self.server.start()
+
+    @staticmethod
+    def read_datum():
+        """~datum_latitude/~datum_longitude if set, else the datum of ~world_file, else None."""
+        if rospy.has_param('~datum_latitude') and rospy.has_param('~datum_longitude'):
+            datum = Geo(float(rospy.get_param('~datum_latitude')),
+                        float(rospy.get_param('~datum_longitude')))
+            check_geo(datum.latitude, datum.longitude, 'datum')
+            return datum
+        world = rospy.get_param('~world_file', '')
+        if world:
+            try:
+                with open(world) as f:
+                    return datum_from_world(yaml.safe_load(f))
+            except (OSError, yaml.YAMLError, MissionError) as err:
+                raise ValueError('~world_file %s: %s' % (world, err))
+        rospy.logwarn('no ~datum_latitude/~datum_longitude nor ~world_file: local waypoints '
+                      'will be rejected')
+        return None
 
     def on_fix(self, msg):
         if (msg.status.status < NavSatStatus.STATUS_FIX or not math.isfinite(msg.latitude)

@@ -116,16 +116,24 @@ class Mission:
         return self.distance, self.direction
 
 
+MISSION_KEYS = ('waypoints', 'proximity_radius', 'speed')
+
+
+def _number(value, what):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise MissionError('%s must be a finite number, got %r' % (what, value))
+    return float(value)
+
+
 def parse_mission_file(data):
     """A mission YAML already loaded: {waypoints: [{east, north} | {latitude, longitude}],
-    proximity_radius?, speed?} -> (entries for resolve_waypoints, radius, speed).
+    proximity_radius?, speed?} -> (entries for resolve_waypoints, radius, speed, ignored keys).
 
-    Raises MissionError naming the entry; 0 radius/speed mean the navigator's defaults."""
+    Other top-level keys (e.g. the simulator's `start` pose) are returned as ignored. Raises
+    MissionError naming the entry; 0 or absent radius/speed mean the navigator's defaults."""
     if not isinstance(data, dict) or 'waypoints' not in data:
         raise MissionError('mission file needs a top-level "waypoints" list')
-    unknown = set(data) - {'waypoints', 'proximity_radius', 'speed'}
-    if unknown:
-        raise MissionError('mission file: unknown keys %s' % ', '.join(sorted(unknown)))
+    ignored = sorted(str(k) for k in data if k not in MISSION_KEYS)
     wps = data['waypoints']
     if not isinstance(wps, list) or not wps:
         raise MissionError('empty waypoint list')
@@ -135,21 +143,26 @@ def parse_mission_file(data):
         if not isinstance(wp, dict):
             raise MissionError('%s: expected a mapping, got %r' % (what, wp))
         keys = set(wp)
-        try:
-            if keys == {'east', 'north'}:
-                entries.append(('local', 0.0, 0.0, float(wp['east']), float(wp['north'])))
-            elif keys == {'latitude', 'longitude'}:
-                entries.append(('geo', float(wp['latitude']), float(wp['longitude']), 0.0, 0.0))
-            else:
-                raise MissionError('%s: needs exactly {east, north} or {latitude, longitude}, '
-                                   'got %s' % (what, sorted(keys)))
-        except (TypeError, ValueError) as err:
-            if isinstance(err, MissionError):
-                raise
-            raise MissionError('%s: values must be numbers (%s)' % (what, err))
-    try:
-        radius = float(data.get('proximity_radius', 0.0))
-        speed = float(data.get('speed', 0.0))
-    except (TypeError, ValueError) as err:
-        raise MissionError('proximity_radius/speed must be numbers (%s)' % err)
-    return entries, radius, speed
+        if keys == {'east', 'north'}:
+            entries.append(('local', 0.0, 0.0, _number(wp['east'], what + ' east'),
+                            _number(wp['north'], what + ' north')))
+        elif keys == {'latitude', 'longitude'}:
+            entries.append(('geo', _number(wp['latitude'], what + ' latitude'),
+                            _number(wp['longitude'], what + ' longitude'), 0.0, 0.0))
+        else:
+            raise MissionError('%s: needs exactly {east, north} or {latitude, longitude}, got %s'
+                               % (what, sorted(keys)))
+    radius = _number(data.get('proximity_radius', 0.0), 'proximity_radius')
+    speed = _number(data.get('speed', 0.0), 'speed')
+    return entries, radius, speed, ignored
+
+
+def datum_from_world(data):
+    """GPS datum of a loaded world file: its `datum: {latitude, longitude}` [deg]."""
+    datum = data.get('datum') if isinstance(data, dict) else None
+    if not isinstance(datum, dict) or not {'latitude', 'longitude'} <= set(datum):
+        raise MissionError('world file has no datum: {latitude, longitude}')
+    geo = Geo(_number(datum['latitude'], 'datum latitude'),
+              _number(datum['longitude'], 'datum longitude'))
+    check_geo(geo.latitude, geo.longitude, 'datum')
+    return geo

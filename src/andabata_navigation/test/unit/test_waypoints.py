@@ -3,6 +3,7 @@ import math
 import pytest
 
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, check_radius_and_speed,
+                                           datum_from_world,
                                            local_to_geo, parse_mission_file, range_and_direction,
                                            resolve_waypoints)
 
@@ -69,16 +70,28 @@ def test_radius_and_speed():
 
 
 def test_parse_mission_file():
-    entries, r, v = parse_mission_file({'waypoints': [{'east': 1, 'north': 2},
-                                                      {'latitude': 36.7, 'longitude': -4.4}],
-                                        'proximity_radius': 2.5})
+    entries, r, v, ignored = parse_mission_file(
+        {'waypoints': [{'east': 1, 'north': 2}, {'latitude': 36.7, 'longitude': -4.4}],
+         'proximity_radius': 2.5, 'start': {'x': 0, 'y': 0}})
     assert entries == [('local', 0.0, 0.0, 1.0, 2.0), ('geo', 36.7, -4.4, 0.0, 0.0)]
-    assert (r, v) == (2.5, 0.0)
+    assert (r, v, ignored) == (2.5, 0.0, ['start'])
     with pytest.raises(MissionError, match='waypoint 2: needs exactly'):
         parse_mission_file({'waypoints': [{'east': 1, 'north': 2}, {'east': 1}]})
-    with pytest.raises(MissionError, match='waypoint 1: values must be numbers'):
+    with pytest.raises(MissionError, match='waypoint 1 east must be a finite number'):
         parse_mission_file({'waypoints': [{'east': 'far', 'north': 2}]})
+    with pytest.raises(MissionError, match='waypoint 1 north'):
+        parse_mission_file({'waypoints': [{'east': 1.0, 'north': True}]})
     with pytest.raises(MissionError, match='empty'):
         parse_mission_file({'waypoints': []})
-    with pytest.raises(MissionError, match='unknown keys'):
-        parse_mission_file({'waypoints': [{'east': 1, 'north': 2}], 'sped': 1})
+    with pytest.raises(MissionError, match='"waypoints"'):
+        parse_mission_file([1, 2])
+    with pytest.raises(MissionError, match='speed'):
+        parse_mission_file({'waypoints': [{'east': 1, 'north': 2}], 'speed': 'fast'})
+
+
+def test_datum_from_world():
+    assert datum_from_world({'datum': {'latitude': 36.7, 'longitude': -4.4}}) == Geo(36.7, -4.4)
+    with pytest.raises(MissionError, match='no datum'):
+        datum_from_world({'objects': []})
+    with pytest.raises(MissionError, match='datum: latitude 91'):
+        datum_from_world({'datum': {'latitude': 91.0, 'longitude': 0.0}})
