@@ -12,78 +12,63 @@ from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 
-from andabata_navigation.odometry import (DeadReckoning, euler_from_quaternion,
-                                          quaternion_from_euler, treads_from_joints)
+from andabata_navigation.odometry import WheelImuOdometry, quaternion_from_euler
 
 
 class OdometryNode:
 
     def __init__(self):
-        self.y_icr = float(rospy.get_param('robot/y_icr'))
-        self.wheel_radius = float(rospy.get_param('robot/wheel_radius'))
-        self.left = list(rospy.get_param('~left_wheel_joints'))
-        self.right = list(rospy.get_param('~right_wheel_joints'))
-        if not self.left or not self.right:
-            raise ValueError('~left_wheel_joints and ~right_wheel_joints must not be empty')
+        self.odo = WheelImuOdometry(float(rospy.get_param('robot/y_icr')),
+                                    float(rospy.get_param('robot/wheel_radius')),
+                                    list(rospy.get_param('~left_wheel_joints')),
+                                    list(rospy.get_param('~right_wheel_joints')),
+                                    float(rospy.get_param('~encoder_timeout', 0.5)),
+                                    float(rospy.get_param('~max_step', 0.5)))
         self.odom_frame = rospy.get_param('~odom_frame', 'odom')
         self.base_frame = rospy.get_param('~base_frame', 'base_link')
-        self.encoder_timeout = float(rospy.get_param('~encoder_timeout', 0.5))
-        self.dr = DeadReckoning(self.y_icr, float(rospy.get_param('~max_step', 0.5)))
-        self.joint_stamp = None
         self.pub = rospy.Publisher('odom', Odometry, queue_size=20)
         self.tf = tf2_ros.TransformBroadcaster()
         rospy.Subscriber('joint_states', JointState, self.on_joints, queue_size=20)
         rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=20, tcp_nodelay=True)
 
     def on_joints(self, msg):
-        if not any(n in msg.name for n in self.left + self.right):
-            return  # another publisher's joints (e.g. only laser_rotation)
+        stamp = msg.header.stamp if not msg.header.stamp.is_zero() else rospy.Time.now()
         try:
-            vl, vr = treads_from_joints(msg.name, msg.velocity, self.left, self.right,
-                                        self.wheel_radius)
+            self.odo.on_joints(stamp.to_sec(), msg.name, msg.velocity)
         except ValueError as err:
             rospy.logerr_throttle(5.0, 'joint_states dropped: %s' % err)
-            return
-        self.dr.set_treads(vl, vr)
-        self.joint_stamp = msg.header.stamp if not msg.header.stamp.is_zero() else rospy.Time.now()
 
     def on_imu(self, msg):
         q = msg.orientation
-        if abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0) > 0.01:
-            rospy.logerr_throttle(5.0, 'imu/data dropped: orientation is not a unit quaternion')
-            return
         stamp = msg.header.stamp
-        if self.joint_stamp is None or (stamp - self.joint_stamp).to_sec() > self.encoder_timeout:
-            self.dr.set_treads(0.0, 0.0)  # no recent encoders: assume standstill, say so
-            rospy.logwarn_throttle(10.0, 'no joint_states with wheel joints %s for %.1f s: '
-                                   'treads taken as stopped' % (self.left + self.right,
-                                                                 self.encoder_timeout))
         try:
-            p = self.dr.update(stamp.to_sec(), *euler_from_quaternion(q.x, q.y, q.z, q.w))
+            p = self.odo.on_imu(stamp.to_sec(), q.x, q.y, q.z, q.w)
         except ValueError as err:
             rospy.logerr_throttle(5.0, 'imu/data dropped: %s' % err)
             return
-        quat = quaternion_from_euler(p.roll, p.pitch, p.yaw)
+        if self.odo.stale:
+            rospy.logwarn_throttle(10.0, 'no recent joint_states with wheel joints %s: treads '
+                                   'taken as stopped' % (self.odo.left + self.odo.right))
         odom = Odometry()
         odom.header.stamp = stamp
         odom.header.frame_id = self.odom_frame
         odom.child_frame_id = self.base_frame
-        odom.pose.pose.position.x, odom.pose.pose.position.y = p.x, p.y
-        odom.pose.pose.position.z = p.z
+        pos = odom.pose.pose.position
+        pos.x, pos.y, pos.z = p.x, p.y, p.z
         o = odom.pose.pose.orientation
-        o.x, o.y, o.z, o.w = quat
+        o.x, o.y, o.z, o.w = quaternion_from_euler(p.roll, p.pitch, p.yaw)
         odom.twist.twist.linear.x = p.v
         odom.twist.twist.angular.z = p.omega
-        # Dead reckoning: position uncertainty grows; a nominal diagonal for consumers that read it.
+        # Dead reckoning: a nominal diagonal for consumers that read covariances.
         odom.pose.covariance = [0.0] * 36
-        for k, var in zip(range(6), (0.1, 0.1, 0.1, 0.01, 0.01, 0.02)):
+        for k, var in enumerate((0.1, 0.1, 0.1, 0.01, 0.01, 0.02)):
             odom.pose.covariance[7 * k] = var
         t = TransformStamped()
         t.header = odom.header
         t.child_frame_id = self.base_frame
         t.transform.translation.x, t.transform.translation.y = p.x, p.y
         t.transform.translation.z = p.z
-        t.transform.rotation = odom.pose.pose.orientation
+        t.transform.rotation = o
         self.tf.sendTransform(t)
         self.pub.publish(odom)
 

@@ -110,3 +110,40 @@ class DeadReckoning:
         p.stamp, p.roll, p.pitch, p.yaw = stamp, roll, pitch, yaw
         p.v, p.omega = self._v, self._omega
         return Pose(**vars(p))
+
+
+class WheelImuOdometry:
+    """What odometry_node does, without ROS: joint_states and imu/data in, Pose out.
+
+    Encoders older than encoder_timeout at an IMU update count as standstill (stale is set)."""
+
+    def __init__(self, y_icr, wheel_radius, left_joints, right_joints, encoder_timeout=0.5,
+                 max_step=0.5):
+        if not left_joints or not right_joints:
+            raise ValueError('left and right wheel joint lists must not be empty')
+        if not wheel_radius > 0.0:
+            raise ValueError('wheel_radius must be > 0, got %r' % (wheel_radius,))
+        self.wheel_radius = float(wheel_radius)
+        self.left, self.right = list(left_joints), list(right_joints)
+        self.encoder_timeout = float(encoder_timeout)
+        self.dr = DeadReckoning(y_icr, max_step)
+        self.joint_stamp = None
+        self.stale = True
+
+    def on_joints(self, stamp, names, velocities):
+        """False when the message has none of the wheel joints (another publisher's joints);
+        ValueError when it has some but not all, or bad velocities."""
+        if not any(n in names for n in self.left + self.right):
+            return False
+        vl, vr = treads_from_joints(names, velocities, self.left, self.right, self.wheel_radius)
+        self.dr.set_treads(vl, vr)
+        self.joint_stamp = float(stamp)
+        return True
+
+    def on_imu(self, stamp, qx, qy, qz, qw):
+        if abs(qx * qx + qy * qy + qz * qz + qw * qw - 1.0) > 0.01:
+            raise ValueError('orientation is not a unit quaternion')
+        self.stale = self.joint_stamp is None or stamp - self.joint_stamp > self.encoder_timeout
+        if self.stale:
+            self.dr.set_treads(0.0, 0.0)
+        return self.dr.update(float(stamp), *euler_from_quaternion(qx, qy, qz, qw))

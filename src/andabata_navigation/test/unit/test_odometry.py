@@ -73,3 +73,27 @@ def test_long_gap_is_not_integrated(robot):
     dr.update(0.0, 0.0, 0.0, 0.0)
     p = dr.update(5.0, 0.0, 0.0, 0.0)
     assert p.x == 0.0
+
+
+def test_wheel_imu_odometry_like_the_node(robot):
+    from andabata_navigation.odometry import WheelImuOdometry, quaternion_from_euler
+    odo = WheelImuOdometry(robot['y_icr'], robot['wheel_radius'], ['l'], ['r'],
+                           encoder_timeout=0.5)
+    q = quaternion_from_euler(0.0, 0.0, math.pi / 2)      # heading north
+    assert odo.on_joints(0.0, ['laser_rotation'], [10.0]) is False
+    w = 0.3 / robot['wheel_radius']                        # wheel speed for 0.3 m/s
+    for k in range(51):
+        assert odo.on_joints(k * 0.02, ['l', 'r'], [w, w])
+        p = odo.on_imu(k * 0.02, *q)
+    assert not odo.stale
+    assert p.y == pytest.approx(0.3 * 1.0, rel=1e-6)
+    assert abs(p.x) < 1e-9
+    y = p.y
+    for k in range(51, 101):                               # encoders stop arriving
+        p = odo.on_imu(k * 0.02, *q)
+    assert odo.stale
+    assert p.y < y + 0.3 * 0.5 + 1e-6                      # at most encoder_timeout of motion
+    with pytest.raises(ValueError, match='unit quaternion'):
+        odo.on_imu(3.0, 0.0, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match="'r' not in joint_states"):
+        odo.on_joints(3.0, ['l'], [1.0])
