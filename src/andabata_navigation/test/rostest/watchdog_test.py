@@ -6,6 +6,7 @@ import unittest
 
 import rospy
 import rostest
+from dynamic_reconfigure.client import Client
 from geometry_msgs.msg import Twist
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
@@ -75,6 +76,12 @@ class Watchdogs(unittest.TestCase):
         self.assertStopped(1.0)
         self.goal['valid'] = True
         self.assertDriving()
+
+        # v_sp changes live through dynamic_reconfigure.
+        client = Client('steering_node', timeout=30)
+        client.update_configuration({'v_sp': 0.2})
+        c = self.last_cmd_after(0.5)
+        self.assertAlmostEqual(c.linear.x, 0.2)
 
 
 if __name__ == '__main__':
