@@ -62,7 +62,11 @@ def main():
                              else float('nan')))
 
     client.send_goal(goal, feedback_cb=feedback)
+    done = []
+    # Interrupting the client ends the mission: the robot must not drive on unattended.
+    rospy.on_shutdown(lambda: done or client.cancel_goal())
     client.wait_for_result()
+    done.append(True)
     result = client.get_result()
     if result is None:
         print('send_mission: no result', file=sys.stderr)
