@@ -12,6 +12,7 @@ import rostest
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2
+from tf2_msgs.msg import TFMessage
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from sim_harness import SimRobot, wait_for, wait_sim  # noqa: E402
@@ -52,44 +53,76 @@ def cloud_msg(stamp, pts, lab, fields=None):
 
 class NodeChain(unittest.TestCase):
 
-    def setUp(self):
-        self.maps, self.dirs, self.cmds, self.odom = [], [], [], []
-        rospy.Subscriber('traversability_map', PolarTraversabilityMap, self.maps.append)
-        rospy.Subscriber('motion_direction', MotionDirection, self.dirs.append)
-        rospy.Subscriber('cmd_vel', Twist, self.cmds.append)
-        rospy.Subscriber('odom', Odometry, self.odom.append)
-        self.cloud = rospy.Publisher('points/classified', PointCloud2, queue_size=2)
-        self.goal = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=2)
-        self.robot = SimRobot()
-        self.robot.joints = (rospy.get_param('/odometry_node/left_wheel_joints'),
-                             rospy.get_param('/odometry_node/right_wheel_joints'))
-        self.robot.hooks.append(self.publish_goal)
-        self.robot.start()
+    @classmethod
+    def setUpClass(cls):
+        cls.maps, cls.dirs, cls.cmds, cls.odom, cls.tf = [], [], [], [], []
+        rospy.Subscriber('traversability_map', PolarTraversabilityMap, cls.maps.append)
+        rospy.Subscriber('motion_direction', MotionDirection, cls.dirs.append)
+        rospy.Subscriber('cmd_vel', Twist, cls.cmds.append)
+        rospy.Subscriber('odom', Odometry, cls.odom.append)
+        rospy.Subscriber('/tf', TFMessage, lambda m: cls.tf.extend(
+            t for t in m.transforms if t.child_frame_id == 'base_link'))
+        cls.cloud = rospy.Publisher('points/classified', PointCloud2, queue_size=2)
+        cls.goal = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=2)
+        cls.robot = SimRobot()
+        cls.robot.joints = (rospy.get_param('/odometry_node/left_wheel_joints'),
+                            rospy.get_param('/odometry_node/right_wheel_joints'))
+        cls.robot.hooks.append(cls.publish_goal)
+        cls.robot.start()
 
-    def tearDown(self):
-        self.robot.running = False
+    @classmethod
+    def tearDownClass(cls):
+        cls.robot.running = False
 
-    def publish_goal(self, now):
+    @classmethod
+    def publish_goal(cls, now):
         if int(round(now.to_sec() * 100)) % 20 == 0:
-            self.goal.publish(NavigationGoal(header=rospy.Header(stamp=now), active=True,
-                                             valid=True, direction=GOAL, distance=20.0))
+            cls.goal.publish(NavigationGoal(header=rospy.Header(stamp=now), active=True,
+                                            valid=True, direction=GOAL, distance=20.0))
 
-    def test_three_maps_and_bounded_cmd_vel(self):
+    def test_1_odometry_and_tf_at_the_imu_stamps(self):
+        radius = rospy.get_param('/robot/wheel_radius')
+        self.assertTrue(wait_for(lambda: self.odom and self.tf), 'no odom or TF')
+        self.robot.yaw = math.radians(30.0)
+        self.robot.wheel = 0.3 / radius                  # 0.3 m/s
+        wait_sim(self.robot, 2.0)
+        self.robot.wheel = 0.0
+        wait_sim(self.robot, 1.0)
+        o = self.odom[-1]
+        dist = math.hypot(o.pose.pose.position.x, o.pose.pose.position.y)
+        self.assertGreater(dist, 0.3)                    # ~0.6 m driven, generous bounds
+        self.assertLess(dist, 1.0)
+        self.assertAlmostEqual(math.atan2(o.pose.pose.position.y, o.pose.pose.position.x),
+                               math.radians(30.0), delta=0.05)
+        self.assertEqual(o.header.frame_id, 'odom')
+        self.assertEqual(o.child_frame_id, 'base_link')
+        # Every TF and odom stamp is the stamp of an IMU message.
+        imu = set(self.robot.imu_stamps)
+        self.assertEqual({t.header.stamp for t in self.tf} - imu, set())
+        self.assertEqual({m.header.stamp for m in self.odom} - imu, set())
+        self.assertGreater(len(self.tf), 100)
+        self.assertEqual(self.tf[-1].transform.translation.x, o.pose.pose.position.x)
+
+    def test_2_three_maps_and_bounded_cmd_vel(self):
         y_icr, v_max = rospy.get_param('/robot/y_icr'), rospy.get_param('/robot/v_max')
         t_d = rospy.get_param('/reactive_navigator/t_d')
+        self.robot.yaw = 0.0
         self.assertTrue(wait_for(lambda: self.odom and self.cloud.get_num_connections() > 0),
                         'no odom from odometry_node or reactive_navigator not subscribed')
         # Cmd_vel before any map: the stale-map watchdog keeps the robot still.
         self.assertTrue(wait_for(lambda: self.cmds))
         self.assertTrue(all(c.linear.x == 0.0 and c.angular.z == 0.0 for c in self.cmds))
+        here = self.odom[-1].pose.pose.position
+        shift = np.array([here.x, here.y, 0.0])        # the scan is built around the robot
 
-        bad = cloud_msg(rospy.Time.from_sec(self.robot.now()), *classified_scan(),
+        pts, lab = classified_scan()
+        pts += shift
+        bad = cloud_msg(rospy.Time.from_sec(self.robot.now()), pts, lab,
                         fields=make_classified_fields()[:3])
         self.cloud.publish(bad)              # no label field: dropped with an error
         wait_sim(self.robot, 1.0)
         self.assertEqual(self.maps, [], 'a cloud without label field made a map')
 
-        pts, lab = classified_scan()
         self.cloud.publish(cloud_msg(rospy.Time.from_sec(self.robot.now()), pts, lab))
         self.assertTrue(wait_for(lambda: len(self.maps) >= 3, 60.0), 'fewer than three maps')
         wait_sim(self.robot, 2.0 * t_d)

@@ -27,6 +27,7 @@ class SimRobot(threading.Thread):
         self.yaw = 0.0
         self.wheel = 0.0          # [rad/s] all wheels
         self.imu_on = True
+        self.imu_stamps = []      # stamps of every imu/data published
         self.joints = None        # (left names, right names) once known
         self.hooks = []           # callables(t) run every tick
         self.lock = threading.Lock()
@@ -59,6 +60,7 @@ class SimRobot(threading.Thread):
             (m.orientation.x, m.orientation.y, m.orientation.z,
              m.orientation.w) = quaternion_yaw(self.yaw)
             self.imu.publish(m)
+            self.imu_stamps.append(now)
         if self.joints:
             names = list(self.joints[0]) + list(self.joints[1])
             self.js.publish(JointState(header=rospy.Header(stamp=now), name=names,
