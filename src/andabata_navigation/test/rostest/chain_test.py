@@ -13,6 +13,7 @@ from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2
 from tf2_msgs.msg import TFMessage
+from visualization_msgs.msg import Marker, MarkerArray
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from sim_harness import SimRobot, wait_for, wait_sim  # noqa: E402
@@ -55,7 +56,8 @@ class NodeChain(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
-        cls.maps, cls.dirs, cls.cmds, cls.odom, cls.tf = [], [], [], [], []
+        cls.maps, cls.dirs, cls.cmds, cls.odom, cls.tf, cls.marks = [], [], [], [], [], []
+        rospy.Subscriber('traversability_markers', MarkerArray, cls.marks.append)
         rospy.Subscriber('traversability_map', PolarTraversabilityMap, cls.maps.append)
         rospy.Subscriber('motion_direction', MotionDirection, cls.dirs.append)
         rospy.Subscriber('cmd_vel', Twist, cls.cmds.append)
@@ -146,6 +148,14 @@ class NodeChain(unittest.TestCase):
         off = abs(math.remainder(d.direction - GOAL, 2 * math.pi))
         self.assertLess(off, math.radians(30.0), 'strayed far from the goal around the wall')
         self.assertAlmostEqual(d.goal_direction, GOAL, places=6)
+
+        # Markers for rviz: every cell as two quads (12 vertices) and the chosen direction.
+        self.assertTrue(wait_for(lambda: self.marks))
+        cells = self.marks[0].markers[0]
+        self.assertEqual(cells.type, Marker.TRIANGLE_LIST)
+        self.assertEqual(len(cells.points), 32 * 9 * 12)
+        self.assertEqual(len(cells.colors), len(cells.points))
+        self.assertEqual(self.marks[0].markers[1].action, Marker.ADD)
 
         # The robot drives: v_sp, a turn toward d, treads within v_max (eqs. 5-6).
         self.assertTrue(wait_for(lambda: any(c.linear.x > 0.0 for c in self.cmds)),
