@@ -9,6 +9,8 @@
   <arg name="seed" default="0"/>
   <arg name="real_time_factor" default="1"/>
   <arg name="synchronous" default="false"/>
+  <!-- [s] wall time the synchronous simulator waits for a scan's first map before running on -->
+  <arg name="sync_timeout" default="10.0"/>
   <arg name="publish_labels" default="true"/>
   <arg name="out" default="."/>
   <arg name="record" default="false"/>
@@ -22,6 +24,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="synchronous" value="$(arg synchronous)"/>
+    <arg name="sync_timeout" value="$(arg sync_timeout)"/>
     <arg name="publish_labels" value="$(arg publish_labels)"/>
   </include>
   <include file="$(find andabata_bringup)/launch/perception.launch"/>
