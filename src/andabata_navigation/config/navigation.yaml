@@ -4,8 +4,8 @@
 # Parameters marked (live) can be changed with dynamic_reconfigure (cfg/*.cfg).
 
 odometry_node:
-  left_wheel_joints: [front_left_wheel_joint, rear_left_wheel_joint]    # encoders, left tread
-  right_wheel_joints: [front_right_wheel_joint, rear_right_wheel_joint] # encoders, right tread
+  left_wheel_joints: [front_left_wheel, rear_left_wheel]      # encoder joints (URDF), left tread
+  right_wheel_joints: [front_right_wheel, rear_right_wheel]   # encoder joints (URDF), right tread
   odom_frame: odom
   base_frame: base_link
   encoder_timeout: 0.5          # [s] joint_states older than this -> the treads count as stopped

@@ -58,9 +58,18 @@ class WaypointNavigator:
         world = rospy.get_param('~world_file', '')
         if world:
             try:
+                # The simulator's own loader knows its default datum for worlds without one;
+                # without the simulator (real robot) the file must carry `datum`.
+                from andabata_bullet_sim.world import load_world
+            except ImportError:
+                load_world = None
+            try:
+                if load_world is not None:
+                    d = load_world(world).datum
+                    return datum_from_world({'datum': d})
                 with open(world) as f:
                     return datum_from_world(yaml.safe_load(f))
-            except (OSError, yaml.YAMLError, MissionError) as err:
+            except (OSError, yaml.YAMLError, ValueError) as err:
                 raise ValueError('~world_file %s: %s' % (world, err))
         rospy.logwarn('no ~datum_latitude/~datum_longitude nor ~world_file: local waypoints '
                       'will be rejected')
