@@ -12,6 +12,7 @@ catkin_install_python(PROGRAMS
   nodes/steering_node.py
   nodes/waypoint_navigator.py
   nodes/send_mission.py
+  bench/drift_mission.py
   test/rostest/chain_test.py
   test/rostest/watchdog_test.py
   test/rostest/mission_test.py
