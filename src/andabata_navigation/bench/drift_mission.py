@@ -1,3 +1,4 @@
+#!/usr/bin/env python3
 """Odometry drift on a short simulated mission (evaluation only: reads ground_truth/odom).
 
 Run by bench/odometry_drift.launch (simulator + navigation.launch + send_mission + this node):
