@@ -10,7 +10,7 @@ Stands in for perception, one classified cloud every t_s of sim time: an oracle 
 the world file's obstacles (rocks, trees, grass, fences, barriers, ditches, boxes, cylinders;
 puddles return nothing) and traversable elsewhere. The points are placed around the true robot
 position and shifted into odom by the current odometry error, as a real levelled scan would be.
-Records `odom` and `ground_truth/odom` and, when the mission's result arrives, writes the drift
+Records `odom`, `ground_truth/odom` (and what ground_truth/collisions says was touched) and, when the mission's result arrives, writes the drift
 JSON of odometry_drift.drift() and exits (the launch ends with it).
 """
 import json
@@ -23,6 +23,7 @@ import numpy as np
 import rospy
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2
+from visualization_msgs.msg import Marker
 
 from andabata_msgs.msg import FollowWaypointsActionResult, PointLabel
 
@@ -85,6 +86,9 @@ class DriftMission:
         self.odom, self.truth, self.result = [], [], []
         rospy.Subscriber('odom', Odometry, self.on_odom, queue_size=50)
         rospy.Subscriber('ground_truth/odom', Odometry, self.on_truth, queue_size=50)
+        self.contacts = set()
+        rospy.Subscriber('ground_truth/collisions', Marker,
+                         lambda m: self.contacts.add(m.text or m.ns))
         rospy.Subscriber('follow_waypoints/result', FollowWaypointsActionResult,
                          lambda m: self.result.append(m.result))
         self.pub = rospy.Publisher('points/classified', PointCloud2, queue_size=1)
@@ -132,6 +136,7 @@ class DriftMission:
         report = drift(o[:, 0], o[:, 1:], t[:, 0], t[:, 1:])
         report['navigation.odometry_mission_reason'] = self.result[0].reason
         report['navigation.odometry_mission_sim_s'] = float(o[-1, 0] - o[0, 0])
+        report['navigation.odometry_mission_contacts'] = len(self.contacts)  # things touched
         with open(self.out, 'w') as f:
             json.dump(report, f, indent=2, sort_keys=True)
         rospy.loginfo('drift: %s' % json.dumps(report, sort_keys=True))
