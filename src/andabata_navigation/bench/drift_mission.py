@@ -10,8 +10,9 @@ Stands in for perception, one classified cloud every t_s of sim time: an oracle 
 the world file's obstacles (rocks, trees, grass, fences, barriers, ditches, boxes, cylinders;
 puddles return nothing) and traversable elsewhere. The points are placed around the true robot
 position and shifted into odom by the current odometry error, as a real levelled scan would be.
-Records `odom`, `ground_truth/odom` (and what ground_truth/collisions says was touched) and, when the mission's result arrives, writes the drift
-JSON of odometry_drift.drift() and exits (the launch ends with it).
+Records `odom`, `ground_truth/odom` (and what ground_truth/collisions says was touched) and,
+when the mission's result arrives, writes the drift JSON of odometry_drift.drift() and exits
+(the launch ends with it).
 """
 import json
 import math

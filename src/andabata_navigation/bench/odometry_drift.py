@@ -11,7 +11,6 @@ the errors [m]. If the bag holds `odom` as published, --recorded uses it instead
 """
 import argparse
 import json
-import math
 import os
 import sys
 

@@ -61,7 +61,8 @@ def resolve_waypoints(entries, datum):
             out.append(Geo(float(lat), float(lon)))
         elif frame == 'local':
             if not (math.isfinite(east) and math.isfinite(north)):
-                raise MissionError('%s: east/north must be finite, got %r, %r' % (what, east, north))
+                raise MissionError('%s: east/north must be finite, got %r, %r'
+                                   % (what, east, north))
             if math.hypot(east, north) > MAX_LOCAL_RANGE:
                 raise MissionError('%s: %.0f m from the datum (more than %.0f km)'
                                    % (what, math.hypot(east, north), MAX_LOCAL_RANGE / 1e3))
@@ -79,7 +80,8 @@ def check_radius_and_speed(proximity_radius, speed, default_radius, default_spee
         raise MissionError('proximity_radius %r must be >= 0 m (0 = default %.1f m)'
                            % (proximity_radius, default_radius))
     if not math.isfinite(speed) or speed < 0.0:
-        raise MissionError('speed %r must be >= 0 m/s (0 = default %.2f m/s)' % (speed, default_speed))
+        raise MissionError('speed %r must be >= 0 m/s (0 = default %.2f m/s)'
+                           % (speed, default_speed))
     if speed > v_max:
         raise MissionError('speed %.2f m/s exceeds v_max %.2f m/s' % (speed, v_max))
     return proximity_radius or default_radius, speed or default_speed

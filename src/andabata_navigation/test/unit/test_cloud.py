@@ -24,8 +24,10 @@ def test_fields_in_another_order_are_read_by_offset():
     rec = np.zeros(2, dtype=[('label', '<u4'), ('pad', '<f4'), ('x', '<f4'), ('y', '<f4'),
                              ('z', '<f4')])
     rec['x'], rec['y'], rec['z'], rec['label'] = [1, 2], [3, 4], [5, 6], [3, 1]
-    fields = [PointField('label', 0, PointField.UINT32, 1), PointField('x', 8, PointField.FLOAT32, 1),
-              PointField('y', 12, PointField.FLOAT32, 1), PointField('z', 16, PointField.FLOAT32, 1)]
+    fields = [PointField('label', 0, PointField.UINT32, 1),
+              PointField('x', 8, PointField.FLOAT32, 1),
+              PointField('y', 12, PointField.FLOAT32, 1),
+              PointField('z', 16, PointField.FLOAT32, 1)]
     msg = PointCloud2(height=1, width=2, fields=fields, point_step=20, row_step=40,
                       data=rec.tobytes())
     p, lab = classified_points(msg)
