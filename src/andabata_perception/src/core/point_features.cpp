@@ -16,7 +16,7 @@ const std::array<std::string, kNumFeatures>& featureNames()
 {
   static const std::array<std::string, kNumFeatures> names = {
     "scatterness", "linearness",  "surfaceness",      "normal_verticality",
-    "line_verticality", "height_range", "height_above_min", "relative_height" };
+    "line_verticality", "height_range", "height_above_min", "relative_height", "height_above_sensor" };
   return names;
 }
 
@@ -43,10 +43,15 @@ struct PointSet
     return false;
   }
 };
+#if NANOFLANN_VERSION < 0x150
+const nanoflann::SearchParams kSearchParams;
+#else
+const nanoflann::SearchParameters kSearchParams;
+#endif
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointSet>, PointSet, 3, uint32_t>;
 
 // Features from the first `count` points of `pts`; pts[0] is the query point.
-std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count)
+std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count, float centre_z)
 {
   std::array<float, kNumFeatures> f{};
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -82,16 +87,18 @@ std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count
   f[kHeightRange] = static_cast<float>(range);
   f[kHeightAboveMin] = static_cast<float>(pts[0].z() - z_min);
   f[kRelativeHeight] = range > 1e-3 ? static_cast<float>((pts[0].z() - z_min) / range) : 0.0f;
+  f[kHeightAboveSensor] = static_cast<float>(mean.z() - centre_z);
   return f;
 }
 
 }  // namespace
 
-std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood)
+std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood,
+                                                      float centre_z)
 {
   if (neighbourhood.empty())
     return {};
-  return featuresOf(neighbourhood.data(), static_cast<int>(neighbourhood.size()));
+  return featuresOf(neighbourhood.data(), static_cast<int>(neighbourhood.size()), centre_z);
 }
 
 FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre,
@@ -133,15 +140,18 @@ FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const 
     for (int j = 0; j < n; ++j)
     {
       const Eigen::Vector3f& p = points[result.index[j]];
-      // k + 1: the query point is its own nearest neighbour (at distance 0).
-      const size_t found = tree.knnSearch(p.data(), k + 1, nn_index.data(), nn_dist.data());
+      // k + 1: the query point is its own nearest neighbour (at distance 0). Seeding the
+      // worst distance with the search radius prunes the tree walk to the radius.
+      nanoflann::KNNResultSet<float, uint32_t> found_set(k + 1);
+      found_set.init(nn_index.data(), nn_dist.data());
+      nn_dist[k] = radius_sq;
+      tree.findNeighbors(found_set, p.data(), kSearchParams);
+      const size_t found = found_set.size();
       int count = 1;
       hood[0] = p;
       bool self_seen = false;
       for (size_t m = 0; m < found; ++m)
       {
-        if (nn_dist[m] > radius_sq)
-          continue;
         const Eigen::Vector3f& q = cloud.pts[nn_index[m]];
         if (!self_seen && q == p)
         {
@@ -153,7 +163,7 @@ FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const 
       }
       if (count - 1 < k)
         continue;  // indefinite: fewer than k neighbours within the search radius
-      result.features[j] = featuresOf(hood.data(), count);
+      result.features[j] = featuresOf(hood.data(), count, centre.z());
       result.valid[j] = 1;
     }
   }
