@@ -23,7 +23,7 @@
     <arg name="mission" value="$(arg mission)"/>
   </include>
 
-  <node pkg="rosbag" type="play" name="rosbag_play" required="true"
+  <node pkg="rosbag" type="play" name="rosbag_play"
         args="--clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)
               --topics scan joint_states imu/data gps/fix ground_truth/odom ground_truth/scan_labels"/>
 </launch>

@@ -20,12 +20,19 @@ CELL_COLORS = {PolarTraversabilityMap.EMPTY: 'white',
                PolarTraversabilityMap.INDEFINITE: '#a0a0a0'}
 
 
-def _world_axes(ax, world):
+def _world_axes(ax, world, fig=None):
     xmin, xmax, ymin, ymax = world.extent
     if world.heights is not None:
         shade = LightSource(azdeg=315, altdeg=45).hillshade(world.heights, vert_exag=3)
-        ax.imshow(world.heights, origin='lower', extent=world.extent, cmap='terrain', alpha=0.8)
-        ax.imshow(shade, origin='lower', extent=world.extent, cmap='gray', alpha=0.3)
+        img = ax.imshow(world.heights, origin='lower', extent=world.extent, cmap='YlOrBr',
+                        alpha=0.7)
+        ax.imshow(shade, origin='lower', extent=world.extent, cmap='gray', alpha=0.35)
+        if fig is not None:
+            fig.colorbar(img, ax=ax, shrink=0.7, label='terrain height [m]')
+    classes = sorted({o.cls for o in world.obstacles})
+    for cls in classes:
+        ax.add_patch(Polygon(np.zeros((3, 2)), closed=True, fc=OBSTACLE_COLORS.get(cls, 'black'),
+                             ec='black', lw=0.4, label=cls))
     for obstacle in world.obstacles:
         color = OBSTACLE_COLORS.get(obstacle.cls, 'black')
         if obstacle.canopy is not None:
@@ -49,8 +56,8 @@ def _waypoints(ax, log):
 
 def trajectory(path, log, world, truth):
     """Figure 7: true path (blue), GPS fixes (red dots), waypoints, start (black X)."""
-    fig, ax = plt.subplots(figsize=(7, 7))
-    _world_axes(ax, world)
+    fig, ax = plt.subplots(figsize=(8, 7))
+    _world_axes(ax, world, fig)
     if len(log.gps):
         ax.plot(log.gps[:, 1], log.gps[:, 2], '.', color='red', ms=2.5, label='GPS')
     if len(truth):
@@ -59,18 +66,27 @@ def trajectory(path, log, world, truth):
     start = log.start or (tuple(truth[0, 1:3]) if len(truth) else None)
     if start is not None:
         ax.plot(start[0], start[1], 'x', color='black', ms=10, mew=2.5, label='start')
-    ax.legend(loc='upper right', fontsize=8)
+    ax.legend(loc='upper left', bbox_to_anchor=(1.25, 1.0), fontsize=8)
     ax.set_title('Path followed (figure 7)')
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
 
-def trajectory_time(path, log, truth, every=60.0):
+def time_step(duration, marks=10):
+    """A round time-stamp spacing [s] giving at most about `marks` stamps."""
+    for step in (5.0, 10.0, 20.0, 30.0, 60.0, 120.0, 300.0, 600.0):
+        if duration / step <= marks:
+            return step
+    return 1200.0
+
+
+def trajectory_time(path, log, truth, every=None):
     """Figure 8: the path in horizontal coordinates with time stamps every `every` s."""
     fig, ax = plt.subplots(figsize=(7, 6))
     if len(truth):
         t = truth[:, 0] - truth[0, 0]
+        every = every or time_step(t[-1])
         sc = ax.scatter(truth[:, 1], truth[:, 2], c=t, s=2, cmap='viridis')
         fig.colorbar(sc, ax=ax, label='time [s]')
         for mark in np.arange(0.0, t[-1] + 1e-9, every):

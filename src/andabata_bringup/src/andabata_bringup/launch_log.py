@@ -8,6 +8,8 @@ import re
 STARTED = re.compile(r'process\[([^\]]+)\]: started with pid \[(\d+)\]')
 DIED = re.compile(r'\[([^\]]+)\] process has died (?:\[pid (\d+), exit code (-?\d+)|without)')
 REQUIRED_DIED = re.compile(r'REQUIRED process \[([^\]]+)\] has died')
+# After a REQUIRED line roslaunch prints the exit description without the process name.
+EXIT_CODE = re.compile(r'process has died (?:\[pid \d+, exit code (-?\d+)|without)')
 FINISHED = re.compile(r'\[([^\]]+)\] process has finished cleanly')
 
 
@@ -24,18 +26,33 @@ class LaunchLog:
         self.died = []       # (node name, exit code) in order
         self.finished = []   # node names that exited with code 0
         self._tail = ''
+        self._required = None  # name of a required process whose exit description follows
 
     def feed(self, text):
         lines = (self._tail + text).split('\n')
         self._tail = lines.pop()
         for line in lines:
+            if self._required is not None:
+                name, self._required = self._required, None
+                if 'process has finished cleanly' in line:
+                    self.finished.append(name)
+                    continue
+                m = EXIT_CODE.search(line)
+                if m:
+                    self.died.append((name, int(m.group(1)) if m.group(1) else None))
+                    continue
+                self.died.append((name, None))
+            m = REQUIRED_DIED.search(line)
+            if m:
+                self._required = node_name(m.group(1))
+                continue
             m = STARTED.search(line)
             if m:
                 self.started[m.group(1)] = int(m.group(2))
                 continue
-            m = DIED.search(line) or REQUIRED_DIED.search(line)
+            m = DIED.search(line)
             if m:
-                code = m.group(3) if m.re is DIED else None
+                code = m.group(3)
                 self.died.append((node_name(m.group(1)), None if code is None else int(code)))
                 continue
             m = FINISHED.search(line)

@@ -23,12 +23,14 @@ def test_started_died_and_finished():
 def test_lines_split_across_reads_and_required_nodes():
     log = LaunchLog()
     text = ('process[a-1]: started with pid [7]\n' + '=' * 20 +
-            'REQUIRED process [rosbag_play-2] has died!\nprocess has died [pid 8, exit code 0')
+            'REQUIRED process [bullet_sim-2] has died!\nprocess has died [pid 8, exit code 3, '
+            'cmd x].\n' + '=' * 20 + 'REQUIRED process [rosbag_play-3] has died!\n'
+            'process has finished cleanly\nlog file: x\n')
     for i in range(0, len(text), 5):
         log.feed(text[i:i + 5])
-    log.feed('\n')
     assert log.started == {'a-1': 7}
-    assert log.died == [('rosbag_play', None)]
+    assert log.died == [('bullet_sim', 3)]
+    assert log.finished == ['rosbag_play']
 
 
 def test_follower_reads_only_new_text(tmp_path):

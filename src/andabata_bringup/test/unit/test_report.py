@@ -78,3 +78,10 @@ def test_report_of_a_failed_mission_without_maps(tmp_path):
 def test_main_without_log_says_so(tmp_path, capsys):
     assert report.main([str(tmp_path)]) == 2
     assert 'mission_log.npz' in capsys.readouterr().err
+
+
+def test_time_stamps_are_round_and_not_too_many():
+    from andabata_bringup.figures import time_step
+    assert time_step(45.0) == 5.0
+    assert time_step(600.0) == 60.0
+    assert time_step(100000.0) == 1200.0
