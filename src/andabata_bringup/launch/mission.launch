@@ -25,8 +25,13 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="synchronous" value="$(arg synchronous)"/>
     <arg name="sync_timeout" value="$(arg sync_timeout)"/>
+    <arg name="sync_topic" value="sync/release"/>
     <arg name="publish_labels" value="$(arg publish_labels)"/>
   </include>
+  <!-- Synchronous mode: the simulator waits on sync/release, which sync_gate sends while every
+       assembled 3D scan has its first map (see andabata_bringup/sync_gate.py for why not the
+       map itself). -->
+  <node if="$(arg synchronous)" pkg="andabata_bringup" type="sync_gate_node.py" name="sync_gate"/>
   <include file="$(find andabata_bringup)/launch/perception.launch"/>
   <include file="$(find andabata_bringup)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>
