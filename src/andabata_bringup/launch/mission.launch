@@ -11,7 +11,7 @@
   <arg name="synchronous" default="false"/>
   <!-- [s] wall time the synchronous simulator waits for a scan's first map before running on -->
   <arg name="sync_timeout" default="10.0"/>
-  <arg name="publish_labels" default="true"/>
+  <arg name="publish_labels" default="false"/>
   <arg name="out" default="."/>
   <arg name="record" default="false"/>
   <arg name="client" default="true"/>
