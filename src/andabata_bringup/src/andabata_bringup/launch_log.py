@@ -5,12 +5,12 @@ itself only prints when a node dies, so the log is the reliable place to learn w
 """
 import re
 
-STARTED = re.compile(r'process\[([^\]]+)\]: started with pid \[(\d+)\]')
-DIED = re.compile(r'\[([^\]]+)\] process has died (?:\[pid (\d+), exit code (-?\d+)|without)')
-REQUIRED_DIED = re.compile(r'REQUIRED process \[([^\]]+)\] has died')
+STARTED = re.compile(r'process\[([^\[\]]+)\]: started with pid \[(\d+)\]')
+DIED = re.compile(r'\[([^\[\]]+)\] process has died (?:\[pid (\d+), exit code (-?\d+)|without)')
+REQUIRED_DIED = re.compile(r'REQUIRED process \[([^\[\]]+)\] has died')
 # After a REQUIRED line roslaunch prints the exit description without the process name.
 EXIT_CODE = re.compile(r'process has died (?:\[pid \d+, exit code (-?\d+)|without)')
-FINISHED = re.compile(r'\[([^\]]+)\] process has finished cleanly')
+FINISHED = re.compile(r'\[([^\[\]]+)\] process has finished cleanly')
 
 
 def node_name(process):

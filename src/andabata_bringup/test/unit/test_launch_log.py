@@ -48,3 +48,15 @@ def test_follower_reads_only_new_text(tmp_path):
 def test_node_name_strips_the_counter():
     assert node_name('scan_assembler-12') == 'scan_assembler'
     assert node_name('ns/odometry-3') == 'ns/odometry'
+
+
+def test_coloured_lines():
+    log = LaunchLog()
+    log.feed('\x1b[1mprocess[sim-1]: started with pid [5]\x1b[0m\n'
+             '\x1b[1m[rosbag_play-11] process has finished cleanly\n'
+             '\x1b[31m[odometry_node-4] process has died [pid 9, exit code 1, cmd x].\x1b[0m\n'
+             '\x1b[31m' + '=' * 10 + 'REQUIRED process [traversability_classifier-6] has died!\n'
+             'process has died [pid 10, exit code -9, cmd y].\n')
+    assert log.started == {'sim-1': 5}
+    assert log.finished == ['rosbag_play']
+    assert log.died == [('odometry_node', 1), ('traversability_classifier', -9)]
