@@ -59,6 +59,8 @@ def main(argv=None):
     parser.add_argument('--seeds', type=int, default=10, help='number of worlds (seeds 1..N)')
     parser.add_argument('--distance', type=float, default=20.0, help='goal distance [m]')
     parser.add_argument('--work', default=None, help='folder for worlds and reports')
+    parser.add_argument('--reuse', action='store_true',
+                        help='redraw the reports already in --work instead of running again')
     args = parser.parse_args(argv)
     work = args.work or tempfile.mkdtemp(prefix='bench_missions_')
     os.makedirs(work, exist_ok=True)
@@ -67,7 +69,7 @@ def main(argv=None):
         world_file = os.path.join(work, 'world_%d.yaml' % seed)
         gen = run(['rosrun', 'andabata_bullet_sim', 'generate_world', '--seed', str(seed),
                    '--out', world_file])
-        if gen.returncode != 0:
+        if gen.returncode != 0 or not os.path.isfile(world_file):
             print('bench_missions: generate_world --seed %d failed:\n%s' % (seed, gen.stdout),
                   file=sys.stderr)
             return 1
@@ -80,15 +82,20 @@ def main(argv=None):
         with open(mission_file, 'w') as f:
             f.write('waypoints:\n  - {east: %.2f, north: %.2f}\n' % tuple(goal))
         out = os.path.join(work, 'seed_%d' % seed)
-        res = run(['rosrun', 'andabata_bringup', 'run_mission', '--no-progress', '--world',
+        if args.reuse and os.path.isfile(os.path.join(out, 'mission_log.npz')):
+            from andabata_bringup import report
+            report.main([out, '--world', world_file])
+            res = None
+        else:
+            res = run(['rosrun', 'andabata_bringup', 'run_mission', '--no-progress', '--world',
                    world_file, '--mission', mission_file, '--seed', str(seed), '--rtf', '0',
-                   '--sync', '--keep-going', '--out', out])
+                       '--sync', '--keep-going', '--out', out])
         try:
             with open(os.path.join(out, 'metrics.json')) as f:
                 m = json.load(f)
         except OSError:
-            print('bench_missions: seed %d: no metrics\n%s' % (seed, res.stdout[-2000:]),
-                  file=sys.stderr)
+            print('bench_missions: seed %d: no metrics\n%s'
+                  % (seed, res.stdout[-2000:] if res else ''), file=sys.stderr)
             continue
         runs.append(m)
         print('bench_missions: seed %d: %s (%s), %.1f m, ratio %.2f, %d collisions, rtf %.1f'

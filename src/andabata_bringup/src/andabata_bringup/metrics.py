@@ -148,8 +148,9 @@ def compute_metrics(log, world):
     points = log.levelled_points or [s['points'] for s in log.scans]
     straight = 0.0
     if len(log.waypoints) and len(truth):
+        # The mission is over within the proximity radius of the last waypoint.
         route = np.vstack([truth[:1, 1:3], np.asarray(log.waypoints)])
-        straight = path_length(route)
+        straight = max(path_length(route) - log.proximity_radius, 0.0)
     travelled = path_length(truth[:, 1:3]) if len(truth) else 0.0
     wall = log.wall_duration_s
     metrics = {

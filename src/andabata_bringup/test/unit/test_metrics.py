@@ -11,7 +11,9 @@ def test_straight_mission_metrics():
     m = metrics.compute_metrics(log, synthetic.world())
     assert m['success'] is True and m['reason'] == 'all_reached'
     assert m['path_length_m'] == pytest.approx(20.0, abs=0.02)
-    assert m['path_length_ratio'] == pytest.approx(1.0, abs=0.01)
+    # The straight line ends on the last waypoint's proximity circle (3 m).
+    assert m['straight_line_m'] == pytest.approx(17.0, abs=0.01)
+    assert m['path_length_ratio'] == pytest.approx(20.0 / 17.0, abs=0.01)
     assert m['duration_s'] == pytest.approx(40.0)
     assert m['rtf'] == pytest.approx(4.0)
     assert m['scans'] == len(log.scans) and m['maps'] == 3 * len(log.scans)
