@@ -131,7 +131,8 @@ def main():
     radii = paper_radii(c['tau'], c['num_radii'], c['max_radius'])
     builder = PolarMapBuilder(radii, c['num_sectors'], c['nontraversable_fraction'],
                               c['traversable_fraction'])
-    chooser = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'])
+    chooser = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'],
+                               c['clearance_sectors'])
     pts, labels = scan()
     center = (2.3, -0.8)
     grid = builder.build(pts, labels, center)

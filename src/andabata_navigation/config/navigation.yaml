@@ -23,6 +23,7 @@ reactive_navigator:
   k3: 1.0                       # [-] (live) weight of the sector's own clear cells, eq. (10)
   k4: 0.3                       # [-] (live) weight of the neighbours' clear cells, eq. (10)
   blocked_annuli: 1             # [-] (live) a red cell in the innermost this-many annuli blocks a sector
+  clearance_sectors: 1          # [-] (live) ... and this many neighbours on each side (robot width)
   t_d: 0.95                     # [s] (live) delay between the three maps of one scan, eq. (12)
   maps_per_scan: 3              # [-]
   goal_timeout: 2.0             # [s] navigation_goal older than this -> no goal direction

@@ -46,7 +46,7 @@ class ReactiveNavigator:
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
             float(gp('traversable_fraction')))
         self.chooser = DirectionChooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
-                                        gp('blocked_annuli'))
+                                        gp('blocked_annuli'), gp('clearance_sectors'))
         self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
         self.goal_timeout = float(gp('goal_timeout'))
         self.frame_id = rospy.get_param('~frame_id', 'odom')
@@ -70,7 +70,7 @@ class ReactiveNavigator:
     def on_reconfigure(self, config, _level):
         with self.lock:
             self.chooser = DirectionChooser(config.k1, config.k2, config.k3, config.k4,
-                                            config.blocked_annuli)
+                                            config.blocked_annuli, config.clearance_sectors)
             self.schedule.t_d = config.t_d
         return config
 

@@ -7,7 +7,10 @@ wrap around (sector -1 is sector num_sectors - 1).
 
 Admissibility (our rule, the paper has none): a sector is blocked, J = +inf, when
   * its count stopped at a red cell before any green one (n(i) = 0 and the sector has red), or
-  * one of its innermost `blocked_annuli` cells is red (an obstacle right next to the robot).
+  * one of the innermost `blocked_annuli` cells of this sector or of its `clearance_sectors`
+    neighbours on each side is red: an obstacle right next to the robot. The neighbours count
+    because the robot is wider than a sector near it (0.54 m against 0.29 m at r_2 = 1.51 m):
+    an obstacle beside the centre line would hit the robot's side.
 When every sector is blocked - e.g. a map that is all red - there is no valid direction and
 the robot stops instead of driving into the least bad obstacle. A map with no points at all
 (all white) blocks nothing: every sector is admissible with n = 0 and the goal decides.
@@ -72,12 +75,14 @@ class Choice:
 
 class DirectionChooser:
 
-    def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, blocked_annuli=1):
+    def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, blocked_annuli=1, clearance_sectors=1):
         if k3 <= 0.0 or k4 < 0.0 or k1 < 0.0 or k2 < 0.0:
             raise ValueError('gains must satisfy k1, k2, k4 >= 0 and k3 > 0 (got %r, %r, %r, %r)'
                              % (k1, k2, k3, k4))
-        if blocked_annuli < 0:
-            raise ValueError('blocked_annuli must be >= 0, got %r' % blocked_annuli)
+        if blocked_annuli < 0 or clearance_sectors < 0:
+            raise ValueError('blocked_annuli and clearance_sectors must be >= 0, got %r, %r'
+                             % (blocked_annuli, clearance_sectors))
+        self.clearance_sectors = int(clearance_sectors)
         self.k1, self.k2, self.k3, self.k4 = float(k1), float(k2), float(k3), float(k4)
         self.blocked_annuli = int(blocked_annuli)
 
@@ -90,6 +95,9 @@ class DirectionChooser:
         d = sector_centres(labels.shape[0])
         n, has_red = count_clear(labels)
         near_red = (labels[:, :self.blocked_annuli] == CELL_NONTRAVERSABLE).any(axis=1)
+        near_red = np.logical_or.reduce([np.roll(near_red, k) for k in
+                                         range(-self.clearance_sectors,
+                                               self.clearance_sectors + 1)])
         blocked = ((n == 0) & has_red) | near_red
         g = goal_match(d, goal, heading, previous, self.k1, self.k2)
         t = traversability(n, self.k3, self.k4)

@@ -15,7 +15,8 @@ S, A = 32, 9
 @pytest.fixture
 def chooser(nav_config):
     c = nav_config['reactive_navigator']
-    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'])
+    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'],
+                            c['clearance_sectors'])
 
 
 def test_gains_come_from_yaml_with_paper_values(nav_config):
@@ -104,7 +105,18 @@ def test_red_in_the_innermost_annulus_blocks_the_sector(chooser):
     labels[8, 0] = R
     goal = sector_centres(S)[8]
     c = chooser.choose(labels, goal, goal, goal)
-    assert c.blocked[8] and c.sector in (7, 9)
+    # The robot is wider than a sector that close: the neighbours 7 and 9 are blocked too.
+    assert list(np.flatnonzero(c.blocked)) == [7, 8, 9]
+    assert c.sector in (6, 10)
+
+
+def test_clearance_wraps_around_and_can_be_switched_off(nav_config):
+    labels = np.full((S, A), G)
+    labels[0, 0] = R
+    c = DirectionChooser(clearance_sectors=1).choose(labels, 0.0, 0.0, 0.0)
+    assert list(np.flatnonzero(c.blocked)) == [0, 1, 31]
+    c = DirectionChooser(clearance_sectors=0).choose(labels, 0.0, 0.0, 0.0)
+    assert list(np.flatnonzero(c.blocked)) == [0]
 
 
 def test_non_finite_goal_raises(chooser):
