@@ -88,7 +88,7 @@ def main(argv=None):
             res = None
         else:
             res = run(['rosrun', 'andabata_bringup', 'run_mission', '--no-progress', '--world',
-                   world_file, '--mission', mission_file, '--seed', str(seed), '--rtf', '0',
+                       world_file, '--mission', mission_file, '--seed', str(seed), '--rtf', '0',
                        '--sync', '--keep-going', '--out', out])
         try:
             with open(os.path.join(out, 'metrics.json')) as f:
