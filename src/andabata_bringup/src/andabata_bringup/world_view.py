@@ -70,6 +70,15 @@ def circle(cx, cy, radius, vertices=24):
     return np.column_stack([cx + r * np.cos(a), cy + r * np.sin(a)])
 
 
+def ellipse(cx, cy, a, b, yaw=0.0, vertices=24):
+    """Counter-clockwise polygon circumscribing an ellipse with semi-axes a (along yaw), b."""
+    t = np.linspace(0, 2 * np.pi, vertices, endpoint=False)
+    k = 1.0 / np.cos(np.pi / vertices)
+    u, v = k * a * np.cos(t), k * b * np.sin(t)
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.column_stack([cx + c * u - s * v, cy + s * u + c * v])
+
+
 def segment(x0, y0, x1, y1, thickness):
     """Footprint of a straight wall (fence, barrier) of the given thickness."""
     length = np.hypot(x1 - x0, y1 - y0)
@@ -132,7 +141,12 @@ def from_sim_world(world, terrain=None):
     obstacles = []
     for o in world.objects:
         cls = o['class']
-        if cls in ('rock', 'box'):
+        if cls == 'rock':
+            # The simulator's rock is the hull of points at 0.8-1.1 x the half size in every
+            # direction: the ellipse at 1.1 x holds it (a conservative footprint).
+            obstacles.append(Obstacle(cls, ellipse(o['x'], o['y'], 0.55 * o['size'][0],
+                                                   0.55 * o['size'][1], o['yaw']), o['size'][2]))
+        elif cls == 'box':
             obstacles.append(Obstacle(cls, rectangle(o['x'], o['y'], o['size'][0], o['size'][1],
                                                      o['yaw']), o['size'][2]))
         elif cls == 'tree':

@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
-from andabata_bringup.world_view import (circle, points_in_polygon, polygon_distances, rectangle,
-                                         segment)
+from andabata_bringup.world_view import (circle, ellipse, points_in_polygon, polygon_distances,
+                                         rectangle, segment)
 
 
 def test_rectangle_corners_are_counter_clockwise_and_rotated():
@@ -38,3 +38,9 @@ def test_circle_is_conservative_and_segment_has_thickness():
     wall = segment(0, 0, 10, 0, 0.2)
     assert points_in_polygon(np.array([[5, 0.09]]), wall)[0]
     assert not points_in_polygon(np.array([[5, 0.11]]), wall)[0]
+
+
+def test_ellipse_holds_the_ellipse_and_turns_with_yaw():
+    e = ellipse(1.0, 2.0, 2.0, 0.5, np.pi / 2, vertices=32)
+    assert points_in_polygon(np.array([[1.0, 3.99], [1.49, 2.0]]), e).all()
+    assert not points_in_polygon(np.array([[3.0, 2.0]]), e)[0]
