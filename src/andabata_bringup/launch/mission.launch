@@ -9,7 +9,13 @@
   <arg name="seed" default="0"/>
   <arg name="real_time_factor" default="1"/>
   <arg name="synchronous" default="false"/>
-  <!-- [s] wall time the synchronous simulator waits for a scan's first map before running on -->
+  <!-- Synchronous missions: release = the simulator's own hold after each half turn, released by
+       sync_gate once every assembled scan has its first map (the simulator stays at most one
+       scan ahead); pause = sync_gate pauses the simulator 0.1 s after each half turn until that
+       scan is classified (load-independent timing, but today some scans then never come out of
+       the stack, whose waits run on sim time: each costs sync_gate's 5 s give-up). -->
+  <arg name="sync_mode" default="release"/>
+  <!-- [s] wall time the simulator's own hold (sync_mode release) waits before running on -->
   <arg name="sync_timeout" default="10.0"/>
   <arg name="publish_labels" default="false"/>
   <arg name="out" default="."/>
@@ -23,15 +29,15 @@
     <arg name="mission" value="$(arg mission)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
-    <arg name="synchronous" value="$(arg synchronous)"/>
+    <arg name="synchronous" value="$(eval arg('synchronous') and arg('sync_mode') == 'release')"/>
     <arg name="sync_timeout" value="$(arg sync_timeout)"/>
     <arg name="sync_topic" value="sync/release"/>
     <arg name="publish_labels" value="$(arg publish_labels)"/>
   </include>
-  <!-- Synchronous mode: the simulator waits on sync/release, which sync_gate sends while every
-       assembled 3D scan has its first map (see andabata_bringup/sync_gate.py for why not the
-       map itself). -->
-  <node if="$(arg synchronous)" pkg="andabata_bringup" type="sync_gate_node.py" name="sync_gate"/>
+  <!-- Why not the simulator's hold for the map itself: see andabata_bringup/sync_gate.py. -->
+  <node if="$(arg synchronous)" pkg="andabata_bringup" type="sync_gate_node.py" name="sync_gate">
+    <param name="mode" value="$(arg sync_mode)"/>
+  </node>
   <include file="$(find andabata_bringup)/launch/perception.launch"/>
   <include file="$(find andabata_bringup)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>

@@ -44,3 +44,70 @@ class SyncGate:
                 del self.pending[s]
                 self.given_up += 1
         return not self.pending
+
+
+class PauseGate:
+    """Deterministic variant: pause the simulator `delay` sim seconds after each half turn
+    until that scan is classified (bullet_sim's ~pause service).
+
+    Half turns are seen in joint_states (the laser_rotation angle passes a multiple of pi). The
+    scan that ran from one half-turn end to the next must be classified (points/classified
+    stamped with the earlier end, within `tolerance`) before the clock passes the later end +
+    delay. The classified cloud then always reaches navigation at the same sim time, whatever
+    the machine's load, and its first map follows on navigation's next (sim-time) timer tick -
+    which is why the gate waits for the classified cloud and not for the map. `delay` only has
+    to exceed the last beam's time plus one TF update so the scan can be assembled. Armed by the
+    first classified cloud (start-up: the half turn the assembler woke up in is never
+    published); a scan not classified within `give_up` wall seconds is let go.
+    """
+
+    def __init__(self, delay=0.1, tolerance=0.06, give_up=5.0):
+        self.delay = delay            # [s] sim
+        self.tolerance = tolerance    # [s] sim
+        self.give_up = give_up        # [s] wall
+        self.ends = []                # sim times of half-turn ends, oldest first
+        self._turn = None
+        self.mapped = []              # stamps of classified scans
+        self.armed = False
+        self.clock = None
+        self._waiting = None          # (scan start, wall time the pause began)
+        self.released = set()         # scan starts given up on or mapped
+        self.given_up = 0
+
+    def on_joint(self, t, angle):
+        import math
+        turn = math.floor(angle / math.pi)
+        if self._turn is not None and turn != self._turn:
+            self.ends.append(t)
+            del self.ends[:-20]
+        self._turn = turn
+
+    def on_clock(self, t):
+        self.clock = t
+
+    def on_classified(self, scan_stamp):
+        self.armed = True
+        self.mapped.append(scan_stamp)
+        del self.mapped[:-50]
+
+    def _has_map(self, start):
+        return any(abs(start - s) <= self.tolerance for s in self.mapped)
+
+    def should_pause(self, wall):
+        """True while the simulator must stand still."""
+        if not self.armed or self.clock is None:
+            return False
+        for start, end in zip(self.ends[:-1], self.ends[1:]):
+            if start in self.released or self.clock < end + self.delay:
+                continue
+            if self._has_map(start) or start < self.mapped[0] - self.tolerance:
+                self.released.add(start)  # mapped, or older than the first map (start-up)
+                continue
+            if self._waiting is None or self._waiting[0] != start:
+                self._waiting = (start, wall)
+            if wall - self._waiting[1] > self.give_up:
+                self.released.add(start)
+                self.given_up += 1
+                continue
+            return True
+        return False
