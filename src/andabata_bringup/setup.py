@@ -1,4 +1,5 @@
-# Installs the ROS-free report and mission-outcome modules (catkin_python_setup); never call it directly.
+# Installs the ROS-free report and mission-outcome modules (catkin_python_setup);
+# never call it directly.
 from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 

@@ -42,10 +42,12 @@ class MissionLog:
     start: Optional[tuple] = None            # x, y, yaw of the start
     collisions: List[tuple] = field(default_factory=list)  # (t, what it touched)
     scans: List[dict] = field(default_factory=list)        # stamp, points, per-label counts
-    clouds: Dict[float, np.ndarray] = field(default_factory=dict)  # scan stamp -> (N, 4) x y z label
+    # scan stamp -> (N, 4) x y z label
+    clouds: Dict[float, np.ndarray] = field(default_factory=dict)
     maps: List[PolarMap] = field(default_factory=list)
     levelled_points: List[int] = field(default_factory=list)  # points per levelled 3D scan
-    arrivals: Dict[str, Dict[float, float]] = field(default_factory=dict)  # topic: stamp -> wall [s]
+    # topic -> {scan stamp: wall time of arrival [s]}
+    arrivals: Dict[str, Dict[float, float]] = field(default_factory=dict)
     waypoint_times: List[float] = field(default_factory=list)  # sim time each waypoint was reached
     t_start: Optional[float] = None          # sim time the mission started
     t_end: Optional[float] = None            # sim time it ended

@@ -62,7 +62,8 @@ def load_mission(path, datum=None, default_radius=3.0, default_speed=0.3):
         if not isinstance(wp, dict):
             raise InputError('%s: expected a mapping, got %r' % (what, wp))
         if set(wp) == {'east', 'north'}:
-            points.append((_number(wp['east'], what + ' east'), _number(wp['north'], what + ' north')))
+            points.append((_number(wp['east'], what + ' east'),
+                           _number(wp['north'], what + ' north')))
         elif set(wp) == {'latitude', 'longitude'}:
             lat = _number(wp['latitude'], what + ' latitude')
             lon = _number(wp['longitude'], what + ' longitude')
