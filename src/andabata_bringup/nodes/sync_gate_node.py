@@ -4,8 +4,9 @@
 ~mode pause: pauses bullet_sim (its ~pause service) `~delay` sim seconds after each
 half turn of the scanner until that scan is classified, so classified clouds reach navigation at
 the same sim time whatever the machine's load (andabata_bringup.sync_gate.PauseGate).
-~mode release (default): publishes std_msgs/Empty on sync/release, the simulator's sync topic, while every
-assembled scan has its first map (SyncGate; the simulator then runs at most one scan ahead).
+~mode release (default): publishes std_msgs/Empty on sync/release, the simulator's sync topic,
+while every assembled scan has its first map (SyncGate: the simulator runs at most one scan
+ahead).
 """
 import struct
 import threading
