@@ -17,6 +17,7 @@ debian_packages=(
   # ROS 1 core, build and test tools
   ros-base-dev ros-message-generation ros-message-runtime python3-rostest librostest-dev
   python3-roslaunch python3-rosbag librosbag-dev python3-rosnode python3-rostopic catkin-lint
+  rosbash  # rosrun, for `rosrun andabata_bringup run_mission`
   # messages
   libstd-msgs-dev python3-std-msgs libstd-srvs-dev python3-std-srvs libgeometry-msgs-dev
   python3-geometry-msgs libsensor-msgs-dev python3-sensor-msgs libnav-msgs-dev python3-nav-msgs
@@ -25,7 +26,7 @@ debian_packages=(
   libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev libtf2-sensor-msgs-dev python3-tf2-sensor-msgs
   libtf2-geometry-msgs-dev ros-robot-state-publisher libactionlib-dev python3-actionlib
   python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev libnodelet-dev
-  liblaser-geometry-dev libpcl-conversions-dev
+  liblaser-geometry-dev libpcl-conversions-dev libnanoflann-dev
   # C++ libraries and toolchain
   libpcl-dev libeigen3-dev libopencv-dev libgtest-dev g++ cmake make
   # Python libraries

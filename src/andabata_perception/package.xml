@@ -3,7 +3,7 @@
   <name>andabata_perception</name>
   <version>0.1.0</version>
   <description>Perception of Andabata: assembles the spinning 2D scans into levelled 3D scans,
-    computes per-point kNN features with PCL, and labels points with a random forest.</description>
+    computes per-point kNN features with nanoflann, and labels points with a random forest.</description>
   <maintainer email="andabata@example.org">Andabata developers</maintainer>
   <license>BSD-3-Clause</license>
 
@@ -11,20 +11,28 @@
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <depend>andabata_msgs</depend>
   <depend>eigen</depend>
-  <depend>laser_geometry</depend>
-  <depend>libpcl-all-dev</depend>
+  <build_depend>libnanoflann-dev</build_depend>
   <depend>nodelet</depend>
-  <depend>pcl_conversions</depend>
+  <depend>pluginlib</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2</depend>
+  <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
-  <depend>tf2_sensor_msgs</depend>
+  <exec_depend>andabata_bringup</exec_depend>
+  <exec_depend>andabata_bullet_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
   <exec_depend>rospy</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
-
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>
