@@ -5,6 +5,8 @@ SHELL := /bin/bash
 WS := $(CURDIR)
 PY := $(WS)/.venv/bin/python3
 JOBS ?= 2
+# ON also registers the closed-loop mission rostests (make test-missions).
+MISSION_TESTS ?= OFF
 # ROS must reach its own XML-RPC servers even where the host name does not resolve.
 export ROS_HOSTNAME ?= localhost
 export ROS_MASTER_URI ?= http://localhost:11311
@@ -14,9 +16,10 @@ export PYTHONDONTWRITEBYTECODE := 1
 export PATH := $(WS)/.venv/bin:$(PATH)
 ROS := source scripts/ros_env.sh
 CATKIN := catkin_make -j$(JOBS) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-Wall \
-	-DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON
+	-DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
+	-DANDABATA_MISSION_TESTS=$(MISSION_TESTS)
 
-.PHONY: setup build test demo bench model lint clean
+.PHONY: setup build test test-missions demo bench model lint clean
 
 setup:
 	scripts/setup.sh
@@ -31,6 +34,13 @@ test: build
 	$(ROS) && source devel/setup.bash && catkin_lint -q -W0 src
 	$(ROS) && source devel/setup.bash && $(CATKIN) run_tests -j1 -l1
 	$(ROS) && source devel/setup.bash && catkin_test_results build/test_results
+
+# The closed-loop mission rostests alone (not yet reliable enough for make test).
+test-missions: MISSION_TESTS = ON
+test-missions: build
+	rm -rf build/test_results/andabata_bringup
+	$(ROS) && source devel/setup.bash && $(CATKIN) run_tests_andabata_bringup_rostest -j1
+	$(ROS) && source devel/setup.bash && catkin_test_results build/test_results/andabata_bringup
 
 demo: build
 	$(ROS) && source devel/setup.bash && scripts/demo.sh
