@@ -15,7 +15,7 @@ export PYTHONDONTWRITEBYTECODE := 1
 # interpreter that sees rospy, not a pyenv one that may come first on PATH.
 export PATH := $(WS)/.venv/bin:$(PATH)
 ROS := source scripts/ros_env.sh
-CATKIN := catkin_make -j$(JOBS) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-Wall \
+CATKIN = catkin_make -j$(JOBS) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-Wall \
 	-DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
 	-DANDABATA_MISSION_TESTS=$(MISSION_TESTS)
 
