@@ -5,9 +5,8 @@
 writes {"sim.rtf_sensors": ..., "sim.points_per_half_turn": ..., ...}: medians over repeats,
 headless, default world, the robot driving at 0.3 m/s on a gentle slalom, labels on.
 sim.rtf_sensors is simulated time over wall time (the target: >= 10); sim.rtf_sensors_main_cpu
-is over the CPU time of the main process only (the ray worker runs beside it), a figure less
-disturbed by other load on the machine; sim.rtf_physics_only is the baseline of the same run
-with the sensors off.
+is over the CPU time of the process, a figure less disturbed by other load on the machine;
+sim.rtf_physics_only is the baseline of the same run with the sensors off.
 """
 import argparse
 import json

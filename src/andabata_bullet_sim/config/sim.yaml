@@ -23,7 +23,6 @@ laser:
   range_noise_std: 0.015        # [m] Gaussian; +-3 cm at two sigma
   dropout_incidence_full: 1.309 # [rad] 75 deg: returns fade beyond this angle of incidence...
   dropout_incidence_none: 1.536 # [rad] 88 deg: ...to none here (dark ground at grazing incidence)
-  ray_worker: false             # [-] true: cast rays in a second process (one scan of latency; helps only with a free core)
   time_increment: 1.7361111e-05 # [s] between beams: 25 ms / 1440 steps per revolution
   half_turn_period: 3.3         # [s] half a turn of the spinning head = one full 3D scan
 joint_states:

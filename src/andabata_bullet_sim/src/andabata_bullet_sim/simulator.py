@@ -5,11 +5,7 @@ due at that step, as plain Python/numpy data; the ROS node only converts them to
 """
 import math
 import os
-import signal
-import socket
-import subprocess
-import sys
-from multiprocessing.connection import Connection
+from itertools import chain, compress
 from operator import itemgetter
 
 import numpy as np
@@ -21,6 +17,8 @@ from andabata_bullet_sim.world import build_terrain, inside_rect
 
 # collision filter groups: rays only see SOLID; grass is physical but seen by the lidar model
 RAY_GROUP, SOLID, GRASS, ROBOT = 1, 2, 4, 8
+# a ray with a guessed hit distance d is first cast to GUESS_FACTOR d + GUESS_MARGIN [m]
+GUESS_FACTOR, GUESS_MARGIN = 1.1, 0.3
 
 CLASS_IDS = {'rock': ObjectClass.ROCK, 'trunk': ObjectClass.TRUNK, 'canopy': ObjectClass.CANOPY,
              'grass': ObjectClass.GRASS, 'fence': ObjectClass.FENCE,
@@ -47,13 +45,47 @@ class Scan:
 
 
 def raw_ray_test(cid, origins, ends):
-    """pybullet's batched ray test as arrays: body uid (-1 none), hit fraction, hit normal."""
+    """pybullet's batched ray test as arrays: body uid (-1 none), hit fraction, hit normal
+    (zero where nothing is hit). Only the hits' tuples are unpacked: most beams see the sky."""
     res = pb.rayTestBatch(origins, ends, collisionFilterMask=SOLID, physicsClientId=cid)
     n = len(res)
-    uids = np.fromiter(map(itemgetter(0), res), int, n)
-    frac = np.fromiter(map(itemgetter(2), res), float, n)
-    normals = np.array(list(map(itemgetter(4), res))).reshape(n, 3)
+    uids = np.fromiter(map(itemgetter(0), res), np.int64, n)
+    frac = np.ones(n)
+    normals = np.zeros((n, 3))
+    hit = uids >= 0
+    m = int(np.count_nonzero(hit))
+    if m:
+        got = list(compress(res, hit.tolist()))
+        frac[hit] = np.fromiter(map(itemgetter(2), got), float, m)
+        normals[hit] = np.fromiter(chain.from_iterable(map(itemgetter(4), got)), float,
+                                   3 * m).reshape(m, 3)
     return uids, frac, normals
+
+
+def ray_test(cid, origins, dirs, rmax, guess=None):
+    """Closest hit of each ray (unit dirs) within rmax: body uid (-1 none), distance (inf none),
+    normal.
+
+    guess: per ray, a distance where it is expected to hit (the previous scan's; inf unknown).
+    Such a ray is cast first to a little beyond it and, only if that finds nothing, on from
+    there to rmax: the same closest hit as one cast to rmax, but Bullet walks a height field
+    along the whole ray, under the ground too, so a ray stopped near its hit is about half
+    the cost.
+    """
+    n = len(origins)
+    reach = np.full(n, float(rmax))
+    if guess is not None:
+        np.minimum(reach, GUESS_FACTOR * guess + GUESS_MARGIN, out=reach)
+    uids, frac, nrm = raw_ray_test(cid, origins, origins + dirs * reach[:, None])
+    t = np.where(uids >= 0, frac * reach, np.inf)
+    again = np.nonzero((uids < 0) & (reach < rmax))[0]
+    if len(again):
+        start = origins[again] + dirs[again] * reach[again, None]
+        u2, f2, n2 = raw_ray_test(cid, start, origins[again] + dirs[again] * rmax)
+        uids[again] = u2
+        t[again] = np.where(u2 >= 0, reach[again] + f2 * (rmax - reach[again]), np.inf)
+        nrm[again] = n2
+    return uids, t, nrm
 
 
 class SceneBuilder:
@@ -223,32 +255,6 @@ class SceneBuilder:
                                    for d in self.ditches]).reshape(-1, 3)
 
 
-class RayScene(SceneBuilder):
-    """The static world alone, for the ray worker process."""
-
-    def __init__(self, world, sim_cfg):
-        self.cid = pb.connect(pb.DIRECT)
-        self._build_scene(world, sim_cfg)
-        pb.performCollisionDetection(physicsClientId=self.cid)
-
-
-def ray_worker(fd):
-    """Body of the ray worker process (started by Simulator with `python -c`): receive the
-    world, build the same static scene, answer ray batches until told to stop or orphaned."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent decides when we stop
-    conn = Connection(fd)
-    try:
-        scene = RayScene(*conn.recv())
-        conn.send(sorted(scene.body_info.items()))
-        while True:
-            msg = conn.recv()
-            if msg is None:
-                break
-            conn.send(raw_ray_test(scene.cid, *msg))
-    except (EOFError, OSError):
-        pass
-
-
 class Simulator(SceneBuilder):
     def __init__(self, world, urdf_path, robot_cfg, sim_cfg, seed=0, labels=True, noise=True,
                  start=None):
@@ -272,10 +278,7 @@ class Simulator(SceneBuilder):
                                      numSubSteps=0, deterministicOverlappingPairs=1,
                                      physicsClientId=c)
         self._build_scene(world, sim_cfg)
-        self._worker = None
-        self._pending = None
-        if sim_cfg['laser'].get('ray_worker', False):
-            self._start_worker()
+        self._guess = None  # the last scan's hit distances per beam, see ray_test()
         self._load_robot(urdf_path)
         self._setup_sensors()
         self.k = 0
@@ -342,41 +345,6 @@ class Simulator(SceneBuilder):
         self.treads = drive.FirstOrderTreads(self.robot_cfg['tread_time_constant'], self.dt)
         self.spin_rate = math.pi / self.cfg['laser']['half_turn_period']
 
-    def _start_worker(self):
-        """Cast rays in a second process, on its own copy of the static world, so that the
-        next physics steps run while a scan is being cast (one scan of latency)."""
-        # a fresh interpreter, not multiprocessing: spawn would re-run the caller's __main__,
-        # fork is unsafe in a node with threads
-        mine, theirs = socket.socketpair()
-        env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
-        code = 'from andabata_bullet_sim.simulator import ray_worker; ray_worker(%d)' % theirs.fileno()
-        self._worker = subprocess.Popen([sys.executable, '-c', code], pass_fds=(theirs.fileno(),),
-                                        env=env, stdin=subprocess.DEVNULL)
-        theirs.close()
-        self._conn = Connection(mine.detach())
-        self._conn.send((self.world, self.cfg))
-        if sorted(self.body_info.items()) != self._conn.recv():
-            self._stop_worker()
-            raise RuntimeError('ray worker built a different world')
-
-    def _stop_worker(self):
-        if self._worker is None:
-            return
-        try:
-            if self._pending is not None:
-                self._conn.recv()
-            self._conn.send(None)
-        except (OSError, EOFError):
-            pass
-        try:
-            self._worker.wait(2.0)
-        except subprocess.TimeoutExpired:
-            self._worker.kill()
-            self._worker.wait()
-        self._conn.close()
-        self._worker = None
-        self._pending = None
-
     def base_pose(self):
         """Position (3,) and rotation matrix of the base_link frame in the world."""
         p, q = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
@@ -410,12 +378,6 @@ class Simulator(SceneBuilder):
         self.cmd_time = -math.inf
         self._prev_vel = None
         self._hist = []
-        if self._pending is not None:  # that scan saw the robot before the teleport
-            try:
-                self._conn.recv()
-            except (EOFError, OSError):
-                self._worker = None
-            self._pending = None
         if settle:
             for _ in range(int(round(self.cfg['physics']['settle_time'] * self.rate))):
                 self._physics_step(spin=False)
@@ -559,22 +521,8 @@ class Simulator(SceneBuilder):
         e = self.every
         if self.time >= (self._scan_index + 1) * self.scan_period - 1e-9:
             scan, origins, dirs = self._scan()
-            ends = origins + dirs * self.cfg['laser']['range_max']
-            if self._worker is None:
-                self._finish(scan, origins, dirs, raw_ray_test(self.cid, origins, ends))
-                out['scan'] = scan
-            else:  # hand this scan to the worker, publish the one it has cast meanwhile
-                try:
-                    if self._pending is not None:
-                        prev = self._pending
-                        self._finish(*prev, self._conn.recv())
-                        out['scan'] = prev[0]
-                    self._conn.send((origins, ends))
-                    self._pending = (scan, origins, dirs)
-                except (EOFError, OSError):  # the worker died: cast here from now on
-                    self._worker, self._pending = None, None
-                    self._finish(scan, origins, dirs, raw_ray_test(self.cid, origins, ends))
-                    out['scan'] = scan
+            scan.ranges, scan.labels, scan.classes = self.cast(origins, dirs)
+            out['scan'] = scan
         if self.k % e['joint_states'] == 0:
             out['joint_states'] = self.joint_states()
         if self.k % e['imu'] == 0:
@@ -678,24 +626,16 @@ class Simulator(SceneBuilder):
         return ((np.hypot(rel[:, 0], rel[:, 1]) < rmax + radii + 0.5)
                 & (np.abs(rel @ nh) < radii + 0.05 * rmax + 0.5))
 
-    def _finish(self, scan, origins, dirs, raw):
-        scan.ranges, scan.labels, scan.classes = self.cast(origins, dirs, raw)
-
-    def cast(self, origins, dirs, raw=None):
-        """Ranges (float32, +inf no return), PointLabel and ObjectClass per ray.
-
-        raw: the result of raw_ray_test for these rays out to range_max (cast here if None).
-        """
+    def cast(self, origins, dirs):
+        """Ranges (float32, +inf no return), PointLabel and ObjectClass per ray."""
         lc = self.cfg['laser']
         rmax = lc['range_max']
         n = len(origins)
         t_end = np.full(n, rmax)
-        if raw is None:
-            raw = raw_ray_test(self.cid, origins, origins + dirs * rmax)
-        uids, frac, nrm = raw
-        hit = uids >= 0
-        t_hit = np.where(hit, frac * rmax, np.inf)
-        uid = uids
+        guess = self._guess if self._guess is not None and len(self._guess) == n else None
+        uid, t_hit, nrm = ray_test(self.cid, origins, dirs, rmax, guess)
+        self._guess = t_hit.copy()
+        hit = uid >= 0
         normal_z = np.where(hit, nrm[:, 2], 1.0)
         cos_inc = np.where(hit, np.abs(np.einsum('ij,ij->i', nrm, dirs)), 1.0)
         cls = np.where(uid >= 0, self.class_lut[np.maximum(uid, 0)], ObjectClass.NONE).astype(np.uint8)
@@ -766,7 +706,6 @@ class Simulator(SceneBuilder):
         return ranges.astype(np.float32), labels, cls
 
     def close(self):
-        self._stop_worker()
         if self.cid is not None and pb.isConnected(self.cid):
             pb.disconnect(self.cid)
         self.cid = None

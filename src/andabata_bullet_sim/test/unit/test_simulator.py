@@ -6,7 +6,7 @@ import pybullet as pb
 import pytest
 from andabata_msgs.msg import ObjectClass, PointLabel
 
-from andabata_bullet_sim import config, world
+from andabata_bullet_sim import config, simulator, world
 from andabata_bullet_sim.simulator import Simulator
 
 H = 0.73
@@ -178,30 +178,55 @@ def test_grass_returns_a_scatter_and_blocks_the_robot():
     sim.close()
 
 
-def test_ray_worker_gives_the_same_scans_one_period_later():
+def test_guided_ray_casting_finds_the_hits_of_plain_casting(monkeypatch):
+    """ray_test() casts each beam first to just past the previous scan's hit: it must find the
+    hit one plain rayTestBatch to range_max finds, same body, same distance."""
     objects = [{'class': 'box', 'x': 3.0, 'y': 1.0, 'size': [1, 1, 1.5]},
-               {'class': 'rock', 'x': -3.0, 'y': -2.0, 'size': [1.2, 1.0, 0.8]}]
+               {'class': 'rock', 'x': -3.0, 'y': -2.0, 'size': [1.2, 1.0, 0.8]},
+               {'class': 'tree', 'x': 1.0, 'y': -4.0, 'trunk_radius': 0.2, 'trunk_height': 3.0,
+                'canopy_radius': 1.5, 'canopy_height': 3.0}]
     w = world.parse_world({'extent': [20, 20], 'objects': objects,
                            'terrain': {'type': 'procedural', 'seed': 2, 'relief': 1.0,
                                        'resolution': 0.2}}, 'w.yaml')
-    sims = []
-    for worker in (False, True):
-        cfg = config.load_sim_config(overrides={'laser': {'ray_worker': worker}})
-        sims.append(Simulator(w, config.DEFAULT_URDF, config.load_robot_config(), cfg,
-                              noise=False))
-    scans = ([], [])
-    for _ in range(2 * sims[0].rate):
-        for k, sim in enumerate(sims):
-            sim.command(0.3, 0.2)
-            s = sim.step().get('scan')
-            if s is not None:
-                scans[k].append(s)
-    inline, worker = scans
-    assert len(worker) == len(inline) - 1
-    for a, b in zip(inline, worker):
-        assert a.stamp == b.stamp
-        np.testing.assert_allclose(a.ranges, b.ranges, atol=1e-5)
-        assert (a.classes == b.classes).all()
-    for sim in sims:
-        sim.close()
-    assert sims[1]._worker is None
+    sim = Simulator(w, config.DEFAULT_URDF, config.load_robot_config(), config.load_sim_config(),
+                    noise=False)
+    seen = {'rays': 0, 'extra': 0, 'second_pass': 0, 'bodies': set()}
+    guided = simulator.ray_test
+    raw = simulator.raw_ray_test
+
+    def counting_raw(cid, origins, ends):
+        seen['second_pass'] += 1
+        return raw(cid, origins, ends)
+
+    def checked(cid, origins, dirs, rmax, guess=None):
+        seen['second_pass'] -= 1
+        uid, t, nrm = guided(cid, origins, dirs, rmax, guess)
+        res = pb.rayTestBatch(origins, origins + dirs * rmax,
+                              collisionFilterMask=simulator.SOLID, physicsClientId=cid)
+        uid0 = np.array([r[0] for r in res])
+        t0 = np.array([r[2] for r in res]) * rmax
+        hit0 = uid0 >= 0
+        assert (uid[hit0] == uid0[hit0]).all()
+        # Bullet casts against convex shapes (trunk, rock) iteratively, to about a millimetre
+        np.testing.assert_allclose(t[hit0], t0[hit0], atol=2e-3)
+        np.testing.assert_allclose(nrm[hit0], np.array([r[4] for r in res])[hit0], atol=0.01)
+        # Bullet's height field now and then lets a long ray through: the guided (shorter)
+        # ray finds the ground there
+        extra = (uid >= 0) & ~hit0
+        p = origins[extra] + dirs[extra] * t[extra, None]
+        assert np.all(np.abs(p[:, 2] - sim.terrain.height_at(p[:, 0], p[:, 1])) < 0.02)
+        seen['rays'] += len(uid)
+        seen['extra'] += int(extra.sum())
+        seen['bodies'] |= set(uid0[hit0].tolist())
+        return uid, t, nrm
+
+    monkeypatch.setattr(simulator, 'ray_test', checked)
+    monkeypatch.setattr(simulator, 'raw_ray_test', counting_raw)
+    for _ in range(3 * sim.rate):
+        sim.command(0.3, 0.2)
+        sim.step()
+    sim.close()
+    assert seen['rays'] >= 100 * 1081
+    assert seen['extra'] < 0.005 * seen['rays']
+    assert seen['second_pass'] > 0  # some beams went past their guess: both passes ran
+    assert len(seen['bodies']) >= 3  # terrain tiles and objects
