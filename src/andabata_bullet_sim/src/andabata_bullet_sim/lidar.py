@@ -15,13 +15,19 @@ def beam_angles(angle_min, angle_max, beams):
 
 def rodrigues(v, axis, angle):
     """Rotate row vectors v (n, 3) about a unit axis (3,) by angles (n,) [rad]."""
-    c = np.cos(angle)[:, None]
-    s = np.sin(angle)[:, None]
+    return _rodrigues(np.ascontiguousarray(v.T), axis, np.cos(angle), np.sin(angle)).T
+
+
+def _rodrigues(v, axis, c, s):
+    """rodrigues() on column vectors v (3, n), with the angles' cosines and sines (n,)."""
     kx, ky, kz = axis
-    kxv = np.stack([ky * v[:, 2] - kz * v[:, 1], kz * v[:, 0] - kx * v[:, 2],
-                    kx * v[:, 1] - ky * v[:, 0]], axis=1)  # np.cross is slow on this shape
-    kdv = (v @ axis)[:, None]
-    return v * c + kxv * s + axis[None, :] * kdv * (1.0 - c)
+    vx, vy, vz = v
+    kdv = (kx * vx + ky * vy + kz * vz) * (1.0 - c)
+    out = np.empty_like(v)  # row by row: np.cross and (n, 3) layouts are slow at this size
+    out[0] = vx * c + (ky * vz - kz * vy) * s + kx * kdv
+    out[1] = vy * c + (kz * vx - kx * vz) * s + ky * kdv
+    out[2] = vz * c + (kx * vy - ky * vx) * s + kz * kdv
+    return out
 
 
 def rotation_vector(r):
@@ -43,6 +49,7 @@ class BeamGeometry:
     def __init__(self, angles, r_mount_laser, p_base_laser):
         d = np.stack([np.cos(angles), np.sin(angles), np.zeros_like(angles)], axis=1)
         self.dirs_mount = d @ np.asarray(r_mount_laser).T  # beam directions at phi = 0
+        self._dm = np.ascontiguousarray(self.dirs_mount.T)  # (3, n): rows are contiguous
         self.p_base_laser = np.asarray(p_base_laser, float)
 
     def rays(self, s, phi, p0, r0, p1, r1):
@@ -52,19 +59,26 @@ class BeamGeometry:
         (p1, r1) (rotation matrices); phi: per-beam spin angle [rad].
         """
         c, sn = np.cos(phi), np.sin(phi)
-        dm = self.dirs_mount
-        d_base = np.stack([c * dm[:, 0] - sn * dm[:, 1], sn * dm[:, 0] + c * dm[:, 1], dm[:, 2]],
-                          axis=1)
+        dx, dy, dz = self._dm
+        d_base = np.empty_like(self._dm)  # about the spin axis (base z) by phi
+        d_base[0] = c * dx - sn * dy
+        d_base[1] = sn * dx + c * dy
+        d_base[2] = dz
         axis, theta = rotation_vector(r0.T @ r1)
-        n = len(s)
+        p = self.p_base_laser
         if theta > 0.0:
-            d_base = rodrigues(d_base, axis, s * theta)
-            o_base = rodrigues(np.tile(self.p_base_laser, (n, 1)), axis, s * theta)
+            ca, sa = np.cos(s * theta), np.sin(s * theta)
+            d_base = _rodrigues(d_base, axis, ca, sa)
+            # the optical centre is one vector: rotate it (Rodrigues) term by term
+            kxp = np.array([axis[1] * p[2] - axis[2] * p[1], axis[2] * p[0] - axis[0] * p[2],
+                            axis[0] * p[1] - axis[1] * p[0]])  # np.cross is slow on 3-vectors
+            o = ((r0 @ p)[:, None] * ca + (r0 @ kxp)[:, None] * sa
+                 + (r0 @ axis * (axis @ p))[:, None] * (1.0 - ca))
         else:
-            o_base = np.tile(self.p_base_laser, (n, 1))
-        dirs = d_base @ r0.T
-        origins = p0[None, :] + s[:, None] * (p1 - p0)[None, :] + o_base @ r0.T
-        return origins, dirs
+            o = (r0 @ p)[:, None] * np.ones_like(s)
+        o += (p1 - p0)[:, None] * s
+        o += p0[:, None]
+        return np.ascontiguousarray(o.T), np.ascontiguousarray((r0 @ d_base).T)
 
 
 def cylinder_interval(o, d, cx, cy, r, z_lo, z_hi):
