@@ -282,8 +282,10 @@ class Simulator(SceneBuilder):
         self._load_robot(urdf_path)
         self._setup_sensors()
         self.k = 0
-        self.susp_force = np.zeros(4)
-        self._susp_qd_prev = np.zeros(4)
+        self.susp_force = [0.0] * 4
+        self._susp_qd_prev = [0.0] * 4
+        self._motors = None  # the wheel and spin motor targets last sent to Bullet
+        self._pose = None  # base_pose() of the current step
         self._parked = False
         ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
         if not ok:
@@ -346,10 +348,12 @@ class Simulator(SceneBuilder):
         self.spin_rate = math.pi / self.cfg['laser']['half_turn_period']
 
     def base_pose(self):
-        """Position (3,) and rotation matrix of the base_link frame in the world."""
-        p, q = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
-        r = quat_to_matrix(q)
-        return np.array(p) - r @ self.base_inertial, r, q
+        """Position (3,), rotation matrix and quaternion of the base_link frame in the world."""
+        if self._pose is None:  # kept until the next physics step or teleport
+            p, q = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
+            r = quat_to_matrix(q)
+            self._pose = (np.array(p) - r @ self.base_inertial, r, q)
+        return self._pose
 
     def reset_pose(self, x, y, yaw, settle=False):
         """Put the robot at rest on the terrain at (x, y, yaw). Returns (ok, message).
@@ -371,9 +375,11 @@ class Simulator(SceneBuilder):
         pb.resetBasePositionAndOrientation(
             r, (np.array([x, y, g + 0.02]) + rm @ self.base_inertial).tolist(), q, physicsClientId=c)
         pb.resetBaseVelocity(r, [0, 0, 0], [0, 0, 0], physicsClientId=c)
+        self._pose = None
         for j in self.wheel_j + self.susp_j:
             pb.resetJointState(r, j, 0.0, 0.0, physicsClientId=c)
         self.treads.reset()
+        self._motors = None
         self.cmd = (0.0, 0.0)
         self.cmd_time = -math.inf
         self._prev_vel = None
@@ -415,22 +421,23 @@ class Simulator(SceneBuilder):
         sl, sr = self.tread_setpoints()
         vl, vr = self.treads.step(sl, sr)
         wl, wr = vl / self.wheel_radius, vr / self.wheel_radius
-        pb.setJointMotorControlArray(r, self.left_j + self.right_j, pb.VELOCITY_CONTROL,
-                                     targetVelocities=[wl, wl, wr, wr],
-                                     forces=[ph['wheel_max_torque']] * 4, physicsClientId=c)
-        pb.setJointMotorControl2(r, self.spin_j, pb.VELOCITY_CONTROL,
-                                 targetVelocity=self.spin_rate if spin else 0.0, force=50.0,
-                                 physicsClientId=c)
-        st = pb.getJointStates(r, self.susp_j, physicsClientId=c)
-        q = np.array([s[0] for s in st])
-        qd = np.array([s[1] for s in st])
+        if (wl, wr, spin) != self._motors:  # Bullet keeps motor targets from step to step
+            self._motors = (wl, wr, spin)
+            pb.setJointMotorControlArray(r, self.left_j + self.right_j, pb.VELOCITY_CONTROL,
+                                         targetVelocities=[wl, wl, wr, wr],
+                                         forces=[ph['wheel_max_torque']] * 4, physicsClientId=c)
+            pb.setJointMotorControl2(r, self.spin_j, pb.VELOCITY_CONTROL,
+                                     targetVelocity=self.spin_rate if spin else 0.0, force=50.0,
+                                     physicsClientId=c)
+        k, d, pre = ph['suspension_stiffness'], ph['suspension_damping'], self.preload
+        js = pb.getJointStates(r, self.susp_j, physicsClientId=c)
+        qd = [st[1] for st in js]
         # explicit damping on the raw joint speed chatters at the step rate against the
         # wheel contact; the mean of the last two speeds has no gain at that frequency
-        qd_mean = 0.5 * (qd + self._susp_qd_prev)
+        self.susp_force = [-(pre + k * st[0]) - d * (0.5 * (v + v_prev))
+                           for st, v, v_prev in zip(js, qd, self._susp_qd_prev)]
         self._susp_qd_prev = qd
-        self.susp_force = (-(self.preload + ph['suspension_stiffness'] * q)
-                           - ph['suspension_damping'] * qd_mean)
-        pb.setJointMotorControlArray(r, self.susp_j, pb.TORQUE_CONTROL, forces=self.susp_force.tolist(),
+        pb.setJointMotorControlArray(r, self.susp_j, pb.TORQUE_CONTROL, forces=self.susp_force,
                                      physicsClientId=c)
         parked = sl == 0.0 and sr == 0.0 and abs(vl) < 1e-3 and abs(vr) < 1e-3
         if parked != self._parked:
@@ -443,6 +450,7 @@ class Simulator(SceneBuilder):
         if not parked:
             self._tyre_forces()
         pb.stepSimulation(physicsClientId=c)
+        self._pose = None
 
     def _tyre_forces(self):
         """Isotropic, regularised Coulomb friction of the wheels on the terrain.
@@ -496,7 +504,8 @@ class Simulator(SceneBuilder):
                                     gc['noise_std'] if self.noise else 0.0, gc['resolution'],
                                     gc['altitude_noise_std'] if self.noise else 0.0, self.rng)
         self.cos_max_slope = math.cos(self.cfg['ground_truth']['max_traversable_slope'])
-        self.class_lut = np.zeros(max(self.body_info) + 2, dtype=np.uint8)
+        # indexed by body uid; the last entry (index -1: no hit) stays NONE
+        self.class_lut = np.full(max(self.body_info) + 2, ObjectClass.NONE, dtype=np.uint8)
         for uid, (cls, _) in self.body_info.items():
             self.class_lut[uid] = cls
 
@@ -574,7 +583,9 @@ class Simulator(SceneBuilder):
         p, rm, q = self.base_pose()
         lin, ang = pb.getBaseVelocity(self.robot, physicsClientId=self.cid)
         ang = np.array(ang)
-        v_base = np.array(lin) + np.cross(ang, p - (p + rm @ self.base_inertial))
+        wx, wy, wz = ang
+        bx, by, bz = rm @ self.base_inertial  # from the centre of mass to base_link
+        v_base = np.array(lin) - (wy * bz - wz * by, wz * bx - wx * bz, wx * by - wy * bx)
         return {'position': p, 'orientation': q, 'linear': rm.T @ v_base, 'angular': rm.T @ ang}
 
     def collisions(self):
@@ -613,15 +624,18 @@ class Simulator(SceneBuilder):
         self.scans_completed += 1
         return Scan(t0, None, None, None, half_turn, completes), origins, dirs
 
-    def _near(self, origins, dirs, centres, radii):
+    def _plane(self, origins, dirs):
+        """The scan's origin (2,) and the horizontal normal (2,) of its vertical plane."""
+        u = dirs[(len(dirs) - 1) * 3 // 4]  # a horizontal beam: the plane's normal is _|_ to it
+        return origins[0, :2], np.array([-u[1], u[0]]) / max(math.hypot(u[0], u[1]), 1e-9)
+
+    def _near(self, plane, centres, radii):
         """Which things (centre (m, 2), radius (m,)) a scan could touch: within range of the
         scanner and close to its vertical scanning plane (turning by < 0.05 rad per scan)."""
         if len(centres) == 0:
             return np.zeros(0, bool)
-        o = origins[0]
-        u = dirs[(len(dirs) - 1) * 3 // 4]  # a horizontal beam: the plane's normal is _|_ to it
-        nh = np.array([-u[1], u[0]]) / max(math.hypot(u[0], u[1]), 1e-9)
-        rel = centres - o[:2]
+        o, nh = plane
+        rel = centres - o
         rmax = self.cfg['laser']['range_max']
         return ((np.hypot(rel[:, 0], rel[:, 1]) < rmax + radii + 0.5)
                 & (np.abs(rel @ nh) < radii + 0.05 * rmax + 0.5))
@@ -631,33 +645,31 @@ class Simulator(SceneBuilder):
         lc = self.cfg['laser']
         rmax = lc['range_max']
         n = len(origins)
-        t_end = np.full(n, rmax)
         guess = self._guess if self._guess is not None and len(self._guess) == n else None
         uid, t_hit, nrm = ray_test(self.cid, origins, dirs, rmax, guess)
         self._guess = t_hit.copy()
-        hit = uid >= 0
-        normal_z = np.where(hit, nrm[:, 2], 1.0)
-        cos_inc = np.where(hit, np.abs(np.einsum('ij,ij->i', nrm, dirs)), 1.0)
-        cls = np.where(uid >= 0, self.class_lut[np.maximum(uid, 0)], ObjectClass.NONE).astype(np.uint8)
-        # puddles: water swallows the beam
-        ground = cls == ObjectClass.GROUND
-        puddle = np.zeros(n, bool)
-        ditch = np.zeros(n, bool)
-        if ground.any() and (len(self.puddle_arr) or self.ditches):
-            g = np.nonzero(ground)[0]
+        cls = self.class_lut[uid]  # uid -1 (nothing) -> the last entry, NONE
+        plane = self._plane(origins, dirs)
+        # puddles swallow the beam; ditches relabel the ground
+        puddle = ditch = None
+        g = np.nonzero(cls == ObjectClass.GROUND)[0]
+        if len(g) and (len(self.puddle_arr) or self.ditches):
             hp = origins[g] + dirs[g] * t_hit[g, None]
-            near_p = self._near(origins, dirs, self.puddle_arr[:, :2], self.puddle_arr[:, 2])
-            for x, y, rad in self.puddle_arr[near_p]:
+            for x, y, rad in self.puddle_arr[self._near(plane, self.puddle_arr[:, :2],
+                                                        self.puddle_arr[:, 2])]:
+                if puddle is None:
+                    puddle = np.zeros(n, bool)
                 puddle[g[(hp[:, 0] - x) ** 2 + (hp[:, 1] - y) ** 2 <= rad * rad]] = True
-            near_d = self._near(origins, dirs, self.ditch_arr[:, :2], self.ditch_arr[:, 2])
+            near_d = self._near(plane, self.ditch_arr[:, :2], self.ditch_arr[:, 2])
             for d in (d for d, ok in zip(self.ditches, near_d) if ok):
+                if ditch is None:
+                    ditch = np.zeros(n, bool)
                 ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.terrain.res)]] = True
         # porous volumes: tall grass and foliage
-        limit = np.minimum(t_hit, t_end)
-        near_c = self._near(origins, dirs, self.cyl_arr[:, :2], self.cyl_arr[:, 2])
+        limit = np.minimum(t_hit, rmax)
+        near_c = self._near(plane, self.cyl_arr[:, :2], self.cyl_arr[:, 2])
         if near_c.any():
             ca = self.cyl_arr[near_c]
-            cyl_class = self.cyl_class[near_c]
             cyl_height = self.cyl_height[near_c]
             t_in, t_out = lidar.cylinder_interval(origins, dirs, ca[:, 0], ca[:, 1], ca[:, 2],
                                                   ca[:, 3], ca[:, 4])
@@ -671,38 +683,45 @@ class Simulator(SceneBuilder):
                 tv[bad] = np.inf
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = cyl_class[kv[take]]
-            puddle[take] = ditch[take] = False
-            limit = np.minimum(limit, tv)
-        near_s = self._near(origins, dirs, self.sph_arr[:, :2], self.sph_arr[:, 3])
+            cls[take] = self.cyl_class[near_c][kv[take]]
+            for m in (puddle, ditch):
+                if m is not None:
+                    m[take] = False
+            np.minimum(limit, tv, out=limit)
+        near_s = self._near(plane, self.sph_arr[:, :2], self.sph_arr[:, 3])
         if near_s.any():
             sa = self.sph_arr[near_s]
-            sph_class = self.sph_class[near_s]
             t_in, t_out = lidar.sphere_interval(origins, dirs, sa[:, 0:3], sa[:, 3])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, sa[:, 4], limit, self.rng)
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = sph_class[kv[take]]
-            puddle[take] = ditch[take] = False
-        cls[ditch] = ObjectClass.DITCH
-        cls[puddle] = ObjectClass.PUDDLE
-        ranges = t_hit.copy()
-        ret = np.isfinite(ranges) & ~puddle
+            cls[take] = self.sph_class[near_s][kv[take]]
+            for m in (puddle, ditch):
+                if m is not None:
+                    m[take] = False
+        if ditch is not None:
+            cls[ditch] = ObjectClass.DITCH
+        ranges = t_hit
+        ret = np.isfinite(ranges)
+        if puddle is not None:
+            cls[puddle] = ObjectClass.PUDDLE
+            ret &= ~puddle
         if self.noise:  # surfaces seen at grazing incidence return too little light
+            cos_inc = np.where(uid >= 0, np.abs(np.einsum('ij,ij->i', nrm, dirs)), 1.0)
             lo, hi_ = math.cos(lc['dropout_incidence_none']), math.cos(lc['dropout_incidence_full'])
             p = np.clip((cos_inc - lo) / (hi_ - lo), 0.0, 1.0)
             ret &= self.rng.random(n) < p
-        if self.noise:
-            ranges[ret] += self.rng.normal(0.0, lc['range_noise_std'], int(ret.sum()))
+            ranges[ret] += self.rng.normal(0.0, lc['range_noise_std'], int(np.count_nonzero(ret)))
         ranges[~ret] = np.inf
         ranges[ret & (ranges > rmax)] = np.inf
         ranges[ret & (ranges < lc['range_min'])] = -np.inf
+        finite = np.isfinite(ranges)
         labels = np.full(n, PointLabel.NONTRAVERSABLE, dtype=np.uint8)
-        if self.labels_on:
-            flat_ground = (cls == ObjectClass.GROUND) & (normal_z >= self.cos_max_slope)
-            labels[flat_ground] = PointLabel.TRAVERSABLE
-        labels[~np.isfinite(ranges)] = PointLabel.NONE
-        cls[~np.isfinite(ranges) & (cls != ObjectClass.PUDDLE)] = ObjectClass.NONE
+        if self.labels_on:  # the normals of misses are 0: never flat ground
+            labels[(cls == ObjectClass.GROUND) & (nrm[:, 2] >= self.cos_max_slope)] = \
+                PointLabel.TRAVERSABLE
+        labels[~finite] = PointLabel.NONE
+        cls[~finite & (cls != ObjectClass.PUDDLE)] = ObjectClass.NONE
         return ranges.astype(np.float32), labels, cls
 
     def close(self):
