@@ -19,6 +19,7 @@ from andabata_bullet_sim.world import build_terrain, inside_rect
 RAY_GROUP, SOLID, GRASS, ROBOT = 1, 2, 4, 8
 # a ray with a guessed hit distance d is first cast to GUESS_FACTOR d + GUESS_MARGIN [m]
 GUESS_FACTOR, GUESS_MARGIN = 1.1, 0.3
+TOP_MARGIN = 0.01  # [m] added to the bounds of what rays can hit, for rounding
 
 CLASS_IDS = {'rock': ObjectClass.ROCK, 'trunk': ObjectClass.TRUNK, 'canopy': ObjectClass.CANOPY,
              'grass': ObjectClass.GRASS, 'fence': ObjectClass.FENCE,
@@ -99,6 +100,7 @@ class SceneBuilder:
         self.grass_bodies = set()
         self._build_terrain_body()
         self._build_objects()
+        self._build_tops()
 
     # --- world ------------------------------------------------------------------------
     def _static(self, shape, pos, quat=(0, 0, 0, 1), group=SOLID):
@@ -253,6 +255,36 @@ class SceneBuilder:
         self.puddle_arr = np.array(self.puddles).reshape(-1, 3)
         self.ditch_arr = np.array([(d['x'], d['y'], math.hypot(d['length'], d['width']) / 2)
                                    for d in self.ditches]).reshape(-1, 3)
+
+
+    def _build_tops(self):
+        """Upper bounds of what rays can hit, for sky_beams(): the terrain's highest vertex
+        per block of about 1 m (its triangles lie below it) and each solid object's AABB."""
+        t = self.terrain
+        self.top_grid = None
+        if not t.is_plane:
+            ny, nx = t.heights.shape
+            b = max(1, int(round(1.0 / t.res)))
+            j0s, i0s = np.arange(0, ny - 1, b), np.arange(0, nx - 1, b)
+            j1s, i1s = np.minimum(j0s + b, ny - 1), np.minimum(i0s + b, nx - 1)
+            top = np.maximum.reduceat(np.maximum.reduceat(t.heights, j0s, axis=0), i0s, axis=1)
+            # reduceat blocks end where the next begins: add the shared far edge row/column
+            top = np.maximum(top, np.maximum.reduceat(t.heights[j1s], i0s, axis=1))
+            top = np.maximum(top, np.maximum.reduceat(t.heights[:, i1s], j0s, axis=0))
+            top = np.maximum(top, t.heights[np.ix_(j1s, i1s)])
+            self.top_grid = top + TOP_MARGIN
+            self.top_x = t.x0 + (i0s + i1s) / 2 * t.res
+            self.top_y = t.y0 + (j0s + j1s) / 2 * t.res
+            self.top_hd = math.hypot(b, b) / 2 * t.res + TOP_MARGIN
+        tops = []
+        for uid in self.body_info:
+            if uid in self.terrain_uids or uid in self.grass_bodies:  # rays pass through grass
+                continue
+            lo, hi = pb.getAABB(uid, physicsClientId=self.cid)
+            tops.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
+                         math.hypot(hi[0] - lo[0], hi[1] - lo[1]) / 2 + TOP_MARGIN,
+                         hi[2] + TOP_MARGIN))
+        self.object_tops = np.array(tops).reshape(-1, 4)
 
 
 class Simulator(SceneBuilder):
@@ -624,6 +656,72 @@ class Simulator(SceneBuilder):
         self.scans_completed += 1
         return Scan(t0, None, None, None, half_turn, completes), origins, dirs
 
+    def sky_beams(self, origins, dirs):
+        """Beams that provably hit nothing solid (most of the upper half of a scan), so that
+        they need not be cast. Exact, not a heuristic: a beam from height z0 with slope
+        dz / dh stays above height z_top beyond horizontal distance (z_top - z0) dh / dz,
+        so it misses a column of top z_top at distance >= d if dz d > (z_top - z0) dh.
+        Columns (self.top_grid, self.object_tops) lower than the scanner are dropped first;
+        of the rest only those near the scanning plane count, on the beam's side of the
+        scanner. How far the origins move (spread) and the plane turns (sin_a) during the
+        scan is bounded from the beams themselves."""
+        dz = dirs[:, 2]
+        up = dz > 0.0
+        ox, oy, oz = origins[:, 0], origins[:, 1], origins[:, 2]
+        o0x, o0y = ox[0], oy[0]
+        spread = math.hypot(ox.max() - ox.min(), oy.max() - oy.min()) + 1e-6
+        z0 = oz.min()
+        reach = self.cfg['laser']['range_max'] + spread
+        ob = self.object_tops[self.object_tops[:, 3] > z0]
+        cx, cy, hd, top = ob[:, 0], ob[:, 1], ob[:, 2], ob[:, 3]
+        if self.top_grid is not None:
+            r = reach + self.top_hd
+            i0, i1 = np.searchsorted(self.top_x, (o0x - r, o0x + r))
+            j0, j1 = np.searchsorted(self.top_y, (o0y - r, o0y + r))
+            win = self.top_grid[j0:j1, i0:i1]
+            jj, ii = np.nonzero(win > z0)
+            if len(jj):
+                cx = np.concatenate([cx, self.top_x[ii + i0]])
+                cy = np.concatenate([cy, self.top_y[jj + j0]])
+                hd = np.concatenate([hd, np.full(len(jj), self.top_hd)])
+                top = np.concatenate([top, win[jj, ii]])
+        elif z0 <= TOP_MARGIN:  # a plane at z = 0 level with (or above) the scanner
+            return np.zeros(len(dirs), bool)
+        if not len(cx):
+            return up
+        dx, dy = dirs[:, 0], dirs[:, 1]
+        dh = np.maximum(np.hypot(dx, dy), 1e-300)
+        k = int(np.argmax(np.abs(dz) < 0.7))  # a beam near the horizontal...
+        ux, uy = dx[k] / dh[k], dy[k] / dh[k]  # ...gives the plane's horizontal direction
+        along = dx * ux + dy * uy
+        sin_a = float(np.max(np.abs(dx * uy - dy * ux) / dh))  # how much the plane turns
+        rx, ry = cx - o0x, cy - o0y
+        dist = np.hypot(rx, ry)
+        hd = hd + spread
+        dmin = dist - hd
+        near = (dmin < reach) & (np.abs(rx * uy - ry * ux) - hd <= (dist + hd) * sin_a)
+        a_c = rx * ux + ry * uy
+        slope = np.where(dmin > 0, (top - z0) / np.maximum(dmin, 1e-300), np.inf)
+        k_front = np.max(slope[near & (a_c + hd > 0)], initial=0.0)
+        k_back = np.max(slope[near & (a_c - hd < 0)], initial=0.0)
+        kb = np.where(along > 0, k_front, k_back)
+        kb[np.abs(along) <= 1e-9] = max(k_front, k_back)
+        return up & (dz > kb * dh)  # kb = inf: never free
+
+    def _cast_rays(self, origins, dirs):
+        """Closest solid hit of each beam: body uid (-1 none), distance (inf none), normal."""
+        n = len(origins)
+        rmax = self.cfg['laser']['range_max']
+        guess = self._guess if self._guess is not None and len(self._guess) == n else None
+        cast = ~self.sky_beams(origins, dirs)
+        uid = np.full(n, -1, np.int64)
+        t = np.full(n, np.inf)
+        nrm = np.zeros((n, 3))
+        uid[cast], t[cast], nrm[cast] = ray_test(self.cid, origins[cast], dirs[cast], rmax,
+                                                 None if guess is None else guess[cast])
+        self._guess = t.copy()
+        return uid, t, nrm
+
     def _plane(self, origins, dirs):
         """The scan's origin (2,) and the horizontal normal (2,) of its vertical plane."""
         u = dirs[(len(dirs) - 1) * 3 // 4]  # a horizontal beam: the plane's normal is _|_ to it
@@ -645,9 +743,7 @@ class Simulator(SceneBuilder):
         lc = self.cfg['laser']
         rmax = lc['range_max']
         n = len(origins)
-        guess = self._guess if self._guess is not None and len(self._guess) == n else None
-        uid, t_hit, nrm = ray_test(self.cid, origins, dirs, rmax, guess)
-        self._guess = t_hit.copy()
+        uid, t_hit, nrm = self._cast_rays(origins, dirs)
         cls = self.class_lut[uid]  # uid -1 (nothing) -> the last entry, NONE
         plane = self._plane(origins, dirs)
         # puddles swallow the beam; ditches relabel the ground

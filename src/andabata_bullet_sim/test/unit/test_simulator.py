@@ -178,31 +178,39 @@ def test_grass_returns_a_scatter_and_blocks_the_robot():
     sim.close()
 
 
-def test_guided_ray_casting_finds_the_hits_of_plain_casting(monkeypatch):
-    """ray_test() casts each beam first to just past the previous scan's hit: it must find the
-    hit one plain rayTestBatch to range_max finds, same body, same distance."""
+@pytest.mark.parametrize('terrain', [None, {'type': 'procedural', 'seed': 2, 'relief': 1.5,
+                                              'resolution': 0.2}])
+def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terrain):
+    """Beams the sky test drops and beams cast first to just past the previous scan's hit must
+    give the hits one plain rayTestBatch to range_max gives: same body, same distance."""
     objects = [{'class': 'box', 'x': 3.0, 'y': 1.0, 'size': [1, 1, 1.5]},
                {'class': 'rock', 'x': -3.0, 'y': -2.0, 'size': [1.2, 1.0, 0.8]},
+               {'class': 'cylinder', 'x': -2.0, 'y': 3.0, 'radius': 0.3, 'height': 4.0},
                {'class': 'tree', 'x': 1.0, 'y': -4.0, 'trunk_radius': 0.2, 'trunk_height': 3.0,
                 'canopy_radius': 1.5, 'canopy_height': 3.0}]
-    w = world.parse_world({'extent': [20, 20], 'objects': objects,
-                           'terrain': {'type': 'procedural', 'seed': 2, 'relief': 1.0,
-                                       'resolution': 0.2}}, 'w.yaml')
-    sim = Simulator(w, config.DEFAULT_URDF, config.load_robot_config(), config.load_sim_config(),
-                    noise=False)
-    seen = {'rays': 0, 'extra': 0, 'second_pass': 0, 'bodies': set()}
-    guided = simulator.ray_test
-    raw = simulator.raw_ray_test
+    data = {'extent': [20, 20], 'objects': objects}
+    if terrain:
+        data['terrain'] = terrain
+    sim = Simulator(world.parse_world(data, 'w.yaml'), config.DEFAULT_URDF,
+                    config.load_robot_config(), config.load_sim_config(), noise=False)
+    seen = {'beams': 0, 'cast': 0, 'extra': 0, 'passes': 0, 'calls': 0, 'bodies': set()}
+    shortcut = sim._cast_rays
+    ray_test, raw = simulator.ray_test, simulator.raw_ray_test
+
+    def counting_ray_test(cid, origins, dirs, rmax, guess=None):
+        seen['cast'] += len(origins)
+        seen['calls'] += 1
+        return ray_test(cid, origins, dirs, rmax, guess)
 
     def counting_raw(cid, origins, ends):
-        seen['second_pass'] += 1
+        seen['passes'] += 1
         return raw(cid, origins, ends)
 
-    def checked(cid, origins, dirs, rmax, guess=None):
-        seen['second_pass'] -= 1
-        uid, t, nrm = guided(cid, origins, dirs, rmax, guess)
+    def checked(origins, dirs):
+        uid, t, nrm = shortcut(origins, dirs)
+        rmax = sim.cfg['laser']['range_max']
         res = pb.rayTestBatch(origins, origins + dirs * rmax,
-                              collisionFilterMask=simulator.SOLID, physicsClientId=cid)
+                              collisionFilterMask=simulator.SOLID, physicsClientId=sim.cid)
         uid0 = np.array([r[0] for r in res])
         t0 = np.array([r[2] for r in res]) * rmax
         hit0 = uid0 >= 0
@@ -213,23 +221,25 @@ def test_guided_ray_casting_finds_the_hits_of_plain_casting(monkeypatch):
         # against convex shapes (trunk, rock) Bullet's ray cast is iterative: it stops within
         # about 2 cm of the surface, for the long ray as for the short one
         np.testing.assert_allclose(t[hit0], t0[hit0], atol=0.025)
-        # Bullet's height field now and then lets a long ray through: the guided (shorter)
-        # ray finds the ground there
+        # Bullet's height field now and then lets a long ray through: the shorter ray finds
+        # the ground there
         extra = (uid >= 0) & ~hit0
         p = origins[extra] + dirs[extra] * t[extra, None]
         assert np.all(np.abs(p[:, 2] - sim.terrain.height_at(p[:, 0], p[:, 1])) < 0.02)
-        seen['rays'] += len(uid)
+        seen['beams'] += len(uid)
         seen['extra'] += int(extra.sum())
         seen['bodies'] |= set(uid0[hit0].tolist())
         return uid, t, nrm
 
-    monkeypatch.setattr(simulator, 'ray_test', checked)
+    monkeypatch.setattr(sim, '_cast_rays', checked)
+    monkeypatch.setattr(simulator, 'ray_test', counting_ray_test)
     monkeypatch.setattr(simulator, 'raw_ray_test', counting_raw)
-    for _ in range(3 * sim.rate):
-        sim.command(0.3, 0.2)
+    for _ in range(4 * sim.rate):
+        sim.command(0.3, 0.4)
         sim.step()
     sim.close()
-    assert seen['rays'] >= 100 * 1081
-    assert seen['extra'] < 0.005 * seen['rays']
-    assert seen['second_pass'] > 0  # some beams went past their guess: both passes ran
-    assert len(seen['bodies']) >= 3  # terrain tiles and objects
+    assert seen['beams'] >= 150 * 1081
+    assert seen['extra'] < 0.005 * seen['beams']
+    assert seen['cast'] < 0.7 * seen['beams']  # the sky test dropped beams
+    assert seen['passes'] > seen['calls']  # some beams went past their guess: both passes ran
+    assert len(seen['bodies']) >= 4  # terrain and objects
