@@ -5,6 +5,7 @@ import os
 import signal
 import threading
 import time
+import warnings
 
 import rospkg
 import rospy
@@ -68,15 +69,22 @@ class BulletSimNode:
         self.paused = False
         self.sync_count = 0
         self.last_warn = 0.0
-        self.pub_clock = rospy.Publisher('/clock', Clock, queue_size=10)
-        self.pub_scan = rospy.Publisher('scan', LaserScan, queue_size=50)
-        self.pub_js = rospy.Publisher('joint_states', JointState, queue_size=50)
-        self.pub_imu = rospy.Publisher('imu/data', Imu, queue_size=50)
-        self.pub_gps = rospy.Publisher('gps/fix', NavSatFix, queue_size=10)
-        self.pub_gt = rospy.Publisher('ground_truth/odom', Odometry, queue_size=50)
-        self.pub_col = rospy.Publisher('ground_truth/collisions', Marker, queue_size=50)
-        self.pub_labels = (rospy.Publisher('ground_truth/scan_labels', ScanLabels, queue_size=50)
-                           if self.labels else None)
+        # queue_size None: publish() writes to the subscribers' sockets itself. A queue hands
+        # each message to a thread per connection, ~50 us of CPU each: a quarter of the budget
+        # at 10x real time (a subscriber that stops reading then slows the simulator down
+        # instead of losing messages).
+        q = int(rospy.get_param('~publish_queue', 0)) or None
+        with warnings.catch_warnings():  # rospy warns of queue_size None, here on purpose
+            warnings.simplefilter('ignore', SyntaxWarning)
+            self.pub_clock = rospy.Publisher('/clock', Clock, queue_size=q)
+            self.pub_scan = rospy.Publisher('scan', LaserScan, queue_size=q)
+            self.pub_js = rospy.Publisher('joint_states', JointState, queue_size=q)
+            self.pub_imu = rospy.Publisher('imu/data', Imu, queue_size=q)
+            self.pub_gps = rospy.Publisher('gps/fix', NavSatFix, queue_size=q)
+            self.pub_gt = rospy.Publisher('ground_truth/odom', Odometry, queue_size=q)
+            self.pub_col = rospy.Publisher('ground_truth/collisions', Marker, queue_size=q)
+            self.pub_labels = (rospy.Publisher('ground_truth/scan_labels', ScanLabels,
+                                               queue_size=q) if self.labels else None)
         rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1)
         if self.synchronous:
             rospy.Subscriber(sync_topic, rospy.AnyMsg, self._on_sync, queue_size=10)
