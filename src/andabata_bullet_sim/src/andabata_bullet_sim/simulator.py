@@ -748,15 +748,15 @@ class Simulator(SceneBuilder):
         plane = self._plane(origins, dirs)
         # puddles swallow the beam; ditches relabel the ground
         puddle = ditch = None
-        g = np.nonzero(cls == ObjectClass.GROUND)[0]
-        if len(g) and (len(self.puddle_arr) or self.ditches):
+        near_p = self._near(plane, self.puddle_arr[:, :2], self.puddle_arr[:, 2])
+        near_d = self._near(plane, self.ditch_arr[:, :2], self.ditch_arr[:, 2])
+        if near_p.any() or near_d.any():
+            g = np.nonzero(cls == ObjectClass.GROUND)[0]
             hp = origins[g] + dirs[g] * t_hit[g, None]
-            for x, y, rad in self.puddle_arr[self._near(plane, self.puddle_arr[:, :2],
-                                                        self.puddle_arr[:, 2])]:
+            for x, y, rad in self.puddle_arr[near_p]:
                 if puddle is None:
                     puddle = np.zeros(n, bool)
                 puddle[g[(hp[:, 0] - x) ** 2 + (hp[:, 1] - y) ** 2 <= rad * rad]] = True
-            near_d = self._near(plane, self.ditch_arr[:, :2], self.ditch_arr[:, 2])
             for d in (d for d, ok in zip(self.ditches, near_d) if ok):
                 if ditch is None:
                     ditch = np.zeros(n, bool)
@@ -805,7 +805,7 @@ class Simulator(SceneBuilder):
         if self.noise:  # surfaces seen at grazing incidence return too little light
             cos_inc = np.where(uid >= 0, np.abs(np.einsum('ij,ij->i', nrm, dirs)), 1.0)
             lo, hi_ = math.cos(lc['dropout_incidence_none']), math.cos(lc['dropout_incidence_full'])
-            p = np.clip((cos_inc - lo) / (hi_ - lo), 0.0, 1.0)
+            p = np.minimum(np.maximum((cos_inc - lo) / (hi_ - lo), 0.0), 1.0)  # np.clip is slow
             ret &= self.rng.random(n) < p
             ranges[ret] += self.rng.normal(0.0, lc['range_noise_std'], int(np.count_nonzero(ret)))
         ranges[~ret] = np.inf
