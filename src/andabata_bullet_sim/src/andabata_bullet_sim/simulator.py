@@ -18,7 +18,7 @@ from andabata_bullet_sim.world import build_terrain, inside_rect
 # collision filter groups: rays only see SOLID; grass is physical but seen by the lidar model
 RAY_GROUP, SOLID, GRASS, ROBOT = 1, 2, 4, 8
 # a ray with a guessed hit distance d is first cast to GUESS_FACTOR d + GUESS_MARGIN [m]
-GUESS_FACTOR, GUESS_MARGIN = 1.1, 0.3
+GUESS_FACTOR, GUESS_MARGIN = 1.05, 0.1
 TOP_MARGIN = 0.01  # [m] added to the bounds of what rays can hit, for rounding
 
 CLASS_IDS = {'rock': ObjectClass.ROCK, 'trunk': ObjectClass.TRUNK, 'canopy': ObjectClass.CANOPY,
