@@ -255,6 +255,13 @@ class SceneBuilder:
         self.puddle_arr = np.array(self.puddles).reshape(-1, 3)
         self.ditch_arr = np.array([(d['x'], d['y'], math.hypot(d['length'], d['width']) / 2)
                                    for d in self.ditches]).reshape(-1, 3)
+        # centres and radii of them all, for one _near() test per scan
+        parts = [(self.puddle_arr[:, :2], self.puddle_arr[:, 2]),
+                 (self.ditch_arr[:, :2], self.ditch_arr[:, 2]),
+                 (self.cyl_arr[:, :2], self.cyl_arr[:, 2]), (self.sph_arr[:, :2], self.sph_arr[:, 3])]
+        self.thing_xy = np.concatenate([c for c, _ in parts])
+        self.thing_r = np.concatenate([r for _, r in parts])
+        self.thing_split = np.cumsum([len(r) for _, r in parts])[:-1]
 
 
     def _build_tops(self):
@@ -530,6 +537,7 @@ class Simulator(SceneBuilder):
         self.every['collisions'] = int(round(self.rate / self.cfg['ground_truth']['collision_rate']))
         self.scan_period = 1.0 / lc['rate']
         self.beam_dt = lc['time_increment']
+        self.beam_times = np.arange(len(self.angles)) * self.beam_dt  # after the first beam
         d = self.world.datum
         gc = self.cfg['gps']
         self.gps = geodesy.GpsModel(d['latitude'], d['longitude'], d['altitude'],
@@ -646,7 +654,7 @@ class Simulator(SceneBuilder):
         tb, pb_, rb, phib = self._hist[-1]
         n = len(self.angles)
         span = max(tb - ta, 1e-9)
-        s = (t0 + np.arange(n) * self.beam_dt - ta) / span
+        s = (t0 + self.beam_times - ta) / span
         phi = phia + (phib - phia) * s
         origins, dirs = self.geom.rays(s, phi, pa, ra, pb_, rb)
         phi_start = phia + (phib - phia) * (t0 - ta) / span
@@ -745,11 +753,10 @@ class Simulator(SceneBuilder):
         n = len(origins)
         uid, t_hit, nrm = self._cast_rays(origins, dirs)
         cls = self.class_lut[uid]  # uid -1 (nothing) -> the last entry, NONE
-        plane = self._plane(origins, dirs)
         # puddles swallow the beam; ditches relabel the ground
         puddle = ditch = None
-        near_p = self._near(plane, self.puddle_arr[:, :2], self.puddle_arr[:, 2])
-        near_d = self._near(plane, self.ditch_arr[:, :2], self.ditch_arr[:, 2])
+        near_p, near_d, near_c, near_s = np.split(
+            self._near(self._plane(origins, dirs), self.thing_xy, self.thing_r), self.thing_split)
         if near_p.any() or near_d.any():
             g = np.nonzero(cls == ObjectClass.GROUND)[0]
             hp = origins[g] + dirs[g] * t_hit[g, None]
@@ -763,7 +770,6 @@ class Simulator(SceneBuilder):
                 ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.terrain.res)]] = True
         # porous volumes: tall grass and foliage
         limit = np.minimum(t_hit, rmax)
-        near_c = self._near(plane, self.cyl_arr[:, :2], self.cyl_arr[:, 2])
         if near_c.any():
             ca = self.cyl_arr[near_c]
             cyl_height = self.cyl_height[near_c]
@@ -784,7 +790,6 @@ class Simulator(SceneBuilder):
                 if m is not None:
                     m[take] = False
             np.minimum(limit, tv, out=limit)
-        near_s = self._near(plane, self.sph_arr[:, :2], self.sph_arr[:, 3])
         if near_s.any():
             sa = self.sph_arr[near_s]
             t_in, t_out = lidar.sphere_interval(origins, dirs, sa[:, 0:3], sa[:, 3])
