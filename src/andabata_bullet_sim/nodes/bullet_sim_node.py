@@ -69,22 +69,25 @@ class BulletSimNode:
         self.paused = False
         self.sync_count = 0
         self.last_warn = 0.0
-        # queue_size None: publish() writes to the subscribers' sockets itself. A queue hands
-        # each message to a thread per connection, ~50 us of CPU each: a quarter of the budget
-        # at 10x real time (a subscriber that stops reading then slows the simulator down
-        # instead of losing messages).
-        q = int(rospy.get_param('~publish_queue', 0)) or None
-        with warnings.catch_warnings():  # rospy warns of queue_size None, here on purpose
+        # ~publish_queue < 0 (default): rospy's queue per connection, as sized below. 0: none,
+        # publish() writes to the sockets itself: ~50 us less CPU per message and connection
+        # (a quarter of the budget at 10x real time), but a subscriber that stops reading then
+        # slows the simulator down instead of losing messages.
+        pq = int(rospy.get_param('~publish_queue', -1))
+
+        def qs(default):
+            return default if pq < 0 else (pq or None)
+        with warnings.catch_warnings():  # rospy warns of queue_size None, wanted with 0
             warnings.simplefilter('ignore', SyntaxWarning)
-            self.pub_clock = rospy.Publisher('/clock', Clock, queue_size=q)
-            self.pub_scan = rospy.Publisher('scan', LaserScan, queue_size=q)
-            self.pub_js = rospy.Publisher('joint_states', JointState, queue_size=q)
-            self.pub_imu = rospy.Publisher('imu/data', Imu, queue_size=q)
-            self.pub_gps = rospy.Publisher('gps/fix', NavSatFix, queue_size=q)
-            self.pub_gt = rospy.Publisher('ground_truth/odom', Odometry, queue_size=q)
-            self.pub_col = rospy.Publisher('ground_truth/collisions', Marker, queue_size=q)
+            self.pub_clock = rospy.Publisher('/clock', Clock, queue_size=qs(10))
+            self.pub_scan = rospy.Publisher('scan', LaserScan, queue_size=qs(50))
+            self.pub_js = rospy.Publisher('joint_states', JointState, queue_size=qs(50))
+            self.pub_imu = rospy.Publisher('imu/data', Imu, queue_size=qs(50))
+            self.pub_gps = rospy.Publisher('gps/fix', NavSatFix, queue_size=qs(10))
+            self.pub_gt = rospy.Publisher('ground_truth/odom', Odometry, queue_size=qs(50))
+            self.pub_col = rospy.Publisher('ground_truth/collisions', Marker, queue_size=qs(50))
             self.pub_labels = (rospy.Publisher('ground_truth/scan_labels', ScanLabels,
-                                               queue_size=q) if self.labels else None)
+                                               queue_size=qs(50)) if self.labels else None)
         rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1)
         if self.synchronous:
             rospy.Subscriber(sync_topic, rospy.AnyMsg, self._on_sync, queue_size=10)
