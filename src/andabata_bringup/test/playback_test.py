@@ -2,13 +2,14 @@
 """Record a live mission, play the bag back through playback.launch, compare.
 
 The same 3D scans and maps must come out, and at least 95 % of the point labels must be
-identical (scans near the end of the recording excepted, see playback_compare).
+identical, over the scans both stacks could see whole (see playback_compare.window).
 """
 import os
 import sys
 import tempfile
 import unittest
 
+import rosbag
 import rospy
 import rostest
 
@@ -21,6 +22,13 @@ import mission_runs  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 WORLD = os.path.join(HERE, 'worlds', 'rock.yaml')
 MISSION = os.path.join(HERE, 'missions', 'straight_10m.yaml')
+
+
+def sensor_span(bag_path, topic='scan'):
+    """Header stamps [s] of the first and the last 2D scan in the bag."""
+    with rosbag.Bag(bag_path) as bag:
+        stamps = [msg.header.stamp.to_sec() for _, msg, _ in bag.read_messages(topics=[topic])]
+    return min(stamps), max(stamps)
 
 
 class Playback(unittest.TestCase):
@@ -41,8 +49,10 @@ class Playback(unittest.TestCase):
         self.assertEqual(mission_runs.leftovers(play_dir), [])
         live = MissionLog.load(os.path.join(live_dir, 'mission_log.npz'))
         play = MissionLog.load(os.path.join(play_dir, 'mission_log.npz'))
-        result = compare(live, play, t_end=live.t_end)
-        where = ' %s (live %s, playback %s)' % (result, live_dir, play_dir)
+        span = sensor_span(bag)
+        result = compare(live, play, *span)
+        where = ' %s (bag %.3f-%.3f s, live %s, playback %s)' % (result, span[0], span[1],
+                                                                 live_dir, play_dir)
         self.assertGreaterEqual(result['scans_live'], 3, where)
         self.assertEqual(result['scans_playback'], result['scans_live'], where)
         self.assertEqual(result['scans_matched'], result['scans_live'], where)

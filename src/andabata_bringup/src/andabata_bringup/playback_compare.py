@@ -1,17 +1,36 @@
 """Live run versus its rosbag playback: same 3D scans, same maps, same point labels?
 
-Both runs are MissionLogs with every classified cloud kept. Only scans that started well before
-the end of the recording are compared (`margin`, default two scan periods): the live run stops
-the moment the mission ends, so its last scan may be cut where the playback finishes it, or the
-other way round.
+Both runs are MissionLogs with every classified cloud kept. A 3D scan is compared only when
+both stacks could see it whole, so the window is exact whatever the start-up order or the load:
+- it starts (first 2D scan, its stamp) after the first 2D scan of the bag plus `startup`: the
+  playback's assembler always discards the half turn it wakes up in, and needs the first TF
+  built from the bag;
+- it starts no earlier than the live stack's first 3D scan: the live assembler, too, discards
+  the half turn it woke up in, which may be later than the start of the recording;
+- it ended (stamp + SCAN_PERIOD) at least `settle` before the recording stopped, so both runs
+  had the sim time to classify it and build all its maps.
+Inside that window every scan of one run must have its twin (same stamp) in the other: a scan
+lost or invented by the playback shows as unequal counts.
 """
 import numpy as np
 
 SCAN_PERIOD = 3.3  # [s] t_s of the paper: one 3D scan per half turn of the scanner
+STAMP_TOLERANCE = 1e-3  # [s] two scans are the same when their stamps agree within this
 
 
-def _scan_stamps(log, t_max):
-    return sorted(s['stamp'] for s in log.scans if s['stamp'] <= t_max)
+def window(live, bag_start, bag_end, startup=0.5, settle=SCAN_PERIOD):
+    """(first, last) scan stamps [s] worth comparing, from the bag's sensor data span
+    [bag_start, bag_end] (header stamps of its first and last 2D scans) and the live log."""
+    first = bag_start + startup
+    live_stamps = [s['stamp'] for s in live.scans]
+    if live_stamps:
+        first = max(first, min(live_stamps) - STAMP_TOLERANCE)
+    end = bag_end if live.t_end is None else min(bag_end, live.t_end)
+    return first, end - settle - SCAN_PERIOD
+
+
+def _scan_stamps(log, first, last):
+    return sorted(s['stamp'] for s in log.scans if first <= s['stamp'] <= last)
 
 
 def _maps_per_scan(log, stamps):
@@ -24,7 +43,7 @@ def _maps_per_scan(log, stamps):
     return counts
 
 
-def _match(stamps_a, stamps_b, tol=1e-3):
+def _match(stamps_a, stamps_b, tol=STAMP_TOLERANCE):
     """Pairs of stamps equal within tol."""
     b = np.asarray(stamps_b)
     pairs = []
@@ -51,13 +70,11 @@ def label_agreement(cloud_a, cloud_b):
     return float(np.sum(same) / len(cloud_a)), len(cloud_a)
 
 
-def compare(live, playback, t_end=None, margin=2 * SCAN_PERIOD):
-    """Counts and label agreement over the scans that started before t_end - margin."""
-    if t_end is None:
-        t_end = max([s['stamp'] for s in live.scans] or [0.0]) + SCAN_PERIOD
-    t_max = t_end - margin
-    live_stamps = _scan_stamps(live, t_max)
-    play_stamps = _scan_stamps(playback, t_max)
+def compare(live, playback, bag_start, bag_end, **kwargs):
+    """Counts and label agreement over the scans of window(live, bag_start, bag_end)."""
+    first, last = window(live, bag_start, bag_end, **kwargs)
+    live_stamps = _scan_stamps(live, first, last)
+    play_stamps = _scan_stamps(playback, first, last)
     pairs = _match(live_stamps, play_stamps)
     live_maps = _maps_per_scan(live, live_stamps)
     play_maps = _maps_per_scan(playback, play_stamps)
@@ -68,7 +85,7 @@ def compare(live, playback, t_end=None, margin=2 * SCAN_PERIOD):
             agree += frac * n
             total += n
     return {
-        'window_end': t_max,
+        'window': (first, last),
         'scans_live': len(live_stamps), 'scans_playback': len(play_stamps),
         'scans_matched': len(pairs),
         'maps_live': int(sum(live_maps.values())), 'maps_playback': int(sum(play_maps.values())),
