@@ -6,7 +6,6 @@ catkin_python_setup()
 catkin_package()
 
 catkin_install_python(PROGRAMS
-  nodes/sync_gate_node.py
   scripts/run_mission
   scripts/world_datum
   test/roundtrip_test.py

@@ -8,15 +8,10 @@
   <arg name="mission" default="$(find andabata_bringup)/missions/three_waypoints.yaml"/>
   <arg name="seed" default="0"/>
   <arg name="real_time_factor" default="1"/>
+  <!-- Synchronous: the simulator holds its clock after each half turn (and a short run-on)
+       until navigation has built the first map of that 3D scan, so outcomes do not depend on
+       the machine's load (andabata_bullet_sim README, sim.yaml sync). -->
   <arg name="synchronous" default="false"/>
-  <!-- Synchronous missions: release = the simulator's own hold after each half turn, released by
-       sync_gate once every assembled scan has its first map (the simulator stays at most one
-       scan ahead); pause = sync_gate pauses the simulator 0.1 s after each half turn until that
-       scan is classified (load-independent timing, but today some scans then never come out of
-       the stack, whose waits run on sim time: each costs sync_gate's 5 s give-up). -->
-  <arg name="sync_mode" default="release"/>
-  <!-- [s] wall time the simulator's own hold (sync_mode release) waits before running on -->
-  <arg name="sync_timeout" default="10.0"/>
   <arg name="publish_labels" default="false"/>
   <arg name="out" default="."/>
   <arg name="record" default="false"/>
@@ -29,15 +24,9 @@
     <arg name="mission" value="$(arg mission)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
-    <arg name="synchronous" value="$(eval arg('synchronous') and arg('sync_mode') == 'release')"/>
-    <arg name="sync_timeout" value="$(arg sync_timeout)"/>
-    <arg name="sync_topic" value="sync/release"/>
+    <arg name="synchronous" value="$(arg synchronous)"/>
     <arg name="publish_labels" value="$(arg publish_labels)"/>
   </include>
-  <!-- Why not the simulator's hold for the map itself: see andabata_bringup/sync_gate.py. -->
-  <node if="$(arg synchronous)" pkg="andabata_bringup" type="sync_gate_node.py" name="sync_gate">
-    <param name="mode" value="$(arg sync_mode)"/>
-  </node>
   <include file="$(find andabata_bringup)/launch/perception.launch"/>
   <include file="$(find andabata_bringup)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>

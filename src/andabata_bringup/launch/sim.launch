@@ -6,8 +6,6 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="publish_labels" default="false"/>
   <arg name="synchronous" default="false"/>
-  <arg name="sync_topic" default="traversability_map"/>
-  <arg name="sync_timeout" default="10.0"/>
   <arg name="mission" default=""/>
   <arg name="seed" default="0"/>
 
@@ -20,8 +18,6 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="publish_labels" value="$(arg publish_labels)"/>
     <param name="synchronous" value="$(arg synchronous)"/>
-    <param name="sync_topic" value="$(arg sync_topic)"/>
-    <param name="sync_timeout" value="$(arg sync_timeout)"/>
     <param name="mission" value="$(arg mission)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>

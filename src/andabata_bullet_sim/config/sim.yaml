@@ -43,3 +43,6 @@ ground_truth:
   rate: 50                      # [Hz] ground_truth/odom
   collision_rate: 20            # [Hz] contact checks for ground_truth/collisions
   max_traversable_slope: 0.3491 # [rad] 20 deg: steeper terrain is labelled nontraversable
+sync:                           # synchronous mode (~synchronous): the stack keeps the clock
+  run_on: 0.1                   # [s] sim time run past each half turn before holding (the assembler needs the next 2D scan + its TF)
+  timeout: 10.0                 # [s] wall time the hold waits for the first map of the scan before running on

@@ -9,7 +9,7 @@ import time
 import rospkg
 import rospy
 import yaml
-from andabata_msgs.msg import ScanLabels
+from andabata_msgs.msg import PolarTraversabilityMap, ScanLabels
 from andabata_msgs.srv import SetPose, SetPoseResponse
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
@@ -43,8 +43,6 @@ class BulletSimNode:
         self.rtf = float(rospy.get_param('~real_time_factor', 1.0))
         self.labels = bool(rospy.get_param('~publish_labels', False))
         self.synchronous = bool(rospy.get_param('~synchronous', False))
-        self.sync_timeout = float(rospy.get_param('~sync_timeout', 10.0))
-        sync_topic = rospy.get_param('~sync_topic', 'traversability_map')
         seed = int(rospy.get_param('~seed', 0))
         noise = bool(rospy.get_param('~noise', True))
         if not (self.rtf >= 0 and math.isfinite(self.rtf)):
@@ -66,7 +64,15 @@ class BulletSimNode:
                                   range_min=lc['range_min'], range_max=lc['range_max'])
         self.lock = threading.Lock()
         self.paused = False
-        self.sync_count = 0
+        # Synchronous mode: after each half turn the clock runs on sync.run_on, then holds until
+        # the first map of that 3D scan (or sync.timeout of wall time).
+        sync = self.sim.cfg['sync']
+        self.sync_run_on = float(sync['run_on'])
+        self.sync_timeout = float(rospy.get_param('~sync_timeout', sync['timeout']))
+        self.sync = threading.Condition()
+        self.mapped = None      # newest scan stamp [s] with a first map; None: no map yet
+        self._turn = None       # (half-turn index, stamp of its first 2D scan [s])
+        self._hold_at = None    # (scan stamp to wait for, sim time to hold at) [s]
         self.last_warn = 0.0
         self.pub_clock = rospy.Publisher('/clock', Clock, queue_size=10)
         self.pub_scan = rospy.Publisher('scan', LaserScan, queue_size=50)
@@ -79,7 +85,8 @@ class BulletSimNode:
                            if self.labels else None)
         rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1)
         if self.synchronous:
-            rospy.Subscriber(sync_topic, rospy.AnyMsg, self._on_sync, queue_size=10)
+            rospy.Subscriber('traversability_map', PolarTraversabilityMap, self._on_map,
+                             queue_size=10, tcp_nodelay=True)
         rospy.Service('~set_pose', SetPose, self._on_set_pose)
         rospy.Service('~pause', SetBool, self._on_pause)
         rospy.loginfo('bullet_sim: world %s (%s), real_time_factor %g, synchronous %s, labels %s',
@@ -111,8 +118,11 @@ class BulletSimNode:
                 rospy.logwarn('bullet_sim: ignoring non-finite cmd_vel (%r, %r); robot stops',
                               msg.linear.x, msg.angular.z)
 
-    def _on_sync(self, _msg):
-        self.sync_count += 1
+    def _on_map(self, msg):
+        if msg.map_index == 0:
+            with self.sync:
+                self.mapped = max(self.mapped or 0.0, msg.scan_stamp.to_sec())
+                self.sync.notify()
 
     def _on_set_pose(self, req):
         with self.lock:
@@ -214,9 +224,7 @@ class BulletSimNode:
                 out = self.sim.step()
             self.pub_clock.publish(Clock(clock=_stamp(self.sim.time)))
             self._publish(out)
-            s = out.get('scan')
-            if self.synchronous and s is not None and s.completes_half_turn:
-                self._hold()
+            if self.synchronous and self._sync_step(out.get('scan')):
                 wall0, sim0 = time.monotonic(), self.sim.time
             if self.rtf > 0:
                 ahead = wall0 + (self.sim.time - sim0) / self.rtf - time.monotonic()
@@ -225,15 +233,36 @@ class BulletSimNode:
                 elif ahead < -1.0:  # cannot keep up: do not try to catch up later
                     wall0, sim0 = time.monotonic(), self.sim.time
 
-    def _hold(self):
-        """Synchronous mode: wait for the stack's answer to the scan just completed."""
-        count = self.sync_count
+    def _sync_step(self, scan):
+        """Synchronous mode, after each step: True when it held the clock.
+
+        The run-on past the half turn lets the scan assembler see the first 2D scan of the next
+        half turn and its TF, which it needs to close the 3D scan. The hold starts with the
+        stack's first map: before it nothing answers (the assembler discards the half turn it
+        wakes up in).
+        """
+        if scan is not None:
+            if self._turn is None or scan.half_turn != self._turn[0]:
+                self._turn = (scan.half_turn, scan.stamp)
+            if scan.completes_half_turn:
+                end = scan.stamp + self.sim.scan_period
+                self._hold_at = (self._turn[1], end + self.sync_run_on)
+        if self._hold_at is None or self.sim.time < self._hold_at[1] - 1e-9:
+            return False
+        start = self._hold_at[0]
+        self._hold_at = None
         deadline = time.monotonic() + self.sync_timeout
-        while self.sync_count == count and time.monotonic() < deadline and not rospy.is_shutdown():
-            time.sleep(0.002)
-        if self.sync_count == count and not rospy.is_shutdown():
-            rospy.logwarn_throttle(30.0, 'bullet_sim: no message on the sync topic within %.1f s '
-                                   'of a half turn; running on', self.sync_timeout)
+        # The assembler may see the half turn begin one 2D scan later than the simulator.
+        done = lambda: self.mapped is None or self.mapped >= start - 1e-4  # noqa: E731
+        with self.sync:
+            while not done() and not rospy.is_shutdown():
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    rospy.logwarn('bullet_sim: no map of the 3D scan of %.3f s within %.1f s '
+                                  '(wall); running on', start, self.sync_timeout)
+                    break
+                self.sync.wait(min(left, 0.1))
+        return True
 
     def close(self):
         self.sim.close()

@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""Synchronous mode holds the clock after a half turn; pause, set_pose; NaN cmd_vel stops."""
+"""Synchronous mode holds the clock after a half turn until that scan's first map; pause,
+set_pose; NaN cmd_vel stops."""
+import math
 import time
 import unittest
 
@@ -10,9 +12,12 @@ from andabata_msgs.srv import SetPose
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
 from std_srvs.srv import SetBool
 
-HALF_TURN = 3.3
+HALF_TURN = 3.3  # [s] laser.half_turn_period of sim.yaml
+RUN_ON = 0.1     # [s] sync.run_on of sim.yaml
+SPIN_RATE = math.pi / HALF_TURN  # [rad/s]
 
 
 class SimServices(unittest.TestCase):
@@ -23,6 +28,9 @@ class SimServices(unittest.TestCase):
         cls.odom = []
         rospy.Subscriber('/clock', Clock, lambda m: cls.clock.__setitem__(0, m.clock.to_sec()))
         rospy.Subscriber('ground_truth/odom', Odometry, cls.odom.append)
+        cls.spin = [0.0]
+        rospy.Subscriber('joint_states', JointState, lambda m: cls.spin.__setitem__(
+            0, m.position[m.name.index('laser_rotation')]) if 'laser_rotation' in m.name else None)
         cls.map_pub = rospy.Publisher('traversability_map', PolarTraversabilityMap, queue_size=1)
         cls.cmd = rospy.Publisher('cmd_vel', Twist, queue_size=1)
         rospy.wait_for_service('bullet_sim/pause', 60)
@@ -33,22 +41,44 @@ class SimServices(unittest.TestCase):
             time.sleep(0.02)
         return cond()
 
-    def release(self):
-        self.map_pub.publish(PolarTraversabilityMap(scan_id=1))
+    def release(self, scan_stamp=None):
+        """A first map: of the given 3D scan, else of one newer than any held."""
+        stamp = self.clock[0] if scan_stamp is None else scan_stamp
+        self.map_pub.publish(PolarTraversabilityMap(scan_id=1, map_index=0,
+                                                    scan_stamp=rospy.Time.from_sec(stamp)))
 
-    def test_1_clock_held_until_the_map_arrives(self):
-        self.assertTrue(self.wall_wait(lambda: self.clock[0] > HALF_TURN - 0.2, 60))
-        time.sleep(2.0)  # the simulator runs as fast as it can, yet must be holding now
+    def held(self):
+        """The clock once it has stood still for a second of wall time, else None."""
+        t = self.clock[0]
+        time.sleep(1.0)
+        return t if self.clock[0] == t else None
+
+    def run_on_past_half_turn(self):
+        """How far [s] the scanner has turned past its last half turn."""
+        return (self.spin[0] % math.pi) / SPIN_RATE
+
+    def test_1_clock_held_until_the_map_of_the_scan_arrives(self):
+        self.assertTrue(self.wall_wait(lambda: self.clock[0] > 0.5, 60))
+        # Nothing holds before the stack's first map; a map of the first scan arms the hold.
+        self.assertTrue(self.wall_wait(lambda: self.map_pub.get_num_connections() > 0, 30))
+        self.release(0.0)
+        self.assertTrue(self.wall_wait(lambda: self.held() is not None, 60))
         held = self.clock[0]
-        self.assertLess(held, HALF_TURN + 0.1)
-        time.sleep(1.0)
-        self.assertEqual(self.clock[0], held)
-        t0 = held
-        self.assertTrue(self.wall_wait(lambda: (self.release(), self.clock[0] > t0 + 1.0)[1], 30))
+        # ... RUN_ON past the end of a half turn (within a 2D scan), not the first: its map came
+        self.assertGreater(held, HALF_TURN + RUN_ON)
+        self.assertAlmostEqual(self.run_on_past_half_turn(), RUN_ON, delta=0.03)
+        # a map of an older scan does not release it, the map of the scan just ended does
+        scan_start = held - RUN_ON - HALF_TURN
+        self.release(scan_start - HALF_TURN + 0.1)
+        self.assertEqual(self.held(), held)
+        self.release(scan_start + 0.1)
+        self.assertTrue(self.wall_wait(lambda: self.clock[0] > held, 30))
         # ... and it holds again after the next half turn
-        self.assertTrue(self.wall_wait(lambda: self.clock[0] > 2 * HALF_TURN - 0.2, 30))
-        time.sleep(1.0)
-        self.assertLess(self.clock[0], 2 * HALF_TURN + 0.1)
+        self.assertTrue(self.wall_wait(lambda: self.held() is not None, 30))
+        self.assertAlmostEqual(self.clock[0], held + HALF_TURN, delta=0.1)
+        self.assertAlmostEqual(self.run_on_past_half_turn(), RUN_ON, delta=0.03)
+        self.release()
+        self.assertTrue(self.wall_wait(lambda: self.clock[0] > held + HALF_TURN + 1.0, 30))
 
     def test_2_pause_stops_the_clock(self):
         pause = rospy.ServiceProxy('bullet_sim/pause', SetBool)

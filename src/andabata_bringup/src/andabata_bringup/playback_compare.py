@@ -56,11 +56,16 @@ def _match(stamps_a, stamps_b, tol=STAMP_TOLERANCE):
 
 
 def label_agreement(cloud_a, cloud_b):
-    """Fraction of points with the same label; points matched by index when the clouds have
-    the same size and the same coordinates, else by nearest neighbour (within 1 cm)."""
+    """Fraction of points with the same label.
+
+    Clouds of the same size hold the same beams in the same order (the assembler keeps a beam
+    by its range alone, and both runs read the same ranges), so they are matched by index even
+    when odometry moved them a little: playback under load integrates its own odometry, a few
+    cm off the live one. Otherwise points are matched by nearest neighbour (within 1 cm).
+    """
     if cloud_a is None or cloud_b is None or not len(cloud_a) or not len(cloud_b):
         return float('nan'), 0
-    if len(cloud_a) == len(cloud_b) and np.allclose(cloud_a[:, :3], cloud_b[:, :3], atol=0.01):
+    if len(cloud_a) == len(cloud_b):
         return float(np.mean(cloud_a[:, 3] == cloud_b[:, 3])), len(cloud_a)
     from scipy.spatial import cKDTree
     dist, idx = cKDTree(cloud_b[:, :3]).query(cloud_a[:, :3], distance_upper_bound=0.01)

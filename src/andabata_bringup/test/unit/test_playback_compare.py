@@ -97,10 +97,19 @@ def test_scans_near_the_end_are_not_compared():
     assert result['scans_live'] == result['scans_playback'] == 10
 
 
-def test_reordered_points_are_matched_by_position():
+def test_clouds_of_other_sizes_are_matched_by_position():
     rng = np.random.default_rng(0)
     a = np.column_stack([rng.uniform(0, 10, (500, 3)), rng.integers(1, 4, 500)])
     b = a[rng.permutation(500)]
-    assert label_agreement(a, b) == (1.0, 500)
+    assert label_agreement(a, b[:499]) == (pytest.approx(499 / 500), 500)
     assert label_agreement(a, b[:250])[0] == pytest.approx(0.5)
     assert np.isnan(label_agreement(a, None)[0])
+
+
+def test_clouds_of_the_same_beams_are_matched_by_index_even_when_moved():
+    rng = np.random.default_rng(0)
+    a = np.column_stack([rng.uniform(0, 10, (500, 3)), rng.integers(1, 4, 500)])
+    b = a.copy()
+    b[:, :3] += 0.2  # the playback's odometry 20 cm off
+    b[:50, 3] = np.where(a[:50, 3] == 1, 2, 1)
+    assert label_agreement(a, b) == (pytest.approx(0.9), 500)
