@@ -55,20 +55,22 @@ def _match(stamps_a, stamps_b, tol=STAMP_TOLERANCE):
     return pairs
 
 
-def label_agreement(cloud_a, cloud_b):
+def label_agreement(cloud_a, cloud_b, radius=0.1):
     """Fraction of points with the same label.
 
     Clouds of the same size hold the same beams in the same order (the assembler keeps a beam
     by its range alone, and both runs read the same ranges), so they are matched by index even
-    when odometry moved them a little: playback under load integrates its own odometry, a few
-    cm off the live one. Otherwise points are matched by nearest neighbour (within 1 cm).
+    when odometry moved them a little: the playback integrates its own odometry, and a stutter
+    of rosbag play under load leaves it a few cm off the live one. Otherwise (a beam more or
+    less, e.g. one at the edge of a crop box) points are matched by nearest neighbour within
+    `radius` [m], a few times that odometry error.
     """
     if cloud_a is None or cloud_b is None or not len(cloud_a) or not len(cloud_b):
         return float('nan'), 0
     if len(cloud_a) == len(cloud_b):
         return float(np.mean(cloud_a[:, 3] == cloud_b[:, 3])), len(cloud_a)
     from scipy.spatial import cKDTree
-    dist, idx = cKDTree(cloud_b[:, :3]).query(cloud_a[:, :3], distance_upper_bound=0.01)
+    dist, idx = cKDTree(cloud_b[:, :3]).query(cloud_a[:, :3], distance_upper_bound=radius)
     found = np.isfinite(dist)
     same = cloud_a[found, 3] == cloud_b[idx[found], 3]
     # Points of a without a partner in b count as disagreements.

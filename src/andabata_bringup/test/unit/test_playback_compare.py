@@ -103,6 +103,11 @@ def test_clouds_of_other_sizes_are_matched_by_position():
     b = a[rng.permutation(500)]
     assert label_agreement(a, b[:499]) == (pytest.approx(499 / 500), 500)
     assert label_agreement(a, b[:250])[0] == pytest.approx(0.5)
+    moved = b[:499].copy()
+    moved[:, :3] += 0.02  # 2 cm of odometry error
+    assert label_agreement(a, moved) == (pytest.approx(499 / 500), 500)
+    moved[:, :3] += 0.5
+    assert label_agreement(a, moved)[0] < 0.1
     assert np.isnan(label_agreement(a, None)[0])
 
 
