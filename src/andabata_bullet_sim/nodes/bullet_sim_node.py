@@ -73,6 +73,7 @@ class BulletSimNode:
         self.mapped = None      # newest scan stamp [s] with a first map; None: no map yet
         self._turn = None       # (half-turn index, stamp of its first 2D scan [s])
         self._hold_at = None    # (scan stamp to wait for, sim time to hold at) [s]
+        self.holds = [0, 0.0, 0]  # holds, wall time held [s], timeouts (logged at the end)
         self.last_warn = 0.0
         self.pub_clock = rospy.Publisher('/clock', Clock, queue_size=10)
         self.pub_scan = rospy.Publisher('scan', LaserScan, queue_size=50)
@@ -251,20 +252,29 @@ class BulletSimNode:
             return False
         start = self._hold_at[0]
         self._hold_at = None
-        deadline = time.monotonic() + self.sync_timeout
+        wall = time.monotonic()
+        deadline = wall + self.sync_timeout
         # The assembler may see the half turn begin one 2D scan later than the simulator.
         done = lambda: self.mapped is None or self.mapped >= start - 1e-4  # noqa: E731
         with self.sync:
             while not done() and not rospy.is_shutdown():
                 left = deadline - time.monotonic()
                 if left <= 0:
+                    self.holds[2] += 1
                     rospy.logwarn('bullet_sim: no map of the 3D scan of %.3f s within %.1f s '
                                   '(wall); running on', start, self.sync_timeout)
                     break
                 self.sync.wait(min(left, 0.1))
+        self.holds[0] += 1
+        self.holds[1] += time.monotonic() - wall
         return True
 
     def close(self):
+        if self.synchronous:
+            n, held, timeouts = self.holds
+            rospy.loginfo('bullet_sim: synchronous: %d holds, %.1f s wall held in all (%.0f ms '
+                          'each), %d timeouts, at sim time %.1f s', n, held,
+                          1000.0 * held / max(n, 1), timeouts, self.sim.time)
         self.sim.close()
 
 

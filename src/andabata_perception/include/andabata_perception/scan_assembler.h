@@ -28,7 +28,7 @@ private:
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan);
   void labelsCallback(const andabata_msgs::ScanLabels::ConstPtr& labels);
   void jointCallback(const sensor_msgs::JointState::ConstPtr& joints);
-  void timerCallback(const ros::TimerEvent&);
+  void timerCallback(const ros::WallTimerEvent&);
   // Processes the pending scans whose TF and joint angle are known; drops those that waited
   // longer than tf_wait_. Caller holds mutex_.
   void processPending();
@@ -39,7 +39,7 @@ private:
   ros::NodeHandle nh_;
   ros::Subscriber scan_sub_, labels_sub_, joint_sub_;
   ros::Publisher cloud_pub_;
-  ros::Timer timer_;
+  ros::WallTimer timer_;  // wall time: scans still complete while a synchronous simulator holds the clock
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
 

@@ -49,7 +49,9 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
   scan_sub_ = nh_.subscribe("scan", 400, &ScanAssembler::scanCallback, this);
   joint_sub_ = nh_.subscribe("joint_states", 400, &ScanAssembler::jointCallback, this);
   labels_sub_ = nh_.subscribe("ground_truth/scan_labels", 400, &ScanAssembler::labelsCallback, this);
-  timer_ = nh_.createTimer(ros::Duration(0.05), &ScanAssembler::timerCallback, this);
+  // Retries scans waiting for TF that arrived after them. On wall time: a synchronous simulator
+  // holds its clock until this scan is mapped, and a sim-time timer would stand still with it.
+  timer_ = nh_.createWallTimer(ros::WallDuration(0.02), &ScanAssembler::timerCallback, this);
 }
 
 void ScanAssembler::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan)
@@ -100,7 +102,7 @@ void ScanAssembler::jointCallback(const sensor_msgs::JointState::ConstPtr& joint
   }
 }
 
-void ScanAssembler::timerCallback(const ros::TimerEvent&)
+void ScanAssembler::timerCallback(const ros::WallTimerEvent&)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   processPending();
