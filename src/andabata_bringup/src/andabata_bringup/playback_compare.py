@@ -5,8 +5,10 @@ both stacks could see it whole, so the window is exact whatever the start-up ord
 - it starts (first 2D scan, its stamp) after the first 2D scan of the bag plus `startup`: the
   playback's assembler always discards the half turn it wakes up in, and needs the first TF
   built from the bag;
-- it starts no earlier than the live stack's first 3D scan: the live assembler, too, discards
-  the half turn it woke up in, which may be later than the start of the recording;
+- it starts after the live stack's first 3D scan: the live assembler, too, discards the half
+  turn it woke up in, which may be later than the start of the recording; and the first scan
+  is mapped before the synchronous simulator's hold is armed (by that first map), so its maps
+  come at load-dependent sim times (a later scan may cut them short);
 - it ended (stamp + SCAN_PERIOD) at least `settle` before the recording stopped, so both runs
   had the sim time to classify it and build all its maps.
 Inside that window every scan of one run must have its twin (same stamp) in the other: a scan
@@ -24,7 +26,7 @@ def window(live, bag_start, bag_end, startup=0.5, settle=SCAN_PERIOD):
     first = bag_start + startup
     live_stamps = [s['stamp'] for s in live.scans]
     if live_stamps:
-        first = max(first, min(live_stamps) - STAMP_TOLERANCE)
+        first = max(first, min(live_stamps) + STAMP_TOLERANCE)
     end = bag_end if live.t_end is None else min(bag_end, live.t_end)
     return first, end - settle - SCAN_PERIOD
 

@@ -8,7 +8,8 @@ import synthetic
 from andabata_bringup.playback_compare import compare, label_agreement
 
 
-# The synthetic live log: scans every 3.3 s from t = 0 to 33 s, the clock stops at 40 s.
+# The synthetic live log: scans every 3.3 s from t = 0 to 33 s, the clock stops at 40 s. Its
+# first scan is never compared (mapped before the synchronous hold was armed): 10 scans.
 BAG = (-1.0, 40.0)  # [s] first and last 2D scan of the recording
 
 
@@ -32,7 +33,7 @@ def add_scan(log, stamp, like):
 def test_identical_runs_agree_fully():
     live = synthetic.straight_log(length=20.0)
     result = compare(live, copy.deepcopy(live), *BAG)
-    assert result['scans_live'] == result['scans_playback'] == result['scans_matched'] == 11
+    assert result['scans_live'] == result['scans_playback'] == result['scans_matched'] == 10
     assert result['maps_live'] == result['maps_playback'] == 3 * result['scans_live']
     assert result['label_agreement'] == 1.0
 
@@ -40,7 +41,7 @@ def test_identical_runs_agree_fully():
 def test_changed_labels_and_missing_maps_show():
     live = synthetic.straight_log(length=20.0)
     play = copy.deepcopy(live)
-    first = min(play.clouds)
+    first = nth(play, 1)
     cloud = play.clouds[first]
     cloud[:100, 3] = np.where(cloud[:100, 3] == 1, 2, 1)
     play.maps = [m for m in play.maps if not (m.scan_stamp == first and m.map_index == 2)]
@@ -71,17 +72,27 @@ def test_a_scan_before_the_live_stack_woke_up_is_not_compared():
     play = copy.deepcopy(live)
     add_scan(play, -3.3, like=0.0)
     result = compare(live, play, -4.0, BAG[1])
-    assert result['scans_live'] == result['scans_playback'] == result['scans_matched'] == 11
+    assert result['scans_live'] == result['scans_playback'] == result['scans_matched'] == 10
 
 
 def test_a_scan_at_the_very_start_of_the_bag_is_not_compared():
     # The playback's assembler discards the half turn it wakes up in, even a whole one.
     live = synthetic.straight_log(length=20.0)
+    drop_scan(live, 0.0)  # (the live stack's first scan came earlier)
+    live.scans.append({'stamp': -3.3, 'points': 1000})
     play = copy.deepcopy(live)
-    drop_scan(play, 0.0)
-    result = compare(live, play, 0.0, BAG[1])
-    assert result['window'][0] > 0.0
-    assert result['scans_live'] == result['scans_playback'] == result['scans_matched'] == 10
+    drop_scan(play, nth(live, 1))
+    result = compare(live, play, nth(live, 1), BAG[1])
+    assert result['window'][0] > nth(live, 1)
+    assert result['scans_live'] == result['scans_playback'] == result['scans_matched'] == 9
+
+
+def test_the_live_stacks_first_scan_is_not_compared():
+    # Mapped before the synchronous hold was armed, it may have fewer maps than on playback.
+    live = synthetic.straight_log(length=20.0)
+    live.maps = [m for m in live.maps if not (m.scan_stamp == 0.0 and m.map_index == 2)]
+    result = compare(live, copy.deepcopy(synthetic.straight_log(length=20.0)), *BAG)
+    assert result['maps_live'] == result['maps_playback'] == 30
 
 
 def test_scans_near_the_end_are_not_compared():
@@ -90,11 +101,11 @@ def test_scans_near_the_end_are_not_compared():
     play = copy.deepcopy(live)
     drop_scan(play, nth(live, -1))
     result = compare(live, play, *BAG)
-    assert result['scans_live'] == result['scans_playback'] == result['scans_matched'] == 10
+    assert result['scans_live'] == result['scans_playback'] == result['scans_matched'] == 9
     # ... nor after the end of the recording, even if the live run went on
     live.t_end = 60.0
     result = compare(live, play, BAG[0], 38.0)
-    assert result['scans_live'] == result['scans_playback'] == 10
+    assert result['scans_live'] == result['scans_playback'] == 9
 
 
 def test_clouds_of_other_sizes_are_matched_by_position():
