@@ -22,8 +22,10 @@
     <param name="seed" value="$(arg seed)"/>
   </node>
 
-  <!-- joint_states arrive at 100 Hz of sim time; do not throttle them -->
+  <!-- joint_states arrive at 100 Hz of sim time; TF at 50 Hz is enough (the only moving frame
+       anyone looks up is the scanner's, turning at a constant rate: interpolation is exact) and
+       halves what every TF listener deserialises. -->
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher">
-    <param name="publish_frequency" value="1000.0"/>
+    <param name="publish_frequency" value="50.0"/>
   </node>
 </launch>
