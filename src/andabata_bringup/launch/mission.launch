@@ -25,6 +25,8 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="synchronous" value="$(arg synchronous)"/>
+    <!-- the last stage to come up (the classifier loads its forest first) and the map itself -->
+    <arg name="sync_wait_for" value="points/classified traversability_map"/>
     <arg name="publish_labels" value="$(arg publish_labels)"/>
   </include>
   <include file="$(find andabata_bringup)/launch/perception.launch"/>

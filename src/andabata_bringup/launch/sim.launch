@@ -6,6 +6,8 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="publish_labels" default="false"/>
   <arg name="synchronous" default="false"/>
+  <!-- synchronous: the clock starts once these topics have publishers (the stack is up) -->
+  <arg name="sync_wait_for" default=""/>
   <arg name="mission" default=""/>
   <arg name="seed" default="0"/>
 
@@ -18,6 +20,7 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="publish_labels" value="$(arg publish_labels)"/>
     <param name="synchronous" value="$(arg synchronous)"/>
+    <param name="sync_wait_for" value="$(arg sync_wait_for)"/>
     <param name="mission" value="$(arg mission)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>

@@ -46,3 +46,4 @@ ground_truth:
 sync:                           # synchronous mode (~synchronous): the stack keeps the clock
   run_on: 0.1                   # [s] sim time run past each half turn before holding (the assembler needs the next 2D scan + its TF)
   timeout: 10.0                 # [s] wall time the hold waits for the first map of the scan before running on
+  startup_timeout: 120.0        # [s] wall time the clock waits for publishers of ~sync_wait_for before starting anyway

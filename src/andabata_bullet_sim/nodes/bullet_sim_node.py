@@ -69,6 +69,9 @@ class BulletSimNode:
         sync = self.sim.cfg['sync']
         self.sync_run_on = float(sync['run_on'])
         self.sync_timeout = float(rospy.get_param('~sync_timeout', sync['timeout']))
+        # Topics the stack must publish before the clock starts (space-separated names).
+        self.sync_wait_for = str(rospy.get_param('~sync_wait_for', '')).split()
+        self.sync_startup_timeout = float(sync['startup_timeout'])
         self.sync = threading.Condition()
         self.mapped = None      # newest scan stamp [s] with a first map; None: no map yet
         self._turn = None       # (half-turn index, stamp of its first 2D scan [s])
@@ -214,8 +217,10 @@ class BulletSimNode:
                 self.pub_labels.publish(lab)
 
     def spin(self):
-        wall0, sim0 = time.monotonic(), self.sim.time
         self.pub_clock.publish(Clock(clock=_stamp(self.sim.time)))
+        if self.synchronous:
+            self._wait_for_stack()
+        wall0, sim0 = time.monotonic(), self.sim.time
         while not rospy.is_shutdown():
             if self.paused:
                 time.sleep(0.01)
@@ -233,6 +238,27 @@ class BulletSimNode:
                     time.sleep(ahead)
                 elif ahead < -1.0:  # cannot keep up: do not try to catch up later
                     wall0, sim0 = time.monotonic(), self.sim.time
+
+    def _wait_for_stack(self):
+        """Synchronous mode: the clock starts once every ~sync_wait_for topic has a publisher.
+
+        Nothing holds the clock before the stack's first map, and a stack still loading (the
+        classifier refits its forest on another scikit-learn: 30 s) cannot keep up with it.
+        """
+        wanted = set(rospy.resolve_name(t) for t in self.sync_wait_for)
+        deadline = time.monotonic() + self.sync_startup_timeout
+        while wanted and not rospy.is_shutdown():
+            try:
+                wanted -= set(t for t, _ in rospy.get_published_topics())
+            except Exception as e:  # the master is going away: shutdown follows
+                rospy.logwarn_throttle(5.0, 'bullet_sim: cannot ask the master: %s' % e)
+            if not wanted:
+                break
+            if time.monotonic() > deadline:
+                rospy.logwarn('bullet_sim: no publisher of %s within %.0f s (wall); starting the '
+                              'clock anyway', ' '.join(sorted(wanted)), self.sync_startup_timeout)
+                break
+            time.sleep(0.2)
 
     def _sync_step(self, scan):
         """Synchronous mode, after each step: True when it held the clock.
@@ -252,10 +278,12 @@ class BulletSimNode:
             return False
         start = self._hold_at[0]
         self._hold_at = None
+        if self.mapped is None:
+            return False
         wall = time.monotonic()
         deadline = wall + self.sync_timeout
         # The assembler may see the half turn begin one 2D scan later than the simulator.
-        done = lambda: self.mapped is None or self.mapped >= start - 1e-4  # noqa: E731
+        done = lambda: self.mapped >= start - 1e-4  # noqa: E731
         with self.sync:
             while not done() and not rospy.is_shutdown():
                 left = deadline - time.monotonic()

@@ -57,6 +57,14 @@ class SimServices(unittest.TestCase):
         """How far [s] the scanner has turned past its last half turn."""
         return (self.spin[0] % math.pi) / SPIN_RATE
 
+    def test_0_clock_starts_once_the_stack_publishes(self):
+        # sim_services.test: ~sync_wait_for = stack_ready
+        self.assertTrue(self.wall_wait(lambda: self.map_pub.get_num_connections() > 0, 60))
+        time.sleep(2.0)
+        self.assertEqual(self.clock[0], 0.0)
+        type(self).ready = rospy.Publisher('stack_ready', Clock, queue_size=1)
+        self.assertTrue(self.wall_wait(lambda: self.clock[0] > 0.5, 30))
+
     def test_1_clock_held_until_the_map_of_the_scan_arrives(self):
         self.assertTrue(self.wall_wait(lambda: self.clock[0] > 0.5, 60))
         # Nothing holds before the stack's first map; a map of the first scan arms the hold.
