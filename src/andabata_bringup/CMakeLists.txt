@@ -6,6 +6,7 @@ catkin_python_setup()
 catkin_package()
 
 catkin_install_python(PROGRAMS
+  scripts/play_when_ready
   scripts/run_mission
   scripts/world_datum
   test/roundtrip_test.py

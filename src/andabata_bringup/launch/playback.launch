@@ -23,7 +23,9 @@
     <arg name="mission" value="$(arg mission)"/>
   </include>
 
-  <node pkg="rosbag" type="play" name="rosbag_play"
-        args="--clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)
+  <!-- rosbag play once the classifier and the navigator publish (the forest may take 30 s) -->
+  <node pkg="andabata_bringup" type="play_when_ready" name="rosbag_play"
+        args="points/classified traversability_map --
+              --clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)
               --topics scan joint_states imu/data gps/fix ground_truth/odom ground_truth/scan_labels"/>
 </launch>

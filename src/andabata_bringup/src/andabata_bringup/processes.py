@@ -125,3 +125,16 @@ class Processes:
         pids = list(self.follower.poll().pids())
         pids += [p.pid for p in (self.master, self.launch) if p is not None]
         return [pid for pid in pids if alive(pid)]
+
+
+def wait_for_publishers(published, topics, timeout, period=0.2, clock=time.monotonic,
+                        sleep=time.sleep):
+    """Waits until every name in topics has a publisher; returns those still without one
+    after timeout [s] (empty: all there). published() -> names of the published topics."""
+    wanted = set(topics)
+    deadline = clock() + timeout
+    while True:
+        wanted -= set(published())
+        if not wanted or clock() > deadline:
+            return sorted(wanted)
+        sleep(period)

@@ -3,7 +3,7 @@ import socket
 import subprocess
 import sys
 
-from andabata_bringup.processes import alive, free_port, stop_pid
+from andabata_bringup.processes import alive, free_port, stop_pid, wait_for_publishers
 
 
 def test_a_free_port_can_be_bound():
@@ -20,3 +20,22 @@ def test_stop_pid_escalates_to_a_process_that_ignores_sigint():
     stop_pid(proc.pid, signal.SIGINT, timeout=0.5)
     assert not alive(proc.pid)
     assert proc.poll() is not None
+
+
+def test_waiting_for_publishers_ends_when_all_are_there_or_at_the_timeout():
+    now = [0.0]
+    published = [[], ['/a'], ['/a', '/b']]
+    calls = []
+
+    def topics():
+        calls.append(now[0])
+        return published[min(len(calls) - 1, 2)]
+
+    def sleep(dt):
+        now[0] += dt
+
+    assert wait_for_publishers(topics, ['/a', '/b'], 10.0, clock=lambda: now[0],
+                               sleep=sleep) == []
+    assert len(calls) == 3
+    assert wait_for_publishers(lambda: ['/a'], ['/a', '/c'], 1.0, clock=lambda: now[0],
+                               sleep=sleep) == ['/c']
