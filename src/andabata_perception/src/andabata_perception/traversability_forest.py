@@ -5,9 +5,11 @@ The model file is gzip'd: a pickled header dict (the names of the features the f
 it), then the pickled forest. A pickled forest is only safe to load with the scikit-learn minor
 version that wrote it (Debian 12 has 1.2, Debian 13 1.4), so `load` retrains the forest from
 the committed training data, with the recorded hyper-parameters and a fixed random_state,
-whenever the versions differ.
+whenever the versions differ (~30 s), and keeps the refit forest in `cache_dir` when given,
+keyed by both files and the installed version, so the next start loads it instead.
 """
 import gzip
+import hashlib
 import os
 import pickle
 
@@ -25,6 +27,17 @@ REBUILD_HINT = ('rebuild it from the committed training data with `rosrun andaba
 
 class ModelError(RuntimeError):
     """The model file is missing, unreadable or inconsistent."""
+
+
+def _cache_path(cache_dir, model_path, data_path):
+    """Where the refit of this model on this data with this scikit-learn is kept, or None."""
+    if not cache_dir:
+        return None
+    key = hashlib.sha256(sklearn.__version__.encode())
+    for p in (model_path, data_path):
+        with open(p, 'rb') as f:
+            key.update(hashlib.sha256(f.read()).digest())
+    return os.path.join(cache_dir, 'traversability_forest-%s.pkl.gz' % key.hexdigest()[:16])
 
 
 def _minor_version(version):
@@ -70,15 +83,16 @@ class TraversabilityForest(object):
         # scikit-learn version before it unpickles the forest (which may fail across versions).
         header = {'format': MODEL_FORMAT, 'sklearn_version': sklearn.__version__,
                   'feature_names': self.feature_names, 'params': self.params}
-        tmp = path + '.tmp'
+        tmp = '%s.%d.tmp' % (path, os.getpid())  # two nodes may write the same cache file
         with gzip.open(tmp, 'wb', compresslevel=6) as f:
             pickle.dump(header, f, protocol=4)
             pickle.dump(self.forest, f, protocol=4)
         os.replace(tmp, path)
 
     @classmethod
-    def load(cls, path, training_data_path=None, log=None):
-        """Loads `path`; retrains from `training_data_path` when scikit-learn's version differs.
+    def load(cls, path, training_data_path=None, log=None, cache_dir=None):
+        """Loads `path`; retrains from `training_data_path` when scikit-learn's version differs
+        (or loads that refit from `cache_dir`, and stores it there).
 
         Raises ModelError naming the file and the rebuild command when it cannot."""
         if not os.path.isfile(path):
@@ -112,10 +126,29 @@ class TraversabilityForest(object):
         if data_names != names:
             raise ModelError('training data %s has features %s, model %s expects %s; %s'
                              % (training_data_path, data_names, path, names, REBUILD_HINT))
+        cached = _cache_path(cache_dir, path, training_data_path)
+        if cached and os.path.isfile(cached):
+            try:
+                forest = cls.load(cached)
+                if forest.feature_names == names and forest.params == params:
+                    if log:
+                        log('model %s was written by scikit-learn %s: using its refit %s'
+                            % (path, header['sklearn_version'], cached))
+                    return forest
+            except ModelError:
+                pass  # a broken cache is refitted over
         if log:
             log('model %s was written by scikit-learn %s, installed is %s: refitting on %d points of %s'
                 % (path, header['sklearn_version'], sklearn.__version__, len(labels), training_data_path))
-        return cls.fit(features, labels, names, params)
+        forest = cls.fit(features, labels, names, params)
+        if cached:
+            try:
+                os.makedirs(cache_dir, exist_ok=True)
+                forest.save(cached)
+            except OSError as e:
+                if log:
+                    log('cannot keep the refit forest in %s: %s' % (cached, e))
+        return forest
 
     def predict(self, features):
         """PointLabel (uint32) for every row of features (N x F)."""

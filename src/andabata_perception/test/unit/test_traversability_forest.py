@@ -1,5 +1,6 @@
 """The forest wrapper: fitting, saving, loading, refitting on a version change, bad files."""
 import gzip
+import os
 import pickle
 
 import numpy as np
@@ -112,3 +113,30 @@ def test_other_sklearn_version_refits_from_training_data(tmp_path, monkeypatch):
     write_data(data, x, y, names=['a', 'b', 'c'])
     with pytest.raises(ModelError):
         TraversabilityForest.load(path, data)
+
+
+def test_a_refit_is_kept_in_the_cache_and_loaded_from_it(tmp_path, monkeypatch):
+    x, y = synthetic()
+    data = str(tmp_path / 'data.npz')
+    write_data(data, x, y)
+    path = str(tmp_path / 'model.pkl.gz')
+    TraversabilityForest.fit(x, y, NAMES, PARAMS).save(path)
+    monkeypatch.setattr(tf_mod.sklearn, '__version__', '0.99.0')
+    cache = str(tmp_path / 'cache')
+    messages = []
+    refit = TraversabilityForest.load(path, data, log=messages.append, cache_dir=cache)
+    assert refit.trained_here and 'refitting' in messages[-1]
+    kept = os.listdir(cache)
+    assert len(kept) == 1
+    cached = TraversabilityForest.load(path, data, log=messages.append, cache_dir=cache)
+    assert not cached.trained_here and 'using its refit' in messages[-1]
+    xt, _ = synthetic(seed=2)
+    assert (cached.predict(xt) == refit.predict(xt)).all()
+    # Another scikit-learn (or other data) does not take it; a broken cache file is refitted.
+    monkeypatch.setattr(tf_mod.sklearn, '__version__', '0.98.0')
+    assert TraversabilityForest.load(path, data, cache_dir=cache).trained_here
+    assert len(os.listdir(cache)) == 2
+    for name in os.listdir(cache):
+        with open(os.path.join(cache, name), 'wb') as f:
+            f.write(b'garbage')
+    assert TraversabilityForest.load(path, data, cache_dir=cache).trained_here
