@@ -6,8 +6,8 @@
   <arg name="real_time_factor" default="1.0"/>
   <arg name="publish_labels" default="false"/>
   <arg name="synchronous" default="false"/>
-  <arg name="sync_topic" default="traversability_map"/>
-  <arg name="sync_timeout" default="10.0"/>
+  <!-- synchronous: the clock starts once these topics have publishers (the stack is up) -->
+  <arg name="sync_wait_for" default=""/>
   <arg name="mission" default=""/>
   <arg name="seed" default="0"/>
 
@@ -20,14 +20,15 @@
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="publish_labels" value="$(arg publish_labels)"/>
     <param name="synchronous" value="$(arg synchronous)"/>
-    <param name="sync_topic" value="$(arg sync_topic)"/>
-    <param name="sync_timeout" value="$(arg sync_timeout)"/>
+    <param name="sync_wait_for" value="$(arg sync_wait_for)"/>
     <param name="mission" value="$(arg mission)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
 
-  <!-- joint_states arrive at 100 Hz of sim time; do not throttle them -->
+  <!-- joint_states arrive at 100 Hz of sim time; TF at 50 Hz is enough (the only moving frame
+       anyone looks up is the scanner's, turning at a constant rate: interpolation is exact) and
+       halves what every TF listener deserialises. -->
   <node name="robot_state_publisher" pkg="robot_state_publisher" type="robot_state_publisher">
-    <param name="publish_frequency" value="1000.0"/>
+    <param name="publish_frequency" value="50.0"/>
   </node>
 </launch>
