@@ -24,6 +24,16 @@ reactive_navigator:
   k4: 0.3                       # [-] (live) weight of the neighbours' clear cells, eq. (10)
   blocked_annuli: 1             # [-] (live) a red cell in the innermost this-many annuli blocks a sector
   clearance_sectors: 1          # [-] (live) ... and this many neighbours on each side (robot width)
+  # Departures from the paper (README.md, "Departures from the paper"):
+  negative_annuli: 4            # [-] (live) empty cell right after a green one, with points beyond,
+                                #     within this many innermost annuli (r < 4.18 m) -> drop-off,
+                                #     stops n(i) like red; 0 = paper (empty never stops)
+  negative_blocked_annuli: 3    # [-] (live) a drop-off within this many annuli (r < 3.23 m) blocks
+                                #     its sector and clearance_sectors neighbours
+  drop_height: 0.35             # [m] (live) a cell whose mean point height is this much below the
+                                #     cell before it (1.5x: two before) is a drop-off too
+  fill_from_previous_scan: true # [-] cells with no point of the current scan take the previous
+                                #     scan's points (angular gaps of a scan while turning)
   t_d: 0.95                     # [s] (live) delay between the three maps of one scan, eq. (12)
   maps_per_scan: 3              # [-]
   goal_timeout: 2.0             # [s] navigation_goal older than this -> no goal direction

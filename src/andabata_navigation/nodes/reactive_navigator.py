@@ -33,8 +33,10 @@ CELL_COLOURS = {PolarTraversabilityMap.EMPTY: (1.0, 1.0, 1.0, 0.15),
 
 
 class Scan:
-    def __init__(self, scan_id, stamp, points, labels):
+    def __init__(self, scan_id, stamp, points, labels, previous=None):
         self.scan_id, self.stamp, self.points, self.labels = scan_id, stamp, points, labels
+        # (points, labels) of the scan before: fills the cells this one did not see
+        self.previous = previous
 
 
 class ReactiveNavigator:
@@ -46,7 +48,11 @@ class ReactiveNavigator:
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
             float(gp('traversable_fraction')))
         self.chooser = DirectionChooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
-                                        gp('blocked_annuli'), gp('clearance_sectors'))
+                                        gp('blocked_annuli'), gp('clearance_sectors'),
+                                        gp('negative_annuli'), gp('negative_blocked_annuli'),
+                                        gp('drop_height'))
+        self.fill_from_previous = bool(gp('fill_from_previous_scan'))
+        self.last_scan = None
         self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
         self.goal_timeout = float(gp('goal_timeout'))
         self.frame_id = rospy.get_param('~frame_id', 'odom')
@@ -70,7 +76,9 @@ class ReactiveNavigator:
     def on_reconfigure(self, config, _level):
         with self.lock:
             self.chooser = DirectionChooser(config.k1, config.k2, config.k3, config.k4,
-                                            config.blocked_annuli, config.clearance_sectors)
+                                            config.blocked_annuli, config.clearance_sectors,
+                                            config.negative_annuli,
+                                            config.negative_blocked_annuli, config.drop_height)
             self.schedule.t_d = config.t_d
         return config
 
@@ -94,8 +102,11 @@ class ReactiveNavigator:
             return
         with self.lock:
             self.scan_count += 1
-            self.schedule.new_scan(Scan(self.scan_count, msg.header.stamp, points, labels),
-                                   rospy.Time.now().to_sec())
+            previous = None
+            if self.fill_from_previous and self.last_scan is not None:
+                previous = (self.last_scan.points, self.last_scan.labels)
+            self.last_scan = Scan(self.scan_count, msg.header.stamp, points, labels, previous)
+            self.schedule.new_scan(self.last_scan, rospy.Time.now().to_sec())
             self.step()   # map 0 right away: the simulator's synchronous mode waits for it
 
     def on_timer(self, _event):
@@ -121,13 +132,13 @@ class ReactiveNavigator:
         pos = self.odom.pose.pose.position
         q = self.odom.pose.pose.orientation
         heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
-        grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y))
+        grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y), scan.previous)
         goal = self.goal_direction(now)
         previous = heading if self.previous is None else self.previous
         # Without a goal the map is still evaluated (for display) toward the heading, but the
         # direction is not valid: no goal direction, no motion.
         choice = self.chooser.choose(grid.labels, heading if goal is None else goal, heading,
-                                     previous)
+                                     previous, grid.heights)
         valid = choice.valid and goal is not None
         if valid:
             self.previous = choice.direction

@@ -11,6 +11,15 @@ Admissibility (our rule, the paper has none): a sector is blocked, J = +inf, whe
     neighbours on each side is red: an obstacle right next to the robot. The neighbours count
     because the robot is wider than a sector near it (0.54 m against 0.29 m at r_2 = 1.51 m):
     an obstacle beside the centre line would hit the robot's side.
+Negative obstacles (our rule, the paper has none): the paper lets empty cells pass, so a ditch,
+whose near edge shadows the floor behind it, reads as green, white, then red far wall, and the
+robot drives in. A *drop* cell is an EMPTY cell in the innermost `negative_annuli` annuli that
+directly follows a green cell of its sector and has a non-empty cell somewhere beyond it (a
+sector with nothing beyond is a gap in the scan, not a drop). A drop stops n(i) like red, and a
+drop in the innermost `negative_blocked_annuli` annuli blocks its sector and the
+`clearance_sectors` neighbours on each side. A non-empty cell whose mean point height lies
+more than `drop_height` below the cell before it is a drop as well (the floor of a ditch seen
+from close by is flat, hence green).
 When every sector is blocked - e.g. a map that is all red - there is no valid direction and
 the robot stops instead of driving into the least bad obstacle. A map with no points at all
 (all white) blocks nothing: every sector is admissible with n = 0 and the goal decides.
@@ -19,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from andabata_navigation.labels import CELL_NONTRAVERSABLE, CELL_TRAVERSABLE
+from andabata_navigation.labels import CELL_EMPTY, CELL_NONTRAVERSABLE, CELL_TRAVERSABLE
 
 TWO_PI = 2.0 * np.pi
 
@@ -34,12 +43,39 @@ def sector_centres(num_sectors):
     return wrap_angle((np.arange(num_sectors) + 0.5) * (TWO_PI / num_sectors))
 
 
-def count_clear(labels):
-    """n(i) per sector and whether the count was stopped by a red cell.
+def drop_cells(labels, negative_annuli, heights=None, drop_height=np.inf):
+    """Cells that look like a drop-off (see the module docstring), (S, A) bool.
 
-    labels: (num_sectors, num_annuli) cell labels, annulus 0 innermost."""
+    heights: optional (S, A) mean point height per cell [m] (NaN where empty); a cell lower
+    than the cell before it by more than drop_height [m] (or than the one two before by more
+    than 1.5 drop_height) is a drop too, whatever its label: a ditch floor seen from close by
+    is flat and classified traversable."""
+    labels = np.asarray(labels)
+    empty = labels == CELL_EMPTY
+    drop = np.zeros(labels.shape, dtype=bool)
+    drop[:, 1:] = empty[:, 1:] & (labels[:, :-1] == CELL_TRAVERSABLE)
+    # Something seen farther out in the same sector: reversed cumulative "any non-empty".
+    seen_beyond = np.zeros(labels.shape, dtype=bool)
+    seen_beyond[:, :-1] = np.logical_or.accumulate(~empty[:, :0:-1], axis=1)[:, ::-1]
+    drop &= seen_beyond
+    if heights is not None and np.isfinite(drop_height):
+        h = np.asarray(heights, dtype=float)
+        with np.errstate(invalid='ignore'):   # NaN (empty) compares False
+            drop[:, 1:] |= h[:, 1:] < h[:, :-1] - drop_height
+            drop[:, 2:] |= h[:, 2:] < h[:, :-2] - 1.5 * drop_height
+    drop[:, max(int(negative_annuli), 0):] = False
+    return drop
+
+
+def count_clear(labels, stops=None):
+    """n(i) per sector and whether the count was stopped by a red (or `stops`) cell.
+
+    labels: (num_sectors, num_annuli) cell labels, annulus 0 innermost; stops: optional
+    (num_sectors, num_annuli) bool of further cells that stop the count (drops)."""
     labels = np.asarray(labels)
     red = labels == CELL_NONTRAVERSABLE
+    if stops is not None:
+        red = red | stops
     has_red = red.any(axis=1)
     first_red = np.where(has_red, red.argmax(axis=1), labels.shape[1])
     before = np.arange(labels.shape[1])[None, :] < first_red[:, None]
@@ -75,30 +111,41 @@ class Choice:
 
 class DirectionChooser:
 
-    def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, blocked_annuli=1, clearance_sectors=1):
+    def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, blocked_annuli=1, clearance_sectors=1,
+                 negative_annuli=0, negative_blocked_annuli=0, drop_height=float('inf')):
         if k3 <= 0.0 or k4 < 0.0 or k1 < 0.0 or k2 < 0.0:
             raise ValueError('gains must satisfy k1, k2, k4 >= 0 and k3 > 0 (got %r, %r, %r, %r)'
                              % (k1, k2, k3, k4))
-        if blocked_annuli < 0 or clearance_sectors < 0:
-            raise ValueError('blocked_annuli and clearance_sectors must be >= 0, got %r, %r'
-                             % (blocked_annuli, clearance_sectors))
+        if min(blocked_annuli, clearance_sectors, negative_annuli, negative_blocked_annuli) < 0:
+            raise ValueError('blocked_annuli, clearance_sectors, negative_annuli and '
+                             'negative_blocked_annuli must be >= 0, got %r, %r, %r, %r'
+                             % (blocked_annuli, clearance_sectors, negative_annuli,
+                                negative_blocked_annuli))
+        if not drop_height > 0.0:
+            raise ValueError('drop_height must be > 0 m, got %r' % (drop_height,))
+        self.drop_height = float(drop_height)
+        self.negative_annuli = int(negative_annuli)
+        self.negative_blocked_annuli = int(negative_blocked_annuli)
         self.clearance_sectors = int(clearance_sectors)
         self.k1, self.k2, self.k3, self.k4 = float(k1), float(k2), float(k3), float(k4)
         self.blocked_annuli = int(blocked_annuli)
 
-    def choose(self, labels, goal, heading, previous):
-        """Direction on a map of cell labels (num_sectors, num_annuli); angles in rad."""
+    def choose(self, labels, goal, heading, previous, heights=None):
+        """Direction on a map of cell labels (num_sectors, num_annuli); angles in rad.
+
+        heights: optional mean point height per cell [m] for the drop-off rule."""
         labels = np.asarray(labels)
         for name, value in (('goal', goal), ('heading', heading), ('previous', previous)):
             if not np.isfinite(value):
                 raise ValueError('%s direction must be finite, got %r' % (name, value))
         d = sector_centres(labels.shape[0])
-        n, has_red = count_clear(labels)
-        near_red = (labels[:, :self.blocked_annuli] == CELL_NONTRAVERSABLE).any(axis=1)
-        near_red = np.logical_or.reduce([np.roll(near_red, k) for k in
-                                         range(-self.clearance_sectors,
-                                               self.clearance_sectors + 1)])
-        blocked = ((n == 0) & has_red) | near_red
+        drop = drop_cells(labels, self.negative_annuli, heights, self.drop_height)
+        n, has_red = count_clear(labels, drop)
+        near = ((labels[:, :self.blocked_annuli] == CELL_NONTRAVERSABLE).any(axis=1)
+                | drop[:, :self.negative_blocked_annuli].any(axis=1))
+        near = np.logical_or.reduce([np.roll(near, k) for k in
+                                     range(-self.clearance_sectors, self.clearance_sectors + 1)])
+        blocked = ((n == 0) & has_red) | near
         g = goal_match(d, goal, heading, previous, self.k1, self.k2)
         t = traversability(n, self.k3, self.k4)
         j = np.where(blocked, np.inf, g / t)

@@ -38,6 +38,7 @@ class PolarMap:
     point_counts: np.ndarray
     traversable_counts: np.ndarray
     nontraversable_counts: np.ndarray
+    heights: np.ndarray = None   # mean z of each cell's classified points [m], NaN if none/2D
 
     @property
     def num_sectors(self):
@@ -95,8 +96,33 @@ class PolarMapBuilder:
         ok = (annulus >= 0) & (annulus < self.num_annuli)
         return np.where(ok, sector * self.num_annuli + annulus, -1)
 
-    def build(self, points, labels, center):
-        """Map of the points around center (x, y) [m]; labels are PointLabel constants."""
+    def build(self, points, labels, center, fallback=None):
+        """Map of the points around center (x, y) [m]; labels are PointLabel constants.
+
+        fallback: optional (points, labels) of the previous 3D scan. A cell without any point
+        of this scan takes its counts from the fallback instead (our rule, not the paper's): a
+        rotating scanner on a turning robot leaves angular gaps in a scan, and a gap read as
+        "empty" would hide an obstacle that the previous scan saw."""
+        hist, zsum = self._histogram(points, labels, center)
+        if fallback is not None:
+            unseen = hist.sum(axis=1) == 0
+            if unseen.any():
+                old_hist, old_zsum = self._histogram(fallback[0], fallback[1], center)
+                hist[unseen], zsum[unseen] = old_hist[unseen], old_zsum[unseen]
+        trav = hist[:, POINT_TRAVERSABLE]
+        nontrav = hist[:, POINT_NONTRAVERSABLE]
+        total = trav + nontrav + hist[:, POINT_INDEFINITE]
+        shape = (self.num_sectors, self.num_annuli)
+        with np.errstate(invalid='ignore', divide='ignore'):
+            heights = np.where(total > 0, zsum / total, np.nan)
+        return PolarMap(heights=heights.reshape(shape), center=(float(center[0]), float(center[1])), radii=self.radii.copy(),
+                        labels=self.label_cells(total, trav, nontrav).reshape(shape),
+                        point_counts=total.reshape(shape),
+                        traversable_counts=trav.reshape(shape),
+                        nontraversable_counts=nontrav.reshape(shape))
+
+    def _histogram(self, points, labels, center):
+        """(cells, labels) point counts and the sum of z per cell (NaN for 2D points)."""
         pts = np.asarray(points)
         lab = np.asarray(labels)
         if pts.ndim != 2 or pts.shape[1] < 2:
@@ -111,15 +137,12 @@ class PolarMapBuilder:
         # One histogram over (cell, label) pairs gives every per-cell count at once.
         hist = np.bincount(cells[keep] * _NUM_LABELS + lab[keep].astype(np.int64),
                            minlength=n_cells * _NUM_LABELS).reshape(n_cells, _NUM_LABELS)
-        trav = hist[:, POINT_TRAVERSABLE]
-        nontrav = hist[:, POINT_NONTRAVERSABLE]
-        total = trav + nontrav + hist[:, POINT_INDEFINITE]
-        shape = (self.num_sectors, self.num_annuli)
-        return PolarMap(center=(float(center[0]), float(center[1])), radii=self.radii.copy(),
-                        labels=self.label_cells(total, trav, nontrav).reshape(shape),
-                        point_counts=total.reshape(shape),
-                        traversable_counts=trav.reshape(shape),
-                        nontraversable_counts=nontrav.reshape(shape))
+        if pts.shape[1] >= 3:
+            zsum = np.bincount(cells[keep], weights=pts[keep, 2].astype(float),
+                               minlength=n_cells)
+        else:
+            zsum = np.full(n_cells, np.nan)
+        return hist, zsum
 
     def label_cells(self, total, trav, nontrav):
         """Paper rules: empty; >= 15 % nontraversable -> red; > 85 % traversable -> green;
