@@ -3,7 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from andabata_navigation.direction import (DirectionChooser, count_clear, sector_centres,
+from andabata_navigation.direction import (DirectionChooser, count_clear, drop_cells,
+                                           sector_centres,
                                            traversability, wrap_angle)
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
                                         CELL_TRAVERSABLE)
@@ -127,3 +128,69 @@ def test_non_finite_goal_raises(chooser):
 def test_bad_gains_raise():
     with pytest.raises(ValueError, match='k3'):
         DirectionChooser(k3=0.0)
+
+
+@pytest.fixture
+def nav_chooser(nav_config):
+    """The chooser with every rule of navigation.yaml, drop-offs included."""
+    c = nav_config['reactive_navigator']
+    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'],
+                            c['clearance_sectors'], c['negative_annuli'],
+                            c['negative_blocked_annuli'], c['drop_height'])
+
+
+def test_drop_is_an_empty_cell_after_green_with_something_seen_beyond():
+    labels = np.full((5, A), G)
+    labels[0] = [G, G, E, E, R, G, G, G, G]      # ditch: shadow, then its far wall -> drop at 2
+    labels[1] = [G, G, E, E, E, E, E, E, E]      # nothing beyond: a gap of the scan, no drop
+    labels[2] = [E, G, G, G, G, G, G, G, G]      # empty first cell (own shadow): no green before
+    labels[3] = [G, I, E, G, G, G, G, G, G]      # grey before the empty cell: no drop
+    labels[4] = [G, G, G, G, G, G, E, G, G]      # beyond negative_annuli: not a drop
+    drop = drop_cells(labels, negative_annuli=4)
+    assert [list(np.flatnonzero(row)) for row in drop] == [[2], [], [], [], []]
+    n, stopped = count_clear(labels, drop)
+    assert n[0] == 2 and stopped[0]              # the drop stops n(i) like red
+    assert n[4] == 8 and not stopped[4]
+    assert not drop_cells(labels, negative_annuli=0).any()   # 0 = the paper: no drops
+
+
+def test_a_step_down_in_cell_height_is_a_drop_even_when_green():
+    labels = np.full((3, A), G)
+    heights = np.zeros((3, A))
+    heights[0, 2:4] = -0.8          # ditch floor seen from close by: flat, green, 0.8 m down
+    heights[1, :] = -0.2 * np.arange(A)   # steady downhill, 0.2 m per annulus: no drop
+    heights[2, 1], heights[2, 2] = -0.25, -0.55   # 0.55 m over two annuli: a drop at 2
+    drop = drop_cells(labels, 9, heights, drop_height=0.35)
+    assert [list(np.flatnonzero(row)) for row in drop] == [[2, 3], [], [2]]
+    assert not drop_cells(labels, 9, heights).any()   # no drop_height: labels only
+
+
+def test_ditch_across_the_goal_blocks_near_sectors_and_goes_around(nav_chooser):
+    labels = np.full((S, A), G)
+    goal = sector_centres(S)[0]
+    for s in (29, 30, 31, 0, 1, 2):               # a ditch 1.5 m ahead, across the goal line
+        labels[s, 1:3] = E
+        labels[s, 3] = R
+    c = nav_chooser.choose(labels, goal, goal, goal)
+    assert c.valid
+    assert all(c.blocked[s] for s in (29, 30, 31, 0, 1, 2))
+    assert c.sector not in (29, 30, 31, 0, 1, 2)
+    # The paper's rule alone (empty never stops) would drive straight in.
+    paper = DirectionChooser().choose(labels, goal, goal, goal)
+    assert paper.sector == 0
+
+
+def test_far_drop_is_avoided_by_cost_not_blocked(nav_chooser):
+    labels = np.full((S, A), G)
+    goal = 2.0 * math.pi / S          # on the edge of sectors 0 and 1: same goal match
+    labels[0, 3] = E                  # drop at annulus 3 (3.2 m): beyond the blocking annuli
+    c = nav_chooser.choose(labels, goal, goal, goal)
+    assert not c.blocked[0] and c.n[0] == 3
+    assert c.sector == 1              # the fewer clear cells of sector 0 steer away
+
+
+def test_bad_drop_parameters_raise():
+    with pytest.raises(ValueError, match='negative_annuli'):
+        DirectionChooser(negative_annuli=-1)
+    with pytest.raises(ValueError, match='drop_height'):
+        DirectionChooser(drop_height=0.0)

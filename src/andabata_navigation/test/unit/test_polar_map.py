@@ -156,3 +156,34 @@ def test_cell_corners_shape_and_radii(builder):
     assert c.shape == (32, 9, 6, 2)
     assert np.hypot(*c[5, 3, 0]) == pytest.approx(builder.radii[3])
     assert np.hypot(*c[5, 3, -1]) == pytest.approx(builder.radii[4])
+
+
+def test_cells_unseen_by_the_scan_take_the_previous_scans_points(builder):
+    center = (0.0, 0.0)
+    now = np.array([polar(center, 5.0, 1.0), polar(center, 5.0, 2.0)])
+    before = np.array([polar(center, 5.0, 1.1), polar(center, 5.0, 3.0),
+                       polar(center, 95.0, 1.0)])
+    m = builder.build(now, np.array([POINT_TRAVERSABLE] * 2), center,
+                      fallback=(before, np.array([POINT_NONTRAVERSABLE] * 3)))
+    # Seen now: the current scan alone decides (the old red point of cell (0, 0) is ignored).
+    assert m.labels[0, 0] == CELL_TRAVERSABLE and m.point_counts[0, 0] == 1
+    assert m.labels[0, 1] == CELL_TRAVERSABLE
+    # Unseen now (a gap of the scan): the previous scan fills them.
+    assert m.labels[0, 2] == CELL_NONTRAVERSABLE and m.labels[8, 0] == CELL_NONTRAVERSABLE
+    # Unseen by both: still empty.
+    assert m.labels[16, 0] == CELL_EMPTY
+    plain = builder.build(now, np.array([POINT_TRAVERSABLE] * 2), center)
+    assert plain.labels[0, 2] == CELL_EMPTY and plain.labels[8, 0] == CELL_EMPTY
+
+
+def test_cell_heights_are_the_mean_z_of_their_points(builder):
+    center = (1.0, 2.0)
+    pts = np.array([polar(center, 5.0, 1.0, 0.1), polar(center, 5.0, 1.2, 0.3),
+                    polar(center, 5.0, 2.0, -0.8)])
+    m = builder.build(pts, np.array([POINT_TRAVERSABLE, POINT_INDEFINITE, POINT_TRAVERSABLE]),
+                      center)
+    assert m.heights[0, 0] == pytest.approx(0.2)
+    assert m.heights[0, 1] == pytest.approx(-0.8)
+    assert np.isnan(m.heights[1, 0])
+    flat = builder.build(pts[:, :2], np.array([POINT_TRAVERSABLE] * 3), center)
+    assert np.all(np.isnan(flat.heights))
