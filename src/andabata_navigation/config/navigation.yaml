@@ -55,4 +55,7 @@ waypoint_navigator:
   gps_timeout: 10.0             # [s] no valid fix this long during a mission -> abort (no_gps)
   fix_timeout: 2.0              # [s] a fix older than this gives no goal direction
   mission_timeout: 1800.0       # [s] a longer mission is aborted (timeout); 0 = none
+  no_progress_timeout: 90.0     # [s] distance to the waypoint not 1 no_progress_distance below its
+                                #     best for this long -> abort (stuck); 0 = off (not in the paper)
+  no_progress_distance: 1.0     # [m]
   rate: 5.0                     # [Hz] feedback and navigation_goal rate

@@ -4,7 +4,7 @@
 Goal direction and proximity come from gps/fix only (geodesics, geographiclib). The mission state
 goes to reactive_navigator and steering_node on `navigation_goal` (andabata_msgs/NavigationGoal)
 at ~rate, with active = a mission runs and valid = a recent GPS fix gives the goal direction.
-Results: all_reached | preempted | no_gps | timeout | rejected: <why> (the goal is aborted
+Results: all_reached | preempted | no_gps | timeout | stuck: <how long> | rejected: <why> (the goal is aborted
 before anything moves).
 """
 import math
@@ -18,9 +18,9 @@ from sensor_msgs.msg import NavSatFix, NavSatStatus
 
 from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsFeedback,
                                FollowWaypointsResult, NavigationGoal, Waypoint)
-from andabata_navigation.waypoints import (Geo, Mission, MissionError, check_geo,
-                                           check_radius_and_speed, datum_from_world,
-                                           resolve_waypoints)
+from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
+                                           check_geo, check_radius_and_speed,
+                                           datum_from_world, resolve_waypoints)
 
 FRAMES = {Waypoint.FRAME_GEOGRAPHIC: 'geo', Waypoint.FRAME_LOCAL: 'local'}
 
@@ -34,6 +34,9 @@ class WaypointNavigator:
         self.fix_timeout = float(rospy.get_param('~fix_timeout'))
         self.mission_timeout = float(rospy.get_param('~mission_timeout'))
         self.rate = float(rospy.get_param('~rate'))
+        self.no_progress_timeout = float(rospy.get_param('~no_progress_timeout'))
+        self.no_progress_distance = float(rospy.get_param('~no_progress_distance'))
+        ProgressMonitor(self.no_progress_timeout, self.no_progress_distance)  # checks them
         self.datum = self.read_datum()
         self.lock = threading.Lock()
         self.fix = None          # latest valid fix (Geo)
@@ -120,6 +123,7 @@ class WaypointNavigator:
         rospy.loginfo('mission: %d waypoints, proximity %.1f m' % (len(mission.waypoints), radius))
         start = rospy.Time.now()
         last_fix_seen = start
+        progress = ProgressMonitor(self.no_progress_timeout, self.no_progress_distance)
         self.set_state(active=True, valid=False, waypoint_index=0, speed=speed)
         rate = rospy.Rate(self.rate)
         total = len(mission.waypoints)
@@ -139,6 +143,12 @@ class WaypointNavigator:
                 distance, direction = mission.update(fix)
                 if mission.finished:
                     self.finish(self.server.set_succeeded, True, 'all_reached', total)
+                    return
+                idle = progress.update(now.to_sec(), mission.index, distance)
+                if idle is not None:
+                    self.finish(self.server.set_aborted, False,
+                                'stuck: no progress toward waypoint %d for %.0f s (best %.1f m)'
+                                % (mission.index + 1, idle, progress.best), mission.index)
                     return
                 self.set_state(active=True, valid=True, waypoint_index=mission.index,
                                direction=direction, distance=distance)

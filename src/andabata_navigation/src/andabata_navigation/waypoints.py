@@ -168,3 +168,32 @@ def datum_from_world(data):
               _number(datum['longitude'], 'datum longitude'))
     check_geo(geo.latitude, geo.longitude, 'datum')
     return geo
+
+
+class ProgressMonitor:
+    """No-progress detection (our rule, the paper has none): the mission is stuck when the
+    distance to the current waypoint has not fallen at least `min_progress` [m] below its best
+    value for `window` [s]. A reactive navigator can circle in front of a closed fence forever;
+    this ends such a mission with a reason instead of at its time limit. window 0 = off."""
+
+    def __init__(self, window, min_progress):
+        if not (math.isfinite(window) and window >= 0.0):
+            raise ValueError('no-progress window must be >= 0 s, got %r' % (window,))
+        if not (math.isfinite(min_progress) and min_progress > 0.0):
+            raise ValueError('no-progress distance must be > 0 m, got %r' % (min_progress,))
+        self.window = float(window)
+        self.min_progress = float(min_progress)
+        self.best = None
+        self.since = None
+        self.index = None
+
+    def update(self, t, index, distance):
+        """t [s], current waypoint index, distance to it [m] -> seconds without progress, or
+        None while the mission progresses (or the monitor is off)."""
+        if self.window <= 0.0 or not math.isfinite(distance):
+            return None
+        if index != self.index or distance < self.best - self.min_progress:
+            self.index, self.best, self.since = index, distance, t
+            return None
+        idle = t - self.since
+        return idle if idle > self.window else None

@@ -2,7 +2,8 @@ import math
 
 import pytest
 
-from andabata_navigation.waypoints import (Geo, Mission, MissionError, check_radius_and_speed,
+from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
+                                           check_radius_and_speed,
                                            datum_from_world,
                                            local_to_geo, parse_mission_file, range_and_direction,
                                            resolve_waypoints)
@@ -95,3 +96,25 @@ def test_datum_from_world():
         datum_from_world({'objects': []})
     with pytest.raises(MissionError, match='datum: latitude 91'):
         datum_from_world({'datum': {'latitude': 91.0, 'longitude': 0.0}})
+
+
+def test_progress_monitor_flags_a_mission_that_stops_getting_closer():
+    p = ProgressMonitor(window=90.0, min_progress=1.0)
+    assert p.update(0.0, 0, 20.0) is None
+    assert p.update(50.0, 0, 18.5) is None          # 1.5 m closer: progress, clock restarts
+    assert p.update(100.0, 0, 18.0) is None         # 0.5 m is not enough, but only 50 s
+    assert p.update(139.0, 0, 25.0) is None         # a detour: farther, still within 90 s
+    assert p.update(141.0, 0, 17.9) == pytest.approx(91.0)   # 0.6 m below best: not progress
+    assert p.update(150.0, 1, 40.0) is None         # next waypoint: starts afresh
+    assert p.update(230.0, 1, 39.5) is None
+    assert p.update(241.0, 1, 39.5) == pytest.approx(91.0)
+
+
+def test_progress_monitor_off_and_bad_values():
+    p = ProgressMonitor(window=0.0, min_progress=1.0)
+    assert p.update(0.0, 0, 5.0) is None and p.update(1e6, 0, 5.0) is None
+    assert ProgressMonitor(10.0, 1.0).update(0.0, 0, float('nan')) is None
+    with pytest.raises(ValueError, match='window'):
+        ProgressMonitor(-1.0, 1.0)
+    with pytest.raises(ValueError, match='distance'):
+        ProgressMonitor(10.0, 0.0)
