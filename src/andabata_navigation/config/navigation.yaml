@@ -32,6 +32,13 @@ reactive_navigator:
                                 #     its sector and clearance_sectors neighbours
   drop_height: 0.35             # [m] (live) a cell whose mean point height is this much below the
                                 #     cell before it (1.5x: two before) is a drop-off too
+  clearance_radius: 0.45        # [m] (live) no sector whose centre line passes this close to a red
+                                #     or drop cell (half the 0.54 m width + margin; corners 0.43 m)
+  clearance_annuli: 3           # [-] (live) ... of the innermost this-many annuli (r < 3.23 m)
+  obstacle_span: 0.3            # [m] (live) ... red counts there only if its points span this much
+                                #     height (flat ground misclassified red spans < 0.2 m)
+  overhang_height: 1.5          # [m] points higher than this above their cell's lowest point (tree
+                                #     canopy the robot passes under) do not count in that span
   fill_from_previous_scan: true # [-] cells with no point of the current scan take the previous
                                 #     scan's points (angular gaps of a scan while turning)
   t_d: 0.95                     # [s] (live) delay between the three maps of one scan, eq. (12)

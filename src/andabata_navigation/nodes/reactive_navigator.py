@@ -46,11 +46,13 @@ class ReactiveNavigator:
         self.builder = PolarMapBuilder(
             paper_radii(float(gp('tau')), int(gp('num_radii')), float(gp('max_radius'))),
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
-            float(gp('traversable_fraction')))
+            float(gp('traversable_fraction')), float(gp('overhang_height')))
         self.chooser = DirectionChooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
                                         gp('blocked_annuli'), gp('clearance_sectors'),
                                         gp('negative_annuli'), gp('negative_blocked_annuli'),
-                                        gp('drop_height'))
+                                        gp('drop_height'), gp('clearance_radius'),
+                                        gp('clearance_annuli'), self.builder.radii,
+                                        gp('obstacle_span'))
         self.fill_from_previous = bool(gp('fill_from_previous_scan'))
         self.last_scan = None
         self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
@@ -78,7 +80,9 @@ class ReactiveNavigator:
             self.chooser = DirectionChooser(config.k1, config.k2, config.k3, config.k4,
                                             config.blocked_annuli, config.clearance_sectors,
                                             config.negative_annuli,
-                                            config.negative_blocked_annuli, config.drop_height)
+                                            config.negative_blocked_annuli, config.drop_height,
+                                            config.clearance_radius, config.clearance_annuli,
+                                            self.builder.radii, config.obstacle_span)
             self.schedule.t_d = config.t_d
         return config
 
@@ -138,7 +142,7 @@ class ReactiveNavigator:
         # Without a goal the map is still evaluated (for display) toward the heading, but the
         # direction is not valid: no goal direction, no motion.
         choice = self.chooser.choose(grid.labels, heading if goal is None else goal, heading,
-                                     previous, grid.heights)
+                                     previous, grid.heights, grid.spans)
         valid = choice.valid and goal is not None
         if valid:
             self.previous = choice.direction

@@ -20,6 +20,11 @@ drop in the innermost `negative_blocked_annuli` annuli blocks its sector and the
 `clearance_sectors` neighbours on each side. A non-empty cell whose mean point height lies
 more than `drop_height` below the cell before it is a drop as well (the floor of a ditch seen
 from close by is flat, hence green).
+Clearance (ours): a sector is also blocked when its centre line passes within
+`clearance_radius` of a red or drop cell of the innermost `clearance_annuli` annuli. Red counts
+there only when its points span at least `obstacle_span` in height: the classifier labels
+12-19 % of flat-ground points at 2.3-4.2 m nontraversable, so 28-35 % of those cells are red on
+flat ground, while a rock, trunk or fence stands tall.
 When every sector is blocked - e.g. a map that is all red - there is no valid direction and
 the robot stops instead of driving into the least bad obstacle. A map with no points at all
 (all white) blocks nothing: every sector is admissible with n = 0 and the goal decides.
@@ -112,7 +117,8 @@ class Choice:
 class DirectionChooser:
 
     def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, blocked_annuli=1, clearance_sectors=1,
-                 negative_annuli=0, negative_blocked_annuli=0, drop_height=float('inf')):
+                 negative_annuli=0, negative_blocked_annuli=0, drop_height=float('inf'),
+                 clearance_radius=0.0, clearance_annuli=0, radii=None, obstacle_span=0.0):
         if k3 <= 0.0 or k4 < 0.0 or k1 < 0.0 or k2 < 0.0:
             raise ValueError('gains must satisfy k1, k2, k4 >= 0 and k3 > 0 (got %r, %r, %r, %r)'
                              % (k1, k2, k3, k4))
@@ -123,6 +129,20 @@ class DirectionChooser:
                                 negative_blocked_annuli))
         if not drop_height > 0.0:
             raise ValueError('drop_height must be > 0 m, got %r' % (drop_height,))
+        if not clearance_radius >= 0.0 or clearance_annuli < 0:
+            raise ValueError('clearance_radius must be >= 0 m and clearance_annuli >= 0, got '
+                             '%r, %r' % (clearance_radius, clearance_annuli))
+        if clearance_radius > 0.0 and clearance_annuli > 0:
+            if radii is None or len(radii) < 2:
+                raise ValueError('clearance_radius needs the map radii')
+            self.inner_radii = np.asarray(radii, dtype=float)[:-1]
+        else:
+            self.inner_radii = None
+        if not obstacle_span >= 0.0:
+            raise ValueError('obstacle_span must be >= 0 m, got %r' % (obstacle_span,))
+        self.obstacle_span = float(obstacle_span)
+        self.clearance_radius = float(clearance_radius)
+        self.clearance_annuli = int(clearance_annuli)
         self.drop_height = float(drop_height)
         self.negative_annuli = int(negative_annuli)
         self.negative_blocked_annuli = int(negative_blocked_annuli)
@@ -130,10 +150,12 @@ class DirectionChooser:
         self.k1, self.k2, self.k3, self.k4 = float(k1), float(k2), float(k3), float(k4)
         self.blocked_annuli = int(blocked_annuli)
 
-    def choose(self, labels, goal, heading, previous, heights=None):
+    def choose(self, labels, goal, heading, previous, heights=None, spans=None):
         """Direction on a map of cell labels (num_sectors, num_annuli); angles in rad.
 
-        heights: optional mean point height per cell [m] for the drop-off rule."""
+        heights: optional mean point height per cell [m] for the drop-off rule; spans:
+        optional height span per cell [m]: only red cells spanning at least obstacle_span
+        count for the clearance rule."""
         labels = np.asarray(labels)
         for name, value in (('goal', goal), ('heading', heading), ('previous', previous)):
             if not np.isfinite(value):
@@ -145,7 +167,11 @@ class DirectionChooser:
                 | drop[:, :self.negative_blocked_annuli].any(axis=1))
         near = np.logical_or.reduce([np.roll(near, k) for k in
                                      range(-self.clearance_sectors, self.clearance_sectors + 1)])
-        blocked = ((n == 0) & has_red) | near
+        tall = labels == CELL_NONTRAVERSABLE
+        if spans is not None and self.obstacle_span > 0.0:
+            with np.errstate(invalid='ignore'):
+                tall &= np.asarray(spans) >= self.obstacle_span
+        blocked = ((n == 0) & has_red) | near | self.too_close(tall, drop)
         g = goal_match(d, goal, heading, previous, self.k1, self.k2)
         t = traversability(n, self.k3, self.k4)
         j = np.where(blocked, np.inf, g / t)
@@ -153,3 +179,26 @@ class DirectionChooser:
             return Choice(False, -1, float(wrap_angle(previous)), g, t, j, n, blocked)
         best = int(np.argmin(j))
         return Choice(True, best, float(d[best]), g, t, j, n, blocked)
+
+    def too_close(self, red, drop):
+        """Sectors whose centre line passes within clearance_radius [m] of a red or drop cell
+        of the innermost clearance_annuli annuli (our rule): a robot 0.54 m wide, whose
+        corners swing out to 0.43 m when it turns, needs more room beside an obstacle than one
+        sector; the cells' nearest edge counts (for a drop, the edge of the green cell before
+        it, where the ground may already fall away)."""
+        num_sectors = red.shape[0]
+        if self.inner_radii is None:
+            return np.zeros(num_sectors, dtype=bool)
+        k = min(self.clearance_annuli, red.shape[1], self.inner_radii.size)
+        radius = np.where(drop[:, :k], self.inner_radii[np.maximum(np.arange(k) - 1, 0)],
+                          np.where(red[:, :k], self.inner_radii[:k], np.inf))
+        nearest = radius.min(axis=1)                       # per obstacle sector [m]
+        if not np.isfinite(nearest).any():
+            return np.zeros(num_sectors, dtype=bool)
+        # Angle off the obstacle cell's edge within which a centre line passes too close.
+        reach = np.arcsin(np.minimum(1.0, self.clearance_radius / nearest))
+        width = TWO_PI / num_sectors
+        idx = np.arange(num_sectors)
+        apart = np.abs(wrap_angle((idx[:, None] - idx[None, :]) * width))   # [i, j]
+        off_edge = np.maximum(apart - 0.5 * width, 0.0)
+        return (off_edge < reach[None, :]).any(axis=1)

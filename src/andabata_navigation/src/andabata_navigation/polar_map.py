@@ -39,6 +39,8 @@ class PolarMap:
     traversable_counts: np.ndarray
     nontraversable_counts: np.ndarray
     heights: np.ndarray = None   # mean z of each cell's classified points [m], NaN if none/2D
+    spans: np.ndarray = None     # max - min z of each cell's classified points [m], NaN idem;
+    #                              points > overhang_height above the lowest are left out
 
     @property
     def num_sectors(self):
@@ -57,7 +59,7 @@ class PolarMapBuilder:
     """Builds polar maps from classified points (x, y[, z]) and PointLabel labels."""
 
     def __init__(self, radii, num_sectors=32, nontraversable_fraction=0.15,
-                 traversable_fraction=0.85):
+                 traversable_fraction=0.85, overhang_height=1.5):
         radii = np.asarray(radii, dtype=float)
         if radii.ndim != 1 or radii.size < 2 or np.any(np.diff(radii) <= 0) or radii[0] <= 0:
             raise ValueError('radii must be positive and strictly increasing, got %r' % (radii,))
@@ -66,6 +68,9 @@ class PolarMapBuilder:
         if not 0.0 < nontraversable_fraction <= 1.0 or not 0.0 <= traversable_fraction < 1.0:
             raise ValueError('fractions must lie in (0, 1]: %r, %r'
                              % (nontraversable_fraction, traversable_fraction))
+        if not overhang_height > 0.0:
+            raise ValueError('overhang_height must be > 0 m, got %r' % (overhang_height,))
+        self.overhang_height = float(overhang_height)
         self.radii = radii
         self.num_sectors = int(num_sectors)
         self.num_annuli = radii.size - 1
@@ -103,26 +108,28 @@ class PolarMapBuilder:
         of this scan takes its counts from the fallback instead (our rule, not the paper's): a
         rotating scanner on a turning robot leaves angular gaps in a scan, and a gap read as
         "empty" would hide an obstacle that the previous scan saw."""
-        hist, zsum = self._histogram(points, labels, center)
+        hist, zsum, span = self._histogram(points, labels, center)
         if fallback is not None:
             unseen = hist.sum(axis=1) == 0
             if unseen.any():
-                old_hist, old_zsum = self._histogram(fallback[0], fallback[1], center)
-                hist[unseen], zsum[unseen] = old_hist[unseen], old_zsum[unseen]
+                old = self._histogram(fallback[0], fallback[1], center)
+                hist[unseen], zsum[unseen], span[unseen] = (a[unseen] for a in old)
         trav = hist[:, POINT_TRAVERSABLE]
         nontrav = hist[:, POINT_NONTRAVERSABLE]
         total = trav + nontrav + hist[:, POINT_INDEFINITE]
         shape = (self.num_sectors, self.num_annuli)
         with np.errstate(invalid='ignore', divide='ignore'):
             heights = np.where(total > 0, zsum / total, np.nan)
-        return PolarMap(heights=heights.reshape(shape), center=(float(center[0]), float(center[1])), radii=self.radii.copy(),
+        return PolarMap(heights=heights.reshape(shape), spans=span.reshape(shape),
+                        center=(float(center[0]), float(center[1])), radii=self.radii.copy(),
                         labels=self.label_cells(total, trav, nontrav).reshape(shape),
                         point_counts=total.reshape(shape),
                         traversable_counts=trav.reshape(shape),
                         nontraversable_counts=nontrav.reshape(shape))
 
     def _histogram(self, points, labels, center):
-        """(cells, labels) point counts and the sum of z per cell (NaN for 2D points)."""
+        """(cells, labels) point counts, sum of z and z span (max - min) per cell; NaN z
+        for 2D points, NaN span for empty cells."""
         pts = np.asarray(points)
         lab = np.asarray(labels)
         if pts.ndim != 2 or pts.shape[1] < 2:
@@ -138,11 +145,21 @@ class PolarMapBuilder:
         hist = np.bincount(cells[keep] * _NUM_LABELS + lab[keep].astype(np.int64),
                            minlength=n_cells * _NUM_LABELS).reshape(n_cells, _NUM_LABELS)
         if pts.shape[1] >= 3:
-            zsum = np.bincount(cells[keep], weights=pts[keep, 2].astype(float),
-                               minlength=n_cells)
+            z = pts[keep, 2].astype(float)
+            zsum = np.bincount(cells[keep], weights=z, minlength=n_cells)
+            zmax = np.full(n_cells, -np.inf)
+            zmin = np.full(n_cells, np.inf)
+            np.minimum.at(zmin, cells[keep], z)
+            # Points higher than overhang_height above the cell's lowest one (a canopy the
+            # robot drives under) do not widen the span.
+            low = z <= zmin[cells[keep]] + self.overhang_height
+            np.maximum.at(zmax, cells[keep][low], z[low])
+            with np.errstate(invalid='ignore'):
+                span = np.where(np.isfinite(zmax), zmax - zmin, np.nan)
         else:
             zsum = np.full(n_cells, np.nan)
-        return hist, zsum
+            span = np.full(n_cells, np.nan)
+        return hist, zsum, span
 
     def label_cells(self, total, trav, nontrav):
         """Paper rules: empty; >= 15 % nontraversable -> red; > 85 % traversable -> green;
