@@ -5,8 +5,8 @@ SHELL := /bin/bash
 WS := $(CURDIR)
 PY := $(WS)/.venv/bin/python3
 JOBS ?= 2
-# ON also registers the closed-loop mission rostests (make test-missions).
-MISSION_TESTS ?= OFF
+# OFF leaves the closed-loop mission rostests out of make test (make test-missions runs them alone).
+MISSION_TESTS ?= ON
 # ROS must reach its own XML-RPC servers even where the host name does not resolve.
 export ROS_HOSTNAME ?= localhost
 export ROS_MASTER_URI ?= http://localhost:11311
@@ -35,7 +35,7 @@ test: build
 	$(ROS) && source devel/setup.bash && $(CATKIN) run_tests -j1 -l1
 	$(ROS) && source devel/setup.bash && catkin_test_results build/test_results
 
-# The closed-loop mission rostests alone (not yet reliable enough for make test).
+# The closed-loop mission rostests (and the other rostests of andabata_bringup) alone.
 test-missions: MISSION_TESTS = ON
 test-missions: build
 	rm -rf build/test_results/andabata_bringup

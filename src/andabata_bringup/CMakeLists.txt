@@ -30,10 +30,9 @@ if(CATKIN_ENABLE_TESTING)
   # Whole missions through run_mission (each on its own master, synchronous sim, sim time).
   add_rostest(test/run_mission_robustness.test)
   add_rostest(test/playback.test)
-  # Closed-loop outcomes (goal behind a rock, ditch crossing, closed fence). Not yet reliable: the
-  # robot still enters ditches and touches thin fences (see README), so they run only on request,
-  # `make test-missions`, until the navigation handles them.
-  option(ANDABATA_MISSION_TESTS "register the closed-loop mission rostests" OFF)
+  # Closed-loop outcomes (goal behind a rock, ditch crossing, closed fence), ~1-2 min each.
+  # -DANDABATA_MISSION_TESTS=OFF (make MISSION_TESTS=OFF test) leaves them out.
+  option(ANDABATA_MISSION_TESTS "register the closed-loop mission rostests" ON)
   if(ANDABATA_MISSION_TESTS)
     add_rostest(test/short_mission.test)
     add_rostest(test/ditch_mission.test)

@@ -133,10 +133,14 @@ def test_bad_gains_raise():
 @pytest.fixture
 def nav_chooser(nav_config):
     """The chooser with every rule of navigation.yaml, drop-offs included."""
+    from andabata_navigation.polar_map import paper_radii
     c = nav_config['reactive_navigator']
     return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'],
                             c['clearance_sectors'], c['negative_annuli'],
-                            c['negative_blocked_annuli'], c['drop_height'])
+                            c['negative_blocked_annuli'], c['drop_height'],
+                            c['clearance_radius'], c['clearance_annuli'],
+                            paper_radii(c['tau'], c['num_radii'], c['max_radius']),
+                            c['obstacle_span'])
 
 
 def test_drop_is_an_empty_cell_after_green_with_something_seen_beyond():
@@ -194,3 +198,51 @@ def test_bad_drop_parameters_raise():
         DirectionChooser(negative_annuli=-1)
     with pytest.raises(ValueError, match='drop_height'):
         DirectionChooser(drop_height=0.0)
+
+
+def clearance_chooser(**kw):
+    from andabata_navigation.polar_map import paper_radii
+    args = dict(blocked_annuli=0, clearance_sectors=0, clearance_radius=0.45, clearance_annuli=3,
+                radii=paper_radii())
+    args.update(kw)
+    return DirectionChooser(**args)
+
+
+def test_clearance_blocks_centre_lines_passing_too_close_to_a_near_obstacle():
+    c = clearance_chooser()
+    blocked = []
+    for annulus in range(4):
+        labels = np.full((S, A), G)
+        labels[8, annulus] = R
+        blocked.append(list(np.flatnonzero(c.choose(labels, 0.0, 0.0, 0.0).blocked)))
+    # r = 0.73 m: centre lines within asin(0.45 / 0.73) = 38 deg of the cell's edge pass too close;
+    # 1.51 m: 17 deg; 2.34 m: 11 deg; annulus 3 is beyond clearance_annuli.
+    assert blocked == [list(range(5, 12)), list(range(6, 11)), [7, 8, 9], []]
+
+
+def test_clearance_ignores_flat_red_and_counts_drops_from_the_green_cell_before():
+    c = clearance_chooser(obstacle_span=0.3)
+    labels = np.full((S, A), G)
+    labels[8, 1] = R
+    spans = np.full((S, A), 0.1)
+    # Misclassified flat ground (span 0.1 m): n stops there, but nothing is blocked.
+    ch = c.choose(labels, 0.0, 0.0, 0.0, spans=spans)
+    assert not ch.blocked.any() and ch.n[8] == 1
+    spans[8, 1] = 0.8                                   # a rock: tall
+    assert list(np.flatnonzero(c.choose(labels, 0.0, 0.0, 0.0, spans=spans).blocked)) == \
+        list(range(6, 11))
+    # A drop at annulus 2 is judged from r_2 = 1.51 m (its green cell before may hold the edge).
+    labels = np.full((S, A), G)
+    labels[8, 2], labels[8, 3] = E, R
+    drop_only = clearance_chooser(negative_annuli=4)
+    assert list(np.flatnonzero(drop_only.choose(labels, 0.0, 0.0, 0.0).blocked)) == \
+        list(range(6, 11))
+
+
+def test_clearance_needs_radii_and_sane_values():
+    with pytest.raises(ValueError, match='radii'):
+        DirectionChooser(clearance_radius=0.45, clearance_annuli=3)
+    with pytest.raises(ValueError, match='clearance_radius'):
+        clearance_chooser(clearance_radius=-1.0)
+    with pytest.raises(ValueError, match='obstacle_span'):
+        clearance_chooser(obstacle_span=-0.1)

@@ -16,7 +16,7 @@ def builder(nav_config):
     c = nav_config['reactive_navigator']
     return PolarMapBuilder(paper_radii(c['tau'], c['num_radii'], c['max_radius']),
                            c['num_sectors'], c['nontraversable_fraction'],
-                           c['traversable_fraction'])
+                           c['traversable_fraction'], c['overhang_height'])
 
 
 def polar(center, bearing_deg, rng, z=0.0):
@@ -187,3 +187,17 @@ def test_cell_heights_are_the_mean_z_of_their_points(builder):
     assert np.isnan(m.heights[1, 0])
     flat = builder.build(pts[:, :2], np.array([POINT_TRAVERSABLE] * 3), center)
     assert np.all(np.isnan(flat.heights))
+
+
+def test_cell_span_leaves_out_an_overhanging_canopy(builder):
+    center = (0.0, 0.0)
+    pts = np.array([polar(center, 5.0, 1.0, 0.0), polar(center, 5.0, 1.1, 0.6),   # rock face
+                    polar(center, 5.0, 1.2, 4.5),                                  # canopy
+                    polar(center, 95.0, 1.0, 4.4), polar(center, 95.0, 1.1, 4.9)])  # canopy only
+    m = builder.build(pts, np.array([POINT_NONTRAVERSABLE] * 5), center)
+    assert builder.overhang_height == pytest.approx(1.5)
+    assert m.spans[0, 0] == pytest.approx(0.6)      # not 4.5: the canopy does not count
+    assert m.spans[8, 0] == pytest.approx(0.5)
+    assert np.isnan(m.spans[16, 0])
+    with pytest.raises(ValueError, match='overhang'):
+        PolarMapBuilder(builder.radii, overhang_height=0.0)
