@@ -53,6 +53,8 @@ steering_node:
   map_timeout: 6.6              # [s] (live) newest map older than this -> stop (2 t_s, t_s = 3.3 s)
   imu_timeout: 0.2              # [s] (live) imu/data silent this long -> stop
   goal_timeout: 2.0             # [s] (live) navigation_goal older than this -> stop
+  slow_turns: true              # [-] (live) v = v_sp max(0, cos(heading error)): turn before driving
+                                #     (not in the paper, eq. 11 keeps v = v_sp)
   watchdog_rate: 10.0           # [Hz] checks for a silent IMU (commands follow imu/data)
 
 waypoint_navigator:

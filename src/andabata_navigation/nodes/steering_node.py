@@ -23,7 +23,8 @@ class SteeringNode:
 
     def __init__(self):
         params = SteeringParams(*(float(rospy.get_param('~' + k)) for k in
-                                  ('v_sp', 'g', 'map_timeout', 'imu_timeout', 'goal_timeout')))
+                                  ('v_sp', 'g', 'map_timeout', 'imu_timeout', 'goal_timeout')),
+                                slow_turns=bool(rospy.get_param('~slow_turns')))
         self.steering = Steering(float(rospy.get_param('robot/y_icr')),
                                  float(rospy.get_param('robot/v_max')), params)
         self.lock = threading.Lock()
@@ -42,6 +43,7 @@ class SteeringNode:
             p.v_sp, p.g = config.v_sp, config.g
             p.map_timeout, p.imu_timeout = config.map_timeout, config.imu_timeout
             p.goal_timeout = config.goal_timeout
+            p.slow_turns = config.slow_turns
         return config
 
     def on_direction(self, msg):

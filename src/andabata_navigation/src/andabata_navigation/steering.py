@@ -3,6 +3,10 @@
 At each compass update: omega = g * delta toward the chosen direction, v = v_sp, then the
 saturation of eqs. (5)-(6): when a tread setpoint v_sp -/+ y_icr * omega exceeds v_max, both
 v and omega are divided by e = (|v| + y_icr |omega|) / v_max, which keeps the turning radius.
+
+Turning slowdown (ours, `slow_turns`): v = v_sp max(0, cos delta). With the paper's constant v
+a new direction far from the heading makes the robot drive a wide arc, and near an obstacle the
+arc sweeps its corner into it; this way it turns (almost) in place first.
 """
 import math
 from dataclasses import dataclass
@@ -34,6 +38,7 @@ class SteeringParams:
     map_timeout: float = 6.6   # [s]
     imu_timeout: float = 0.2   # [s]
     goal_timeout: float = 2.0  # [s]
+    slow_turns: bool = False   # v scaled by max(0, cos delta)
 
 
 class Steering:
@@ -85,6 +90,9 @@ class Steering:
         if reason is not None or not math.isfinite(heading):
             return 0.0, 0.0, reason or STOP_IMU_SILENT
         v = self.mission_speed or self.params.v_sp
-        omega = self.params.g * wrap_angle(self.direction - heading)
+        delta = wrap_angle(self.direction - heading)
+        omega = self.params.g * delta
+        if self.params.slow_turns:
+            v *= max(0.0, math.cos(delta))
         v, omega = saturate(v, omega, self.y_icr, self.v_max)
         return v, omega, DRIVING

@@ -85,3 +85,17 @@ def test_zero_when_goal_stale_or_direction_invalid(robot, params):
     s = driving(robot, params)
     s.set_direction(False, 0.0, 10.0)
     assert s.on_imu(10.02, 1.0) == (0.0, 0.0, st.STOP_NO_DIRECTION)
+
+
+def test_slow_turns_scales_v_by_the_cosine_of_the_heading_error(robot, nav_config, params):
+    assert nav_config['steering_node']['slow_turns'] is True
+    params.slow_turns = True
+    s = driving(robot, params, direction=0.5)
+    v, w, reason = s.on_imu(10.01, 0.0)
+    v0, w0 = saturate(params.v_sp * math.cos(0.5), params.g * 0.5, robot['y_icr'],
+                      robot['v_max'])
+    assert reason == st.DRIVING and v == pytest.approx(v0) and w == pytest.approx(w0)
+    v, w, _ = driving(robot, params, direction=2.5).on_imu(10.01, 0.0)   # behind: turn in place
+    assert v == 0.0 and w > 0.0
+    v, _, _ = driving(robot, params, direction=0.0).on_imu(10.01, 0.0)   # straight on: v_sp
+    assert v == pytest.approx(params.v_sp)
