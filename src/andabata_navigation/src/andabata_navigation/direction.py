@@ -14,8 +14,8 @@ Admissibility (our rule, the paper has none): a sector is blocked, J = +inf, whe
 Negative obstacles (our rule, the paper has none): the paper lets empty cells pass, so a ditch,
 whose near edge shadows the floor behind it, reads as green, white, then red far wall, and the
 robot drives in. A *drop* cell is an EMPTY cell in the innermost `negative_annuli` annuli that
-directly follows a green cell of its sector and has a non-empty cell somewhere beyond it (a
-sector with nothing beyond is a gap in the scan, not a drop). A drop stops n(i) like red, and a
+directly follows a green cell of its sector and whose first non-empty cell beyond is red or grey
+(a ditch's far wall; nothing or green ground beyond is a gap or blind spot of the scan). A drop stops n(i) like red, and a
 drop in the innermost `negative_blocked_annuli` annuli blocks its sector and the
 `clearance_sectors` neighbours on each side. A non-empty cell whose mean point height lies
 more than `drop_height` below the cell before it is a drop as well (the floor of a ditch seen
@@ -59,10 +59,14 @@ def drop_cells(labels, negative_annuli, heights=None, drop_height=np.inf):
     empty = labels == CELL_EMPTY
     drop = np.zeros(labels.shape, dtype=bool)
     drop[:, 1:] = empty[:, 1:] & (labels[:, :-1] == CELL_TRAVERSABLE)
-    # Something seen farther out in the same sector: reversed cumulative "any non-empty".
-    seen_beyond = np.zeros(labels.shape, dtype=bool)
-    seen_beyond[:, :-1] = np.logical_or.accumulate(~empty[:, :0:-1], axis=1)[:, ::-1]
-    drop &= seen_beyond
+    # The first cell seen farther out in the same sector must not be green: a ditch ends in its
+    # far wall; ground seen beyond a gap is a blind spot of the scanner, not a drop.
+    beyond = np.full(labels.shape, CELL_EMPTY, dtype=labels.dtype)
+    nxt = np.full(labels.shape[0], CELL_EMPTY, dtype=labels.dtype)
+    for a in range(labels.shape[1] - 1, 0, -1):
+        nxt = np.where(empty[:, a], nxt, labels[:, a])
+        beyond[:, a - 1] = nxt
+    drop &= (beyond != CELL_EMPTY) & (beyond != CELL_TRAVERSABLE)
     if heights is not None and np.isfinite(drop_height):
         h = np.asarray(heights, dtype=float)
         with np.errstate(invalid='ignore'):   # NaN (empty) compares False

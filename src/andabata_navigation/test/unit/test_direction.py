@@ -152,6 +152,10 @@ def test_drop_is_an_empty_cell_after_green_with_something_seen_beyond():
     labels[4] = [G, G, G, G, G, G, E, G, G]      # beyond negative_annuli: not a drop
     drop = drop_cells(labels, negative_annuli=4)
     assert [list(np.flatnonzero(row)) for row in drop] == [[2], [], [], [], []]
+    # Ground right after the gap: a blind spot of the scanner on an upslope, not a drop;
+    # grey beyond counts like the red far wall.
+    gaps = np.array([[G, E, G, G, G, G, G, G, G], [G, E, E, I, G, G, G, G, G]])
+    assert [list(np.flatnonzero(row)) for row in drop_cells(gaps, 4)] == [[], [1]]
     n, stopped = count_clear(labels, drop)
     assert n[0] == 2 and stopped[0]              # the drop stops n(i) like red
     assert n[4] == 8 and not stopped[4]
@@ -188,6 +192,7 @@ def test_far_drop_is_avoided_by_cost_not_blocked(nav_chooser):
     labels = np.full((S, A), G)
     goal = 2.0 * math.pi / S          # on the edge of sectors 0 and 1: same goal match
     labels[0, 3] = E                  # drop at annulus 3 (3.2 m): beyond the blocking annuli
+    labels[0, 4] = R                  # ... the ditch's far wall
     c = nav_chooser.choose(labels, goal, goal, goal)
     assert not c.blocked[0] and c.n[0] == 3
     assert c.sector == 1              # the fewer clear cells of sector 0 steer away
