@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """steering_node's watchdogs zero cmd_vel: IMU silent, stale map, no mission, no GPS direction."""
+import math
 import os
 import sys
 import unittest
@@ -81,7 +82,9 @@ class Watchdogs(unittest.TestCase):
         client = Client('steering_node', timeout=30)
         client.update_configuration({'v_sp': 0.2})
         c = self.last_cmd_after(0.5)
-        self.assertAlmostEqual(c.linear.x, 0.2)
+        # Heading 0, direction 0.3 rad: slow_turns scales v by cos(0.3).
+        slow = rospy.get_param('/steering_node/slow_turns')
+        self.assertAlmostEqual(c.linear.x, 0.2 * (math.cos(0.3) if slow else 1.0), places=3)
 
 
 if __name__ == '__main__':
