@@ -24,6 +24,23 @@ reactive_navigator:
   k4: 0.3                       # [-] (live) weight of the neighbours' clear cells, eq. (10)
   blocked_annuli: 1             # [-] (live) a red cell in the innermost this-many annuli blocks a sector
   clearance_sectors: 1          # [-] (live) ... and this many neighbours on each side (robot width)
+  # Departures from the paper (README.md, "Departures from the paper"):
+  negative_annuli: 4            # [-] (live) empty cell right after a green one, with points beyond,
+                                #     within this many innermost annuli (r < 4.18 m) -> drop-off,
+                                #     stops n(i) like red; 0 = paper (empty never stops)
+  negative_blocked_annuli: 3    # [-] (live) a drop-off within this many annuli (r < 3.23 m) blocks
+                                #     its sector and clearance_sectors neighbours
+  drop_height: 0.35             # [m] (live) a cell whose mean point height is this much below the
+                                #     cell before it (1.5x: two before) is a drop-off too
+  clearance_radius: 0.45        # [m] (live) no sector whose centre line passes this close to a red
+                                #     or drop cell (half the 0.54 m width + margin; corners 0.43 m)
+  clearance_annuli: 3           # [-] (live) ... of the innermost this-many annuli (r < 3.23 m)
+  obstacle_span: 0.3            # [m] (live) ... red counts there only if its points span this much
+                                #     height (flat ground misclassified red spans < 0.2 m)
+  overhang_height: 1.5          # [m] points higher than this above their cell's lowest point (tree
+                                #     canopy the robot passes under) do not count in that span
+  fill_from_previous_scan: true # [-] cells with no point of the current scan take the previous
+                                #     scan's points (angular gaps of a scan while turning)
   t_d: 0.95                     # [s] (live) delay between the three maps of one scan, eq. (12)
   maps_per_scan: 3              # [-]
   goal_timeout: 2.0             # [s] navigation_goal older than this -> no goal direction
@@ -36,6 +53,8 @@ steering_node:
   map_timeout: 6.6              # [s] (live) newest map older than this -> stop (2 t_s, t_s = 3.3 s)
   imu_timeout: 0.2              # [s] (live) imu/data silent this long -> stop
   goal_timeout: 2.0             # [s] (live) navigation_goal older than this -> stop
+  slow_turns: true              # [-] (live) v = v_sp max(0, cos(heading error)): turn before driving
+                                #     (not in the paper, eq. 11 keeps v = v_sp)
   watchdog_rate: 10.0           # [Hz] checks for a silent IMU (commands follow imu/data)
 
 waypoint_navigator:
@@ -45,4 +64,7 @@ waypoint_navigator:
   gps_timeout: 10.0             # [s] no valid fix this long during a mission -> abort (no_gps)
   fix_timeout: 2.0              # [s] a fix older than this gives no goal direction
   mission_timeout: 1800.0       # [s] a longer mission is aborted (timeout); 0 = none
+  no_progress_timeout: 90.0     # [s] distance to the waypoint not 1 no_progress_distance below its
+                                #     best for this long -> abort (stuck); 0 = off (not in the paper)
+  no_progress_distance: 1.0     # [m]
   rate: 5.0                     # [Hz] feedback and navigation_goal rate

@@ -16,7 +16,7 @@ def builder(nav_config):
     c = nav_config['reactive_navigator']
     return PolarMapBuilder(paper_radii(c['tau'], c['num_radii'], c['max_radius']),
                            c['num_sectors'], c['nontraversable_fraction'],
-                           c['traversable_fraction'])
+                           c['traversable_fraction'], c['overhang_height'])
 
 
 def polar(center, bearing_deg, rng, z=0.0):
@@ -156,3 +156,48 @@ def test_cell_corners_shape_and_radii(builder):
     assert c.shape == (32, 9, 6, 2)
     assert np.hypot(*c[5, 3, 0]) == pytest.approx(builder.radii[3])
     assert np.hypot(*c[5, 3, -1]) == pytest.approx(builder.radii[4])
+
+
+def test_cells_unseen_by_the_scan_take_the_previous_scans_points(builder):
+    center = (0.0, 0.0)
+    now = np.array([polar(center, 5.0, 1.0), polar(center, 5.0, 2.0)])
+    before = np.array([polar(center, 5.0, 1.1), polar(center, 5.0, 3.0),
+                       polar(center, 95.0, 1.0)])
+    m = builder.build(now, np.array([POINT_TRAVERSABLE] * 2), center,
+                      fallback=(before, np.array([POINT_NONTRAVERSABLE] * 3)))
+    # Seen now: the current scan alone decides (the old red point of cell (0, 0) is ignored).
+    assert m.labels[0, 0] == CELL_TRAVERSABLE and m.point_counts[0, 0] == 1
+    assert m.labels[0, 1] == CELL_TRAVERSABLE
+    # Unseen now (a gap of the scan): the previous scan fills them.
+    assert m.labels[0, 2] == CELL_NONTRAVERSABLE and m.labels[8, 0] == CELL_NONTRAVERSABLE
+    # Unseen by both: still empty.
+    assert m.labels[16, 0] == CELL_EMPTY
+    plain = builder.build(now, np.array([POINT_TRAVERSABLE] * 2), center)
+    assert plain.labels[0, 2] == CELL_EMPTY and plain.labels[8, 0] == CELL_EMPTY
+
+
+def test_cell_heights_are_the_mean_z_of_their_points(builder):
+    center = (1.0, 2.0)
+    pts = np.array([polar(center, 5.0, 1.0, 0.1), polar(center, 5.0, 1.2, 0.3),
+                    polar(center, 5.0, 2.0, -0.8)])
+    m = builder.build(pts, np.array([POINT_TRAVERSABLE, POINT_INDEFINITE, POINT_TRAVERSABLE]),
+                      center)
+    assert m.heights[0, 0] == pytest.approx(0.2)
+    assert m.heights[0, 1] == pytest.approx(-0.8)
+    assert np.isnan(m.heights[1, 0])
+    flat = builder.build(pts[:, :2], np.array([POINT_TRAVERSABLE] * 3), center)
+    assert np.all(np.isnan(flat.heights))
+
+
+def test_cell_span_leaves_out_an_overhanging_canopy(builder):
+    center = (0.0, 0.0)
+    pts = np.array([polar(center, 5.0, 1.0, 0.0), polar(center, 5.0, 1.1, 0.6),   # rock face
+                    polar(center, 5.0, 1.2, 4.5),                                  # canopy
+                    polar(center, 95.0, 1.0, 4.4), polar(center, 95.0, 1.1, 4.9)])  # canopy only
+    m = builder.build(pts, np.array([POINT_NONTRAVERSABLE] * 5), center)
+    assert builder.overhang_height == pytest.approx(1.5)
+    assert m.spans[0, 0] == pytest.approx(0.6)      # not 4.5: the canopy does not count
+    assert m.spans[8, 0] == pytest.approx(0.5)
+    assert np.isnan(m.spans[16, 0])
+    with pytest.raises(ValueError, match='overhang'):
+        PolarMapBuilder(builder.radii, overhang_height=0.0)
