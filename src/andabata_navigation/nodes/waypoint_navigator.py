@@ -4,8 +4,8 @@
 Goal direction and proximity come from gps/fix only (geodesics, geographiclib). The mission state
 goes to reactive_navigator and steering_node on `navigation_goal` (andabata_msgs/NavigationGoal)
 at ~rate, with active = a mission runs and valid = a recent GPS fix gives the goal direction.
-Results: all_reached | preempted | no_gps | timeout | stuck: <how long> | rejected: <why> (the goal is aborted
-before anything moves).
+Results: all_reached | preempted | no_gps | timeout | stuck: <how long> | rejected: <why>
+(a rejected goal is aborted before anything moves).
 """
 import math
 import sys

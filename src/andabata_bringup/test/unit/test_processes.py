@@ -13,7 +13,8 @@ def test_a_free_port_can_be_bound():
 
 
 def test_stop_pid_escalates_to_a_process_that_ignores_sigint():
-    code = 'import signal, time; signal.signal(signal.SIGINT, signal.SIG_IGN); print(1, flush=True); time.sleep(60)'
+    code = ('import signal, time; signal.signal(signal.SIGINT, signal.SIG_IGN); '
+            'print(1, flush=True); time.sleep(60)')
     proc = subprocess.Popen([sys.executable, '-c', code], stdout=subprocess.PIPE)
     proc.stdout.readline()  # its handler is set
     assert alive(proc.pid)

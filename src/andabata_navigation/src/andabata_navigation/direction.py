@@ -15,9 +15,9 @@ Negative obstacles (our rule, the paper has none): the paper lets empty cells pa
 whose near edge shadows the floor behind it, reads as green, white, then red far wall, and the
 robot drives in. A *drop* cell is an EMPTY cell in the innermost `negative_annuli` annuli that
 directly follows a green cell of its sector and whose first non-empty cell beyond is red or grey
-(a ditch's far wall; nothing or green ground beyond is a gap or blind spot of the scan). A drop stops n(i) like red, and a
-drop in the innermost `negative_blocked_annuli` annuli blocks its sector and the
-`clearance_sectors` neighbours on each side. A non-empty cell whose mean point height lies
+(a ditch's far wall; nothing or green ground beyond is a gap or blind spot of the scan).
+A drop stops n(i) like red, and a drop in the innermost `negative_blocked_annuli` annuli
+blocks its sector and the `clearance_sectors` neighbours on each side. A non-empty cell whose mean point height lies
 more than `drop_height` below the cell before it is a drop as well (the floor of a ditch seen
 from close by is flat, hence green).
 Clearance (ours): a sector is also blocked when its centre line passes within
