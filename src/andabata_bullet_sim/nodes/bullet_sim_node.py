@@ -79,11 +79,12 @@ class BulletSimNode:
         self._hold_at = None    # (scan stamp to wait for, sim time to hold at) [s]
         self.holds = [0, 0.0, 0]  # holds, wall time held [s], timeouts (logged at the end)
         self.last_warn = 0.0
-        # ~publish_queue < 0 (default): rospy's queue per connection, as sized below. 0: none,
-        # publish() writes to the sockets itself: ~50 us less CPU per message and connection
-        # (a quarter of the budget at 10x real time), but a subscriber that stops reading then
-        # slows the simulator down instead of losing messages.
-        pq = int(rospy.get_param('~publish_queue', -1))
+        # ~publish_queue 0 (default): no queues, publish() writes to the subscribers' sockets
+        # itself: no message is lost, and a subscriber that stops reading slows the simulator
+        # down. < 0: rospy's queue per connection, sized below (N > 0: N for all): a slow
+        # subscriber loses the oldest messages instead, but every message then costs a thread
+        # hand-off per connection, ~50 us of CPU (half the simulator's time in a mission).
+        pq = int(rospy.get_param('~publish_queue', 0))
 
         def qs(default):
             return default if pq < 0 else (pq or None)
