@@ -5,8 +5,9 @@
 (ROS environment sourced, as `make bench` does) starts its own master on a free port, the node
 on the default world with real_time_factor 0 and labels on, subscribes to every topic it
 publishes (raw bytes, no deserialisation: the cost measured is the node's) and writes
-{"sim.rtf_node": ..., "sim.rtf_node_unqueued": ...}: medians over windows of simulated over
-wall time, with rospy's default publisher queues and with ~publish_queue 0 (no queues).
+{"sim.rtf_node": ..., "sim.rtf_node_queued": ...}: medians over windows of simulated over
+wall time, as launched (no publisher queues) and, the baseline, with ~publish_queue -1
+(rospy's queue per connection).
 Unlike bench_sim.py this includes building, serialising and sending the messages.
 """
 import argparse
@@ -86,7 +87,7 @@ def main():
         subprocess.run(['rosparam', 'set', 'use_sim_time', 'true'], env=env, check=True)
         rospy.init_node('bench_sim_node', anonymous=True, disable_signals=True)
         result = {'sim.rtf_node': measure(args, env, []),
-                  'sim.rtf_node_unqueued': measure(args, env, ['_publish_queue:=0'])}
+                  'sim.rtf_node_queued': measure(args, env, ['_publish_queue:=-1'])}
         rospy.signal_shutdown('done')
     finally:
         stop(master)

@@ -65,6 +65,9 @@ class BulletSimNode:
                                   range_min=lc['range_min'], range_max=lc['range_max'])
         self.lock = threading.Lock()
         self.paused = False
+        # /clock every few physics steps: each message wakes the timers of every node.
+        self.clock_every = int(round(self.sim.rate / self.sim.cfg['clock']['rate']))
+        self.clock_sent = None  # sim time [s] last published on /clock
         # Synchronous mode: after each half turn the clock runs on sync.run_on, then holds until
         # the first map of that 3D scan (or sync.timeout of wall time).
         sync = self.sim.cfg['sync']
@@ -228,19 +231,26 @@ class BulletSimNode:
                 lab.header = msg.header
                 self.pub_labels.publish(lab)
 
+    def _publish_clock(self):
+        if self.sim.time != self.clock_sent:
+            self.clock_sent = self.sim.time
+            self.pub_clock.publish(Clock(clock=_stamp(self.sim.time)))
+
     def spin(self):
-        self.pub_clock.publish(Clock(clock=_stamp(self.sim.time)))
+        self._publish_clock()
         if self.synchronous:
             self._wait_for_stack()
         wall0, sim0 = time.monotonic(), self.sim.time
         while not rospy.is_shutdown():
             if self.paused:
+                self._publish_clock()  # the stack sees the time it stopped at
                 time.sleep(0.01)
                 wall0, sim0 = time.monotonic(), self.sim.time
                 continue
             with self.lock:
                 out = self.sim.step()
-            self.pub_clock.publish(Clock(clock=_stamp(self.sim.time)))
+            if self.sim.k % self.clock_every == 0:
+                self._publish_clock()
             self._publish(out)
             if self.synchronous and self._sync_step(out.get('scan')):
                 wall0, sim0 = time.monotonic(), self.sim.time
@@ -292,6 +302,7 @@ class BulletSimNode:
         self._hold_at = None
         if self.mapped is None:
             return False
+        self._publish_clock()  # the stack sees the time it is held at
         wall = time.monotonic()
         deadline = wall + self.sync_timeout
         # The assembler may see the half turn begin one 2D scan later than the simulator.

@@ -22,7 +22,10 @@ class SimContract(unittest.TestCase):
                   ('ground_truth/odom', Odometry, 'gt'), ('ground_truth/scan_labels', ScanLabels, 'labels')]
         for topic, typ, key in topics:
             rospy.Subscriber(topic, typ, cls.msgs[key].append, queue_size=1000)
+        cls.clock = []
         rospy.wait_for_message('/clock', Clock, timeout=60)
+        rospy.Subscriber('/clock', Clock, lambda m: cls.clock.append(m.clock.to_sec()),
+                         queue_size=1000)
         t0 = rospy.Time.now()
         while rospy.Time.now() - t0 < rospy.Duration(5.0) and not rospy.is_shutdown():
             rospy.sleep(0.1)
@@ -38,6 +41,10 @@ class SimContract(unittest.TestCase):
         self.assertGreaterEqual(self.rate('joint_states'), 95.0)
         self.assertAlmostEqual(self.rate('imu'), 50.0, delta=3.0)
         self.assertGreaterEqual(len(self.msgs['gps']), 2)
+        # /clock at 50 Hz: in steps of 20 ms (rospy's own /clock queue of 1 may skip some)
+        steps = [b - a for a, b in zip(self.clock, self.clock[1:])]
+        self.assertAlmostEqual(min(steps), 0.02, delta=1e-6)
+        self.assertTrue(all(abs(d / 0.02 - round(d / 0.02)) < 1e-3 for d in steps), steps)
 
     def test_frames_and_contents(self):
         s = self.msgs['scan'][-1]

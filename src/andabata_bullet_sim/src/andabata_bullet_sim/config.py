@@ -25,7 +25,7 @@ def load_sim_config(path=DEFAULT_SIM_CONFIG, overrides=None):
     for section, values in (overrides or {}).items():
         cfg.setdefault(section, {}).update(values)
     rate = cfg['physics']['rate']
-    for section in ('joint_states', 'imu', 'gps', 'ground_truth'):  # the laser has its own clock
+    for section in ('clock', 'joint_states', 'imu', 'gps', 'ground_truth'):  # not the laser's
         keys = ['rate'] + (['collision_rate'] if section == 'ground_truth' else [])
         for k in keys:
             r = cfg[section][k]

@@ -19,6 +19,14 @@ def next_scan(sim):
             return out['scan']
 
 
+def test_clock_and_sensor_rates_must_divide_the_physics_rate():
+    assert config.load_sim_config()['clock']['rate'] == 50
+    with pytest.raises(ValueError, match=r'clock\.rate = 30 Hz must divide physics\.rate'):
+        config.load_sim_config(overrides={'clock': {'rate': 30}})
+    with pytest.raises(ValueError, match=r'imu\.rate'):
+        config.load_sim_config(overrides={'imu': {'rate': 0}})
+
+
 def test_vertical_scan_hits_flat_ground_at_h_over_tan_depression(flat_sim):
     sim = flat_sim(noise=False)
     for _ in range(200):
