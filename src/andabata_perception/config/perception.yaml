@@ -2,9 +2,9 @@
 scan_assembler:
   fixed_frame: odom          # gravity-aligned frame the levelled clouds are expressed in
   joint_name: laser_rotation # continuous joint that spins the 2D scanner
-  tf_wait: 1.0               # s: how long a scan waits for its TF / joint angle before it is dropped (0.5 s dropped a few scans per world when the simulator ran fast)
+  tf_wait: 1.0               # s of wall time a scan waits for its TF / joint angle before it is dropped (sim time dropped scans when a loaded machine delayed TF)
   expect_labels: false       # true in training: each scan waits for its ground_truth/scan_labels
-  label_wait: 1.0            # s: how long a scan waits for its labels when expect_labels is true
+  label_wait: 1.0            # s of wall time a scan waits for its labels when expect_labels is true
   publish_partial: false     # publish the half turn the node started in (incomplete 3D scan)
   min_scans: 60              # 2D scans a half turn needs to be published (132 at 3.3 s and 40 Hz)
 

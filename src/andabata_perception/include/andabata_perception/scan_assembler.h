@@ -30,7 +30,7 @@ private:
   void jointCallback(const sensor_msgs::JointState::ConstPtr& joints);
   void timerCallback(const ros::WallTimerEvent&);
   // Processes the pending scans whose TF and joint angle are known; drops those that waited
-  // longer than tf_wait_. Caller holds mutex_.
+  // longer than tf_wait_ of wall time. Caller holds mutex_.
   void processPending();
   bool jointAngleAt(const ros::Time& t, double& angle) const;
   void addScan(const sensor_msgs::LaserScan& scan, const andabata_msgs::ScanLabels* labels);
@@ -45,14 +45,16 @@ private:
 
   std::string fixed_frame_;
   std::string joint_name_;
-  double tf_wait_;       // s
+  // Waits on wall time: late TF or labels are other nodes' processing time, and a simulator
+  // running faster than real time would otherwise drop scans a loaded machine delays.
+  double tf_wait_;       // s, wall
   bool expect_labels_;
-  double label_wait_;    // s
+  double label_wait_;    // s, wall
   bool publish_partial_;
   int min_scans_;
 
   std::mutex mutex_;
-  std::deque<sensor_msgs::LaserScan::ConstPtr> pending_;
+  std::deque<std::pair<sensor_msgs::LaserScan::ConstPtr, ros::WallTime>> pending_;  // scan, received
   std::deque<andabata_msgs::ScanLabels::ConstPtr> labels_;
   std::deque<std::pair<ros::Time, double>> joint_angles_;
   HalfTurnGrouper grouper_;

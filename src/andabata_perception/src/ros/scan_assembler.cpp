@@ -74,7 +74,7 @@ void ScanAssembler::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan)
     ROS_WARN_THROTTLE(5.0, "scan_assembler: scan with no ranges dropped");
     return;
   }
-  pending_.push_back(scan);
+  pending_.emplace_back(scan, ros::WallTime::now());
   processPending();
 }
 
@@ -129,13 +129,14 @@ bool ScanAssembler::jointAngleAt(const ros::Time& t, double& angle) const
 
 void ScanAssembler::processPending()
 {
-  const ros::Time now = ros::Time::now();
+  const ros::WallTime now = ros::WallTime::now();
   while (!pending_.empty())
   {
-    const sensor_msgs::LaserScan::ConstPtr scan = pending_.front();
+    const sensor_msgs::LaserScan::ConstPtr scan = pending_.front().first;
+    const double waited = (now - pending_.front().second).toSec();
     const ros::Time first = scan->header.stamp;
     const ros::Time last = first + ros::Duration(std::max(0.0, double(scan->time_increment)) * (scan->ranges.size() - 1));
-    const bool waited_too_long = (now - first).toSec() > tf_wait_;
+    const bool waited_too_long = waited > tf_wait_;
 
     const andabata_msgs::ScanLabels* labels = nullptr;
     for (const auto& l : labels_)
@@ -152,7 +153,7 @@ void ScanAssembler::processPending()
     const bool have_angle = jointAngleAt(first, angle);
     const bool have_tf = tf_buffer_.canTransform(fixed_frame_, scan->header.frame_id, first, &tf_error) &&
                          tf_buffer_.canTransform(fixed_frame_, scan->header.frame_id, last, &tf_error);
-    const bool labels_ready = labels || !expect_labels_ || (now - first).toSec() > label_wait_;
+    const bool labels_ready = labels || !expect_labels_ || waited > label_wait_;
     if (!(have_angle && have_tf && labels_ready))
     {
       if (!waited_too_long)

@@ -4,14 +4,20 @@
 Publishes scan (1081 beams, 270 deg, per-beam time_increment), joint_states (laser_rotation),
 TF base_link -> laser_link (spinning) and, unless ~publish_odom_tf is false, odom -> base_link
 (robot tilted by ~roll). Ranges are ray-cast with each beam's own pose, as a real scanner sees
-them; with ~labels, ground_truth/scan_labels with the scan's stamp (every return TRAVERSABLE)."""
+them; with ~labels, ground_truth/scan_labels with the scan's stamp (every return TRAVERSABLE).
+~real_time_factor > 0: publishes /clock itself, that much faster than wall time (use_sim_time);
+~odom_tf_delay [s of wall time]: odom -> base_link only that long after its stamp came due (a
+late odometry node on a loaded machine)."""
+import collections
 import math
+import time
 
 import numpy as np
 import rospy
 import tf2_ros
 from andabata_msgs.msg import PointLabel, ScanLabels
 from geometry_msgs.msg import TransformStamped
+from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState, LaserScan
 
 HEIGHT = 0.73  # m, optical centre above base_link (flat ground)
@@ -54,6 +60,10 @@ def main():
     half_turn = rospy.get_param('~half_turn_period', 1.0)  # s
     publish_odom_tf = rospy.get_param('~publish_odom_tf', True)
     labels = rospy.get_param('~labels', False)
+    rtf = rospy.get_param('~real_time_factor', 0.0)
+    odom_tf_delay = rospy.get_param('~odom_tf_delay', 0.0)
+    clock_pub = rospy.Publisher('/clock', Clock, queue_size=10) if rtf > 0 else None
+    late_odom = collections.deque()
     spin_rate = math.pi / half_turn
     time_increment = 0.025 / 1440.0
     laser_mount = quat_about((0, 1, 0), -math.pi / 2.0)  # laser x up, scanning plane vertical
@@ -64,17 +74,28 @@ def main():
     joint_pub = rospy.Publisher('joint_states', JointState, queue_size=50)
     label_pub = rospy.Publisher('ground_truth/scan_labels', ScanLabels, queue_size=50)
     angles = -0.75 * math.pi + np.arange(BEAMS) * (1.5 * math.pi / (BEAMS - 1))
-    start = rospy.Time.now()
-    rate = rospy.Rate(200)
+    start = rospy.Time(1.0) if clock_pub else rospy.Time.now()
+    rate = rospy.Rate(200) if not clock_pub else None
     last_scan = None
+    k, wall0 = 0, time.monotonic()
     while not rospy.is_shutdown():
-        now = rospy.Time.now()
+        if clock_pub:  # the same 5 ms steps as on wall time, rtf times as fast
+            while k * 0.005 > (time.monotonic() - wall0) * rtf:
+                time.sleep(0.001)
+            now = start + rospy.Duration(0, k * 5000000)
+            k += 1
+            clock_pub.publish(Clock(clock=now))
+        else:
+            now = rospy.Time.now()
         t = (now - start).to_sec()
         spin = spin_rate * t
         tfs = [transform('base_link', 'laser_link', now, (0.0, 0.0, HEIGHT),
                          quat_mul(quat_about((0, 0, 1), spin), laser_mount))]
         if publish_odom_tf:
-            tfs.append(transform('odom', 'base_link', now, (0.0, 0.0, 0.0), q_base))
+            late_odom.append((time.monotonic() + odom_tf_delay,
+                              transform('odom', 'base_link', now, (0.0, 0.0, 0.0), q_base)))
+            while late_odom and late_odom[0][0] <= time.monotonic():
+                tfs.append(late_odom.popleft()[1])
         tf_pub.sendTransform(tfs)
         joint_pub.publish(JointState(header=rospy.Header(stamp=now), name=['laser_rotation'],
                                      position=[math.remainder(spin, 2 * math.pi)]))
@@ -107,7 +128,8 @@ def main():
                 lab = np.where(np.isfinite(ranges), PointLabel.TRAVERSABLE, PointLabel.NONE).astype(np.uint8)
                 label_pub.publish(ScanLabels(header=scan.header, labels=lab.tobytes(),
                                              object_classes=bytes(BEAMS)))
-        rate.sleep()
+        if rate:
+            rate.sleep()
 
 
 if __name__ == '__main__':
