@@ -20,7 +20,7 @@ from std_srvs.srv import SetBool, SetBoolResponse
 from visualization_msgs.msg import Marker
 
 from andabata_bullet_sim import config
-from andabata_bullet_sim.simulator import Simulator
+from andabata_bullet_sim.sim_process import SimulatorProcess
 from andabata_bullet_sim.world import WorldError, load_world
 
 CLASS_NAMES = {2: 'rock', 3: 'trunk', 4: 'canopy', 5: 'grass', 6: 'fence', 7: 'barrier',
@@ -39,7 +39,8 @@ class BulletSimNode:
         world_path = rospy.get_param('~world', '') or os.path.join(sim_dir, 'worlds', 'default.yaml')
         urdf = rospy.get_param('~urdf', '') or os.path.join(bringup, 'urdf', 'andabata.urdf')
         robot_cfg = rospy.get_param('~robot_config', '') or os.path.join(bringup, 'config', 'robot.yaml')
-        sim_cfg = rospy.get_param('~sim_config', '') or os.path.join(sim_dir, 'config', 'sim.yaml')
+        sim_cfg_path = rospy.get_param('~sim_config', '') or os.path.join(sim_dir, 'config',
+                                                                          'sim.yaml')
         mission = rospy.get_param('~mission', '')
         self.rtf = float(rospy.get_param('~real_time_factor', 1.0))
         self.labels = bool(rospy.get_param('~publish_labels', False))
@@ -52,9 +53,17 @@ class BulletSimNode:
         start = None
         if mission:
             start = self._mission_start(mission)
-        self.sim = Simulator(world, urdf, config.load_robot_config(robot_cfg),
-                             config.load_sim_config(sim_cfg), seed=seed, labels=self.labels,
-                             noise=noise, start=start)
+        sim_cfg = config.load_sim_config(sim_cfg_path)
+        # The core steps in a process of its own while this one publishes; never further
+        # ahead than the synchronous hold's run-on (steps are not taken back).
+        ahead = int(sim_cfg['process']['steps_ahead'])
+        run_on_steps = int(round(sim_cfg['sync']['run_on'] * sim_cfg['physics']['rate']))
+        if not 1 <= ahead < run_on_steps:
+            raise ValueError('%s: process.steps_ahead = %d must be >= 1 and below sync.run_on '
+                             '(%d steps)' % (sim_cfg_path, ahead, run_on_steps))
+        self.sim = SimulatorProcess(world, urdf, config.load_robot_config(robot_cfg), sim_cfg,
+                                    seed=seed, labels=self.labels, noise=noise, start=start,
+                                    ahead=ahead)
         d = world.datum
         rospy.set_param('~datum', {'latitude': d['latitude'], 'longitude': d['longitude'],
                                    'altitude': d['altitude']})
@@ -63,7 +72,6 @@ class BulletSimNode:
                                   angle_increment=(lc['angle_max'] - lc['angle_min']) / (lc['beams'] - 1),
                                   time_increment=lc['time_increment'], scan_time=1.0 / lc['rate'],
                                   range_min=lc['range_min'], range_max=lc['range_max'])
-        self.lock = threading.Lock()
         self.paused = False
         # /clock every few physics steps: each message wakes the timers of every node.
         self.clock_every = int(round(self.sim.rate / self.sim.cfg['clock']['rate']))
@@ -128,8 +136,7 @@ class BulletSimNode:
 
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
-        with self.lock:
-            ok = self.sim.command(msg.linear.x, msg.angular.z)
+        ok = self.sim.command(msg.linear.x, msg.angular.z)
         if not ok:
             now = time.monotonic()
             if now - self.last_warn > 5.0:
@@ -144,8 +151,7 @@ class BulletSimNode:
                 self.sync.notify()
 
     def _on_set_pose(self, req):
-        with self.lock:
-            ok, text = self.sim.reset_pose(req.x, req.y, req.yaw)
+        ok, text = self.sim.reset_pose(req.x, req.y, req.yaw)
         return SetPoseResponse(success=ok, message=text)
 
     def _on_pause(self, req):
@@ -247,8 +253,7 @@ class BulletSimNode:
                 time.sleep(0.01)
                 wall0, sim0 = time.monotonic(), self.sim.time
                 continue
-            with self.lock:
-                out = self.sim.step()
+            out = self.sim.step(until=self._hold_at[1] if self._hold_at else None)
             if self.sim.k % self.clock_every == 0:
                 self._publish_clock()
             self._publish(out)
@@ -341,11 +346,14 @@ def main():
     signal.signal(signal.SIGTERM, on_signal)
     try:
         node = BulletSimNode()
-    except (WorldError, ValueError, OSError) as e:
+    except (WorldError, ValueError, OSError, RuntimeError) as e:
         rospy.logfatal('bullet_sim: %s', e)
         raise SystemExit(1)
     try:
         node.spin()
+    except RuntimeError as e:  # the simulator process died
+        rospy.logfatal('bullet_sim: %s', e)
+        raise SystemExit(1)
     finally:
         node.close()
 
