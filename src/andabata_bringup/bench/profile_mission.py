@@ -22,22 +22,31 @@ TICK = os.sysconf('SC_CLK_TCK')
 
 
 def cpu_of_run(marker):
-    """{pid: (name, CPU seconds)} of the processes whose command line contains marker."""
-    found = {}
+    """{pid: (name, CPU seconds)} of the processes whose command line contains marker, and of
+    of their children (the simulator's core process, the master)."""
+    procs = {}
     for pid in filter(str.isdigit, os.listdir('/proc')):
         try:
             with open('/proc/%s/cmdline' % pid) as f:
                 words = f.read().split('\0')
-            if not any(marker in w for w in words):
-                continue
             with open('/proc/%s/stat' % pid) as f:
                 fields = f.read().rsplit(')', 1)[1].split()
         except OSError:
             continue  # gone meanwhile
-        name = next((w.split(':=', 1)[1] for w in words if w.startswith('__name:=')),
-                    'run_mission' if any('run_mission' in w for w in words)
-                    else os.path.basename(words[1] if len(words) > 1 else words[0]))
-        found[pid] = (name, (int(fields[11]) + int(fields[12])) / TICK)
+        procs[pid] = (words, fields[1], (int(fields[11]) + int(fields[12])) / TICK)
+    found = {}
+    for pid, (words, _, cpu) in procs.items():
+        if any(marker in w for w in words):
+            name = next((w.split(':=', 1)[1] for w in words if w.startswith('__name:=')),
+                        'run_mission' if any('run_mission' in w for w in words)
+                        else os.path.basename(words[1] if len(words) > 1 else words[0]))
+            found[pid] = (name, cpu)
+    for pid, (words, ppid, cpu) in procs.items():
+        if pid not in found and ppid in found:
+            # python3 -m module / python3 script / program
+            own = (words[2] if words[1:2] == ['-m'] else os.path.basename(words[1])
+                   if len(words) > 1 and words[1].startswith('/') else os.path.basename(words[0]))
+            found[pid] = ('%s (of %s)' % (own, found[ppid][0]), cpu)
     return found
 
 
