@@ -32,16 +32,6 @@ def alive(pid):
         return True
 
 
-def batch_scheduling():
-    """Puts the calling process under SCHED_BATCH, which every process it starts inherits.
-
-    A simulated mission is a batch job: a node woken by a message then waits for the next
-    scheduler tick instead of preempting the sender. Without it the simulator, which wakes a
-    dozen nodes every 10 ms of sim time, spends more time preempted than running.
-    """
-    os.sched_setscheduler(0, os.SCHED_BATCH, os.sched_param(0))
-
-
 def stop_pid(pid, sig, timeout):
     """Sends sig to pid and waits up to timeout for it to go; escalates to SIGKILL."""
     for s in (sig, signal.SIGTERM, signal.SIGKILL):
@@ -66,7 +56,6 @@ class Processes:
         self.env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port,
                         ROS_HOSTNAME=os.environ.get('ROS_HOSTNAME', 'localhost'))
         self.env.pop('ROS_IP', None)
-        self._preexec = batch_scheduling if config['startup']['batch_scheduling'] else None
         self.master = None
         self.launch = None
         self.follower = LogFollower(os.path.join(out_dir, 'roslaunch.log'))
@@ -81,7 +70,7 @@ class Processes:
         log = self._log('rosmaster.log')
         self.master = subprocess.Popen(['rosmaster', '--core', '-p', str(self.port)],
                                        stdout=log, stderr=subprocess.STDOUT, env=self.env,
-                                       start_new_session=True, preexec_fn=self._preexec)
+                                       start_new_session=True)
         import rosgraph
         master = rosgraph.Master('/run_mission', master_uri=self.env['ROS_MASTER_URI'])
         deadline = time.monotonic() + self.config['startup']['master_timeout']
@@ -106,7 +95,7 @@ class Processes:
         env = dict(self.env, ROS_LOG_DIR=os.path.join(self.out_dir, 'ros_log'),
                    PYTHONUNBUFFERED='1')
         self.launch = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env,
-                                       start_new_session=True, preexec_fn=self._preexec)
+                                       start_new_session=True)
 
     def launch_exited(self):
         return self.launch is not None and self.launch.poll() is not None

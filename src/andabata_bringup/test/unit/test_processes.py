@@ -1,27 +1,15 @@
-import os
 import signal
 import socket
 import subprocess
 import sys
 
-from andabata_bringup.processes import (alive, batch_scheduling, free_port, stop_pid,
-                                        wait_for_publishers)
+from andabata_bringup.processes import alive, free_port, stop_pid, wait_for_publishers
 
 
 def test_a_free_port_can_be_bound():
     port = free_port()
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
         s.bind(('localhost', port))
-
-
-def test_batch_scheduling_reaches_the_grandchildren():
-    # what roslaunch starts must inherit it: a child that starts a child, like roslaunch
-    code = ('import os, subprocess, sys; subprocess.run([sys.executable, "-c", '
-            '"import os; print(os.sched_getscheduler(0))"])')
-    out = subprocess.run([sys.executable, '-c', code], preexec_fn=batch_scheduling,
-                         stdout=subprocess.PIPE, check=True).stdout
-    assert int(out) == os.SCHED_BATCH
-    assert os.sched_getscheduler(0) != os.SCHED_BATCH  # the caller itself is left alone
 
 
 def test_stop_pid_escalates_to_a_process_that_ignores_sigint():
