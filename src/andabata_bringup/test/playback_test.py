@@ -2,7 +2,9 @@
 """Record a live mission, play the bag back through playback.launch, compare.
 
 The same 3D scans and maps must come out, and at least 95 % of the point labels must be
-identical, over the scans both stacks could see whole (see playback_compare.window).
+identical, over the scans both stacks could see whole (see playback_compare.window). Both runs
+are paced (live at 2x, the bag at half speed) so that a loaded machine's stalled nodes do not
+cost either run a map or a scan.
 """
 import os
 import sys
@@ -36,14 +38,14 @@ class Playback(unittest.TestCase):
     def test_playback_gives_the_same_scans_maps_and_labels(self):
         live_dir = tempfile.mkdtemp(prefix='andabata_live_')
         code, metrics, text = mission_runs.run_mission(
-            ['--world', WORLD, '--mission', MISSION, '--rtf', '0', '--sync', '--record',
+            ['--world', WORLD, '--mission', MISSION, '--rtf', '2', '--sync', '--record',
              '--cloud-stride', '1', '--out', live_dir])
         self.assertEqual(code, 0, 'live mission failed (%s)\n%s' % (live_dir, text[-3000:]))
         bag = os.path.join(live_dir, 'mission.bag')
         self.assertTrue(os.path.isfile(bag), 'no bag in %s' % live_dir)
         play_dir = tempfile.mkdtemp(prefix='andabata_playback_')
         code, _, text = mission_runs.run_mission(
-            ['--playback', bag, '--world', WORLD, '--mission', MISSION, '--rtf', '1',
+            ['--playback', bag, '--world', WORLD, '--mission', MISSION, '--rtf', '0.5',
              '--cloud-stride', '1', '--out', play_dir])
         self.assertEqual(code, 0, 'playback failed (%s)\n%s' % (play_dir, text[-3000:]))
         self.assertEqual(mission_runs.leftovers(play_dir), [])

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Topics, types, frames and rates of the simulator on sim time; labels; the watchdog."""
 import math
+import time
 import unittest
 
 import rospy
@@ -84,6 +85,9 @@ class SimContract(unittest.TestCase):
         pub = rospy.Publisher('cmd_vel', Twist, queue_size=1)
         speed = []
         rospy.Subscriber('ground_truth/odom', Odometry, lambda m: speed.append(m.twist.twist.linear.x))
+        deadline = time.monotonic() + 30.0  # wall: the simulator may run far ahead meanwhile
+        while pub.get_num_connections() == 0 and time.monotonic() < deadline:
+            time.sleep(0.05)
         t0 = rospy.Time.now()
         rate = rospy.Rate(20)
         while rospy.Time.now() - t0 < rospy.Duration(3.0) and not rospy.is_shutdown():
