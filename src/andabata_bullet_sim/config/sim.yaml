@@ -26,7 +26,7 @@ laser:
   time_increment: 1.7361111e-05 # [s] between beams: 25 ms / 1440 steps per revolution
   half_turn_period: 3.3         # [s] half a turn of the spinning head = one full 3D scan
 process:
-  steps_ahead: 4                # [-] physics steps the core (own process) runs ahead of publishing; cmd_vel applies that much later
+  steps_ahead: 8                # [-] physics steps the core (own process) runs ahead of publishing; cmd_vel applies that much later
 clock:
   rate: 50                      # [Hz] /clock messages (each wakes every node's timers: ~100 us per rospy node)
 joint_states:
