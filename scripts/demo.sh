@@ -9,7 +9,10 @@ if ! rospack find andabata_bringup >/dev/null 2>&1 || [ ! -e devel/lib/andabata_
   exit 1
 fi
 status=0
-rosrun andabata_bringup run_mission --out results/demo --rtf 0 --sync "$@" || status=$?
+# Paced at 2.5x: at the ~4x this machine reaches unpaced, the Python nodes fall behind the clock
+# under their sim-time watchdogs (steering's 0.2 s IMU timeout stopped the robot 19 times, the
+# odometry took the treads as stopped 4 times) and the robot got stuck before waypoint 3.
+rosrun andabata_bringup run_mission --out results/demo --rtf 2.5 --sync "$@" || status=$?
 if [ -f results/demo/report.html ]; then
   echo "demo: report in $PWD/results/demo/report.html (metrics: results/demo/metrics.json)"
 fi
