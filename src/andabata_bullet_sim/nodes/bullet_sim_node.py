@@ -39,8 +39,7 @@ class BulletSimNode:
         world_path = rospy.get_param('~world', '') or os.path.join(sim_dir, 'worlds', 'default.yaml')
         urdf = rospy.get_param('~urdf', '') or os.path.join(bringup, 'urdf', 'andabata.urdf')
         robot_cfg = rospy.get_param('~robot_config', '') or os.path.join(bringup, 'config', 'robot.yaml')
-        sim_cfg_path = rospy.get_param('~sim_config', '') or os.path.join(sim_dir, 'config',
-                                                                          'sim.yaml')
+        sim_cfg = rospy.get_param('~sim_config', '') or os.path.join(sim_dir, 'config', 'sim.yaml')
         mission = rospy.get_param('~mission', '')
         self.rtf = float(rospy.get_param('~real_time_factor', 1.0))
         self.labels = bool(rospy.get_param('~publish_labels', False))
@@ -53,17 +52,11 @@ class BulletSimNode:
         start = None
         if mission:
             start = self._mission_start(mission)
-        sim_cfg = config.load_sim_config(sim_cfg_path)
-        # The core steps in a process of its own while this one publishes; never further
-        # ahead than the synchronous hold's run-on (steps are not taken back).
-        ahead = int(sim_cfg['process']['steps_ahead'])
-        run_on_steps = int(round(sim_cfg['sync']['run_on'] * sim_cfg['physics']['rate']))
-        if not 1 <= ahead < run_on_steps:
-            raise ValueError('%s: process.steps_ahead = %d must be >= 1 and below sync.run_on '
-                             '(%d steps)' % (sim_cfg_path, ahead, run_on_steps))
+        sim_cfg = config.load_sim_config(sim_cfg)
+        # The core steps in a process of its own while this one publishes.
         self.sim = SimulatorProcess(world, urdf, config.load_robot_config(robot_cfg), sim_cfg,
                                     seed=seed, labels=self.labels, noise=noise, start=start,
-                                    ahead=ahead)
+                                    ahead=sim_cfg['process']['steps_ahead'])
         d = world.datum
         rospy.set_param('~datum', {'latitude': d['latitude'], 'longitude': d['longitude'],
                                    'altitude': d['altitude']})

@@ -32,6 +32,11 @@ def load_sim_config(path=DEFAULT_SIM_CONFIG, overrides=None):
             if r <= 0 or abs(rate / r - round(rate / r)) > 1e-9:
                 raise ValueError('%s.%s = %r Hz must divide physics.rate = %r Hz'
                                  % (section, k, r, rate))
+    # The core's read-ahead must stop short of a synchronous hold: steps are not taken back.
+    ahead, run_on_steps = cfg['process']['steps_ahead'], round(cfg['sync']['run_on'] * rate)
+    if not (isinstance(ahead, int) and 1 <= ahead < run_on_steps):
+        raise ValueError('process.steps_ahead = %r must be an integer >= 1 and below sync.run_on '
+                         '(%d steps)' % (ahead, run_on_steps))
     return cfg
 
 

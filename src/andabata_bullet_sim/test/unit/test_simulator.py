@@ -25,6 +25,8 @@ def test_clock_and_sensor_rates_must_divide_the_physics_rate():
         config.load_sim_config(overrides={'clock': {'rate': 30}})
     with pytest.raises(ValueError, match=r'imu\.rate'):
         config.load_sim_config(overrides={'imu': {'rate': 0}})
+    with pytest.raises(ValueError, match=r'process\.steps_ahead = 10 .* below sync\.run_on'):
+        config.load_sim_config(overrides={'process': {'steps_ahead': 10}})
 
 
 def test_vertical_scan_hits_flat_ground_at_h_over_tan_depression(flat_sim):
