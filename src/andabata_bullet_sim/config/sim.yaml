@@ -48,5 +48,6 @@ ground_truth:
   max_traversable_slope: 0.3491 # [rad] 20 deg: steeper terrain is labelled nontraversable
 sync:                           # synchronous mode (~synchronous): the stack keeps the clock
   run_on: 0.1                   # [s] sim time run past each half turn before holding (the assembler needs the next 2D scan + its TF)
-  timeout: 10.0                 # [s] wall time the hold waits for the first map of the scan before running on
+  timeout: 10.0                 # [s] wall time a hold waits for the stack (a map, a late node) before running on
+  max_lag: 0.1                  # [s] sim time the clock may run past the newest odom stamp and the newest cmd_vel received (>= 2 IMU periods)
   startup_timeout: 120.0        # [s] wall time the clock waits for publishers of ~sync_wait_for before starting anyway

@@ -70,9 +70,13 @@ class BulletSimNode:
         self.clock_every = int(round(self.sim.rate / self.sim.cfg['clock']['rate']))
         self.clock_sent = None  # sim time [s] last published on /clock
         # Synchronous mode: after each half turn the clock runs on sync.run_on, then holds until
-        # the first map of that 3D scan (or sync.timeout of wall time).
+        # the first map of that 3D scan (or sync.timeout of wall time); and it never runs more
+        # than sync.max_lag past the odometry's newest odom stamp or the steering's newest
+        # cmd_vel (received at that sim time): their sim-time watchdogs (0.2 s, 0.5 s) must
+        # not trip because the machine is slower than the clock.
         sync = self.sim.cfg['sync']
         self.sync_run_on = float(sync['run_on'])
+        self.sync_max_lag = float(sync['max_lag'])
         self.sync_timeout = float(rospy.get_param('~sync_timeout', sync['timeout']))
         # Topics the stack must publish before the clock starts (space-separated names).
         self.sync_wait_for = str(rospy.get_param('~sync_wait_for', '')).split()
@@ -82,6 +86,9 @@ class BulletSimNode:
         self._turn = None       # (half-turn index, stamp of its first 2D scan [s])
         self._hold_at = None    # (scan stamp to wait for, sim time to hold at) [s]
         self.holds = [0, 0.0, 0]  # holds, wall time held [s], timeouts (logged at the end)
+        # Newest sim time [s] each 50 Hz node answered at; None: not heard (again) yet.
+        self.answered = {'odom': None, 'cmd_vel': None}
+        self.lag_holds = [0, 0.0, 0]  # as holds, for late nodes
         self.last_warn = 0.0
         # ~publish_queue 0 (default): no queues, publish() writes to the subscribers' sockets
         # itself: no message is lost, and a subscriber that stops reading slows the simulator
@@ -103,10 +110,11 @@ class BulletSimNode:
             self.pub_col = rospy.Publisher('ground_truth/collisions', Marker, queue_size=qs(50))
             self.pub_labels = (rospy.Publisher('ground_truth/scan_labels', ScanLabels,
                                                queue_size=qs(50)) if self.labels else None)
-        rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1)
+        rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1, tcp_nodelay=True)
         if self.synchronous:
             rospy.Subscriber('traversability_map', PolarTraversabilityMap, self._on_map,
                              queue_size=10, tcp_nodelay=True)
+            rospy.Subscriber('odom', Odometry, self._on_odom, queue_size=1, tcp_nodelay=True)
         rospy.Service('~set_pose', SetPose, self._on_set_pose)
         rospy.Service('~pause', SetBool, self._on_pause)
         rospy.loginfo('bullet_sim: world %s (%s), real_time_factor %g, synchronous %s, labels %s',
@@ -129,6 +137,8 @@ class BulletSimNode:
 
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
+        if self.synchronous:
+            self._answer('cmd_vel', self.sim.time)
         ok = self.sim.command(msg.linear.x, msg.angular.z)
         if not ok:
             now = time.monotonic()
@@ -142,6 +152,14 @@ class BulletSimNode:
             with self.sync:
                 self.mapped = max(self.mapped or 0.0, msg.scan_stamp.to_sec())
                 self.sync.notify()
+
+    def _on_odom(self, msg):
+        self._answer('odom', msg.header.stamp.to_sec())
+
+    def _answer(self, name, t):
+        with self.sync:
+            self.answered[name] = max(self.answered[name] or 0.0, t)
+            self.sync.notify()
 
     def _on_set_pose(self, req):
         ok, text = self.sim.reset_pose(req.x, req.y, req.yaw)
@@ -250,8 +268,10 @@ class BulletSimNode:
             if self.sim.k % self.clock_every == 0:
                 self._publish_clock()
             self._publish(out)
-            if self.synchronous and self._sync_step(out.get('scan')):
-                wall0, sim0 = time.monotonic(), self.sim.time
+            if self.synchronous:
+                held = self._sync_step(out.get('scan'))
+                if self._wait_for_late() or held:
+                    wall0, sim0 = time.monotonic(), self.sim.time
             if self.rtf > 0:
                 ahead = wall0 + (self.sim.time - sim0) / self.rtf - time.monotonic()
                 if ahead > 0:
@@ -318,12 +338,47 @@ class BulletSimNode:
         self.holds[1] += time.monotonic() - wall
         return True
 
+    def _late(self):
+        now = self.sim.time - self.sync_max_lag + 1e-9
+        return [n for n, t in self.answered.items() if t is not None and t < now]
+
+    def _wait_for_late(self):
+        """Synchronous mode, after each step: True when it held the clock for a late node.
+
+        A node silent for sync.timeout (wall) is not waited for again until it answers.
+        """
+        if not self._late():
+            return False
+        self._publish_clock()
+        wall = time.monotonic()
+        deadline = wall + self.sync_timeout
+        with self.sync:
+            late = self._late()
+            while late and not rospy.is_shutdown():
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    self.lag_holds[2] += 1
+                    rospy.logwarn('bullet_sim: no %s after sim time %.3f s within %.1f s (wall); '
+                                  'running on without waiting for it', ' or '.join(late),
+                                  self.sim.time - self.sync_max_lag, self.sync_timeout)
+                    for n in late:
+                        self.answered[n] = None
+                    break
+                self.sync.wait(min(left, 0.1))
+                late = self._late()
+        self.lag_holds[0] += 1
+        self.lag_holds[1] += time.monotonic() - wall
+        return True
+
     def close(self):
         if self.synchronous:
             n, held, timeouts = self.holds
             rospy.loginfo('bullet_sim: synchronous: %d holds, %.1f s wall held in all (%.0f ms '
                           'each), %d timeouts, at sim time %.1f s', n, held,
                           1000.0 * held / max(n, 1), timeouts, self.sim.time)
+            n, held, timeouts = self.lag_holds
+            rospy.loginfo('bullet_sim: synchronous: %d holds for late odom or cmd_vel, %.1f s '
+                          'wall held in all, %d timeouts', n, held, timeouts)
         self.sim.close()
 
 

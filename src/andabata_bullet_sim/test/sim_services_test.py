@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Synchronous mode holds the clock after a half turn until that scan's first map; pause,
-set_pose; NaN cmd_vel stops."""
+"""Synchronous mode holds the clock after a half turn until that scan's first map, and while the
+odometry or the steering is late; pause, set_pose; NaN cmd_vel stops."""
 import math
 import time
 import unittest
@@ -17,6 +17,7 @@ from std_srvs.srv import SetBool
 
 HALF_TURN = 3.3  # [s] laser.half_turn_period of sim.yaml
 RUN_ON = 0.1     # [s] sync.run_on of sim.yaml
+MAX_LAG = 0.1    # [s] sync.max_lag of sim.yaml
 SPIN_RATE = math.pi / HALF_TURN  # [rad/s]
 
 
@@ -33,6 +34,7 @@ class SimServices(unittest.TestCase):
             0, m.position[m.name.index('laser_rotation')]) if 'laser_rotation' in m.name else None)
         cls.map_pub = rospy.Publisher('traversability_map', PolarTraversabilityMap, queue_size=1)
         cls.cmd = rospy.Publisher('cmd_vel', Twist, queue_size=1)
+        cls.odom_pub = rospy.Publisher('odom', Odometry, queue_size=1)
         rospy.wait_for_service('bullet_sim/pause', 60)
 
     def wall_wait(self, cond, timeout):
@@ -121,6 +123,32 @@ class SimServices(unittest.TestCase):
             time.sleep(0.05)
         p1 = self.odom[-1].pose.pose.position
         self.assertLess(abs(p1.x - p0.x) + abs(p1.y - p0.y), 0.05)
+
+    def test_5_clock_waits_for_late_steering_and_odometry(self):
+        self.release(1e6)  # no more holds for maps
+        self.assertTrue(self.wall_wait(lambda: self.odom_pub.get_num_connections() > 0, 30))
+        # test_4's cmd_vel has stopped: the clock holds MAX_LAG after the last one arrived
+        # (until sync_timeout, 60 s). One more, received at the held time h, lets it run to h + MAX_LAG.
+        h = self.held()
+        self.assertIsNotNone(h)
+        self.cmd.publish(Twist())
+        self.assertTrue(self.wall_wait(lambda: self.held() is not None, 30))
+        self.assertAlmostEqual(self.clock[0], h + MAX_LAG, delta=0.015)
+        # From the first odom on, the clock waits for odom stamps as well.
+        h = self.clock[0]
+        self.publish_odom(h - 0.05)
+        self.assertEqual(self.held(), h)
+        self.cmd.publish(Twist())
+        self.assertTrue(self.wall_wait(lambda: self.held() is not None, 30))
+        self.assertAlmostEqual(self.clock[0], h - 0.05 + MAX_LAG, delta=0.015)
+        self.publish_odom(h + 0.05)
+        self.assertTrue(self.wall_wait(lambda: self.held() is not None, 30))
+        self.assertAlmostEqual(self.clock[0], h + MAX_LAG, delta=0.015)  # cmd_vel's limit
+
+    def publish_odom(self, stamp):
+        odom = Odometry()
+        odom.header.stamp = rospy.Time.from_sec(stamp)
+        self.odom_pub.publish(odom)
 
 
 if __name__ == '__main__':

@@ -37,6 +37,11 @@ def load_sim_config(path=DEFAULT_SIM_CONFIG, overrides=None):
     if not (isinstance(ahead, int) and 1 <= ahead < run_on_steps):
         raise ValueError('process.steps_ahead = %r must be an integer >= 1 and below sync.run_on '
                          '(%d steps)' % (ahead, run_on_steps))
+    # The 50 Hz nodes answer each IMU message: a shorter lag would hold the clock at every one.
+    lag, imu_period = cfg['sync']['max_lag'], 1.0 / cfg['imu']['rate']
+    if not lag >= 2 * imu_period:
+        raise ValueError('sync.max_lag = %r s must be at least two IMU periods (%g s)'
+                         % (lag, 2 * imu_period))
     return cfg
 
 

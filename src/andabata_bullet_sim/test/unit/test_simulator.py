@@ -19,7 +19,7 @@ def next_scan(sim):
             return out['scan']
 
 
-def test_clock_and_sensor_rates_must_divide_the_physics_rate():
+def test_sim_config_is_checked_where_it_is_loaded():
     assert config.load_sim_config()['clock']['rate'] == 50
     with pytest.raises(ValueError, match=r'clock\.rate = 30 Hz must divide physics\.rate'):
         config.load_sim_config(overrides={'clock': {'rate': 30}})
@@ -27,6 +27,8 @@ def test_clock_and_sensor_rates_must_divide_the_physics_rate():
         config.load_sim_config(overrides={'imu': {'rate': 0}})
     with pytest.raises(ValueError, match=r'process\.steps_ahead = 10 .* below sync\.run_on'):
         config.load_sim_config(overrides={'process': {'steps_ahead': 10}})
+    with pytest.raises(ValueError, match=r'sync\.max_lag = 0\.03 s must be at least two IMU'):
+        config.load_sim_config(overrides={'sync': {'max_lag': 0.03}})
 
 
 def test_vertical_scan_hits_flat_ground_at_h_over_tan_depression(flat_sim):
