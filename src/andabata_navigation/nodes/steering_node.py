@@ -3,7 +3,7 @@
 
 A command at every imu/data message (50 Hz); zero when no mission is active, the newest map is
 older than ~map_timeout, the goal is stale, or the direction is invalid. A watchdog timer sends
-zero when imu/data is silent for ~imu_timeout.
+zero when the newest imu/data stamp is ~imu_timeout old (the IMU is silent or its data late).
 """
 import sys
 import threading
@@ -57,8 +57,10 @@ class SteeringNode:
     def on_imu(self, msg):
         q = msg.orientation
         heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
+        now = rospy.Time.now()
+        stamp = now if msg.header.stamp.is_zero() else msg.header.stamp
         with self.lock:
-            v, w, reason = self.steering.on_imu(rospy.Time.now().to_sec(), heading)
+            v, w, reason = self.steering.on_imu(now.to_sec(), heading, stamp.to_sec())
         self.send(v, w, reason)
 
     def on_watchdog(self, _event):

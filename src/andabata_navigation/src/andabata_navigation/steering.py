@@ -54,7 +54,7 @@ class Steering:
         self.mission_active = False
         self.mission_speed = 0.0     # [m/s] 0 = params.v_sp
         self.goal_time = None        # [s] when the last goal message was received
-        self.imu_time = None         # [s] when the last IMU message was received
+        self.imu_time = None         # [s] stamp of the newest IMU message
 
     def set_direction(self, valid, direction, map_stamp):
         self.direction = float(direction) if valid and math.isfinite(direction) else None
@@ -80,9 +80,10 @@ class Steering:
             return STOP_NO_DIRECTION
         return None
 
-    def on_imu(self, now, heading):
-        """Command at an IMU update: (v, omega, reason), zero unless reason is DRIVING."""
-        self.imu_time = float(now)
+    def on_imu(self, now, heading, stamp=None):
+        """Command at an IMU update stamped `stamp` (None: now): (v, omega, reason), zero unless
+        reason is DRIVING. By stamps, not receipt: a heading late by imu_timeout stops too."""
+        self.imu_time = float(now if stamp is None else stamp)
         return self.command(now, heading)
 
     def command(self, now, heading):

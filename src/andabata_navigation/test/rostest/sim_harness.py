@@ -27,6 +27,7 @@ class SimRobot(threading.Thread):
         self.yaw = 0.0
         self.wheel = 0.0          # [rad/s] all wheels
         self.imu_on = True
+        self.imu_delay = 0.0      # [s] imu/data stamped this much before the clock
         self.imu_stamps = []      # stamps of every imu/data published
         self.joints = None        # (left names, right names) once known
         self.hooks = []           # callables(t) run every tick
@@ -56,11 +57,11 @@ class SimRobot(threading.Thread):
     def publish_sensors(self, now):
         if self.imu_on:
             m = Imu()
-            m.header.stamp, m.header.frame_id = now, 'imu_link'
+            m.header.stamp, m.header.frame_id = now - rospy.Duration(self.imu_delay), 'imu_link'
             (m.orientation.x, m.orientation.y, m.orientation.z,
              m.orientation.w) = quaternion_yaw(self.yaw)
             self.imu.publish(m)
-            self.imu_stamps.append(now)
+            self.imu_stamps.append(m.header.stamp)
         if self.joints:
             names = list(self.joints[0]) + list(self.joints[1])
             self.js.publish(JointState(header=rospy.Header(stamp=now), name=names,

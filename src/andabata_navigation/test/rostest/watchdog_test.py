@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""steering_node's watchdogs zero cmd_vel: IMU silent, stale map, no mission, no GPS direction."""
+"""steering_node's watchdogs zero cmd_vel: IMU silent or late, stale map, no mission, no GPS direction."""
 import math
 import os
 import sys
@@ -64,6 +64,10 @@ class Watchdogs(unittest.TestCase):
         self.robot.imu_on = False                       # IMU silent -> the timer sends zero
         self.assertStopped(1.0)
         self.robot.imu_on = True
+        self.assertDriving()
+        self.robot.imu_delay = 0.5                      # IMU data 0.5 s late -> zero as well
+        self.assertStopped(1.0)
+        self.robot.imu_delay = 0.0
         self.assertDriving()
 
         self.maps_on = False                            # no new map for > map_timeout

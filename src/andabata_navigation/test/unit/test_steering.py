@@ -79,6 +79,14 @@ def test_zero_when_imu_silent(robot, params):
         st.STOP_IMU_SILENT
 
 
+def test_zero_when_imu_data_arrives_late(robot, params):
+    s = driving(robot, params)
+    assert s.on_imu(10.0, 1.0, stamp=10.0 - params.imu_timeout + 0.01)[2] == st.DRIVING
+    assert s.on_imu(10.0, 1.0, stamp=10.0 - params.imu_timeout - 0.01) == \
+        (0.0, 0.0, st.STOP_IMU_SILENT)
+    assert s.command(10.0, 1.0)[2] == st.STOP_IMU_SILENT  # and so does the watchdog
+
+
 def test_zero_when_goal_stale_or_direction_invalid(robot, params):
     s = driving(robot, params)
     assert s.on_imu(10.0 + params.goal_timeout + 0.1, 1.0)[2] == st.STOP_STALE_GOAL
