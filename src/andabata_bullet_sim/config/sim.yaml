@@ -6,6 +6,7 @@ physics:
   solver_iterations: 30         # [-] constraint solver iterations per step
   gravity: 9.81                 # [m/s^2]
   terrain_tile: 5.0             # [m] side of the height-field tiles (cheaper rays)
+  terrain_skirt: 15.0           # [m] the terrain goes on this far beyond the world's extent at its edge heights (laser range)
   friction: 1.0                 # [-] Coulomb coefficient of wheels and of terrain (pybullet multiplies them)
   slip_regularisation: 0.25     # [m/s] slip speed below which wheel friction is viscous (>= 0.22 at 100 Hz, for stability)
   wheel_max_torque: 30.0        # [N m] per wheel motor

@@ -95,7 +95,8 @@ class SceneBuilder:
     def _build_scene(self, world, sim_cfg):
         self.world = world
         self.cfg = sim_cfg
-        self.terrain = build_terrain(world)
+        # No cliff into the void at the world's edge: the stack would see open ground there.
+        self.terrain = build_terrain(world).padded(sim_cfg['physics']['terrain_skirt'])
         self.body_info = {}  # body uid -> (ObjectClass, name)
         self.grass_bodies = set()
         self._build_terrain_body()

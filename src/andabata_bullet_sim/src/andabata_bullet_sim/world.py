@@ -242,6 +242,15 @@ class Terrain:
         return ((1 - tx) * (1 - ty) * h[j, i] + tx * (1 - ty) * h[j, i + 1]
                 + (1 - tx) * ty * h[j + 1, i] + tx * ty * h[j + 1, i + 1])
 
+    def padded(self, margin):
+        """This terrain continued `margin` [m] beyond its grid at the edge heights (which
+        height_at() returns there already)."""
+        if self.heights is None:
+            return self
+        n = int(math.ceil(margin / self.res))
+        return Terrain(np.pad(self.heights, n, mode='edge'), self.res,
+                       self.x0 - n * self.res, self.y0 - n * self.res)
+
     def z_range(self):
         if self.heights is None:
             return 0.0, 0.0

@@ -137,6 +137,16 @@ def test_robot_falls_into_a_ditch():
     sim.close()
 
 
+def test_terrain_goes_on_beyond_the_world_extent():
+    sim = make_sim([], start=(2.0, 0.0, 0.0), extent=(10, 10),
+                   terrain={'type': 'procedural', 'seed': 3, 'relief': 0.5, 'resolution': 0.2})
+    edge = sim.terrain.height_at(5.0, 0.0)
+    g = drive_for(sim, 12)  # 4.8 m: 1.8 m past the edge
+    assert g['position'][0] > 6.0
+    assert abs(g['position'][2] - H / 2 - edge) < 0.5  # on the ground, not falling
+    sim.close()
+
+
 def test_robot_climbs_a_moderate_slope(tmp_path):
     x = np.arange(101) * 0.2
     h = np.tile(np.clip(x - 6.0, 0, None) * math.tan(math.radians(12)), (51, 1))
