@@ -3,6 +3,7 @@
 import math
 import os
 import signal
+import socket
 import threading
 import time
 import warnings
@@ -29,6 +30,27 @@ CLASS_NAMES = {2: 'rock', 3: 'trunk', 4: 'canopy', 5: 'grass', 6: 'fence', 7: 'b
 
 def _stamp(t):
     return rospy.Time.from_sec(t)
+
+
+class _NoDelay(rospy.SubscribeListener):
+    """Nagle's algorithm off on every subscriber's socket, whatever the subscriber asked for
+    (rospy's own /clock subscriber does not ask for TCP_NODELAY): it holds each small message
+    back until the one before is acknowledged, and delayed ACKs made a node's /clock and
+    joint_states 70-120 ms of wall time (0.5 s of sim time at 4x) later than its imu/data."""
+
+    def __init__(self):
+        self.publishers = {}  # resolved topic name -> rospy.Publisher
+
+    def peer_subscribe(self, topic_name, topic_publish, peer_publish):
+        pub = self.publishers.get(topic_name)
+        for c in (pub.impl.connections if pub else ()):  # the new one is among them
+            c = getattr(c, '_connection', c)  # queued (~publish_queue < 0): the transport inside
+            sock = getattr(c, 'socket', None)
+            if sock is not None:
+                try:
+                    sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+                except OSError:  # closing already
+                    pass
 
 
 class BulletSimNode:
@@ -97,19 +119,24 @@ class BulletSimNode:
         # hand-off per connection, ~50 us of CPU (half the simulator's time in a mission).
         pq = int(rospy.get_param('~publish_queue', 0))
 
-        def qs(default):
-            return default if pq < 0 else (pq or None)
-        with warnings.catch_warnings():  # rospy warns of queue_size None, wanted with 0
-            warnings.simplefilter('ignore', SyntaxWarning)
-            self.pub_clock = rospy.Publisher('/clock', Clock, queue_size=qs(10))
-            self.pub_scan = rospy.Publisher('scan', LaserScan, queue_size=qs(50))
-            self.pub_js = rospy.Publisher('joint_states', JointState, queue_size=qs(50))
-            self.pub_imu = rospy.Publisher('imu/data', Imu, queue_size=qs(50))
-            self.pub_gps = rospy.Publisher('gps/fix', NavSatFix, queue_size=qs(10))
-            self.pub_gt = rospy.Publisher('ground_truth/odom', Odometry, queue_size=qs(50))
-            self.pub_col = rospy.Publisher('ground_truth/collisions', Marker, queue_size=qs(50))
-            self.pub_labels = (rospy.Publisher('ground_truth/scan_labels', ScanLabels,
-                                               queue_size=qs(50)) if self.labels else None)
+        nodelay = _NoDelay()
+
+        def publisher(topic, msg_type, queue_size):
+            with warnings.catch_warnings():  # rospy warns of queue_size None, wanted with 0
+                warnings.simplefilter('ignore', SyntaxWarning)
+                pub = rospy.Publisher(topic, msg_type, subscriber_listener=nodelay,
+                                      queue_size=queue_size if pq < 0 else (pq or None))
+            nodelay.publishers[pub.resolved_name] = pub
+            return pub
+        self.pub_clock = publisher('/clock', Clock, 10)
+        self.pub_scan = publisher('scan', LaserScan, 50)
+        self.pub_js = publisher('joint_states', JointState, 50)
+        self.pub_imu = publisher('imu/data', Imu, 50)
+        self.pub_gps = publisher('gps/fix', NavSatFix, 10)
+        self.pub_gt = publisher('ground_truth/odom', Odometry, 50)
+        self.pub_col = publisher('ground_truth/collisions', Marker, 50)
+        self.pub_labels = (publisher('ground_truth/scan_labels', ScanLabels, 50)
+                           if self.labels else None)
         rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1, tcp_nodelay=True)
         if self.synchronous:
             rospy.Subscriber('traversability_map', PolarTraversabilityMap, self._on_map,
