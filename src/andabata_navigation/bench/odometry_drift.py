@@ -71,13 +71,14 @@ def read_bag(path, recorded):
             elif topic == 'odom':
                 o_t.append(stamp)
                 o_xy.append((msg.pose.pose.position.x, msg.pose.pose.position.y))
-            elif topic == 'joint_states':
-                odo.on_joints(stamp, msg.name, msg.velocity)
             else:
-                q = msg.orientation
-                pose = odo.on_imu(stamp, q.x, q.y, q.z, q.w)
-                o_t.append(stamp)
-                o_xy.append((pose.x, pose.y))
+                if topic == 'joint_states':
+                    poses = odo.on_joints(stamp, msg.name, msg.velocity)
+                else:
+                    q = msg.orientation
+                    poses = odo.on_imu(stamp, q.x, q.y, q.z, q.w)
+                o_t += [p.stamp for p in poses]
+                o_xy += [(p.x, p.y) for p in poses]
     if not o_t or not t_t:
         raise ValueError('%s: needs %s and ground_truth/odom' % (
             path, 'odom' if recorded else 'joint_states, imu/data'))

@@ -33,7 +33,8 @@ class SteeringNode:
         self.dyn = Server(SteeringConfig, self.on_reconfigure)
         rospy.Subscriber('motion_direction', MotionDirection, self.on_direction, queue_size=5)
         rospy.Subscriber('navigation_goal', NavigationGoal, self.on_goal, queue_size=5)
-        rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=5, tcp_nodelay=True)
+        # Only the newest heading: a node that fell behind commands from current data.
+        rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=1, tcp_nodelay=True)
         rate = float(rospy.get_param('~watchdog_rate', 10.0))
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_watchdog)
 

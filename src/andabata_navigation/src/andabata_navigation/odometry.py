@@ -6,6 +6,7 @@ velocity (v, 0, 0) is rotated by the attitude, which makes the dead reckoning 3D
 slope raises z.
 """
 import math
+from collections import deque
 from dataclasses import dataclass
 
 
@@ -113,9 +114,13 @@ class DeadReckoning:
 
 
 class WheelImuOdometry:
-    """What odometry_node does, without ROS: joint_states and imu/data in, Pose out.
+    """What odometry_node does, without ROS: joint_states and imu/data in, Poses out.
 
-    Encoders older than encoder_timeout at an IMU update count as standstill (stale is set)."""
+    Each IMU update waits for the encoders of its time: it is integrated once joint_states as
+    new have come, or once imu/data encoder_timeout newer has (encoders late or missing).
+    Encoders older than encoder_timeout at an update count as standstill (stale is set). A node
+    whose joint_states thread stalls thus publishes late instead of losing the robot's motion.
+    """
 
     def __init__(self, y_icr, wheel_radius, left_joints, right_joints, encoder_timeout=0.5,
                  max_step=0.5):
@@ -128,22 +133,43 @@ class WheelImuOdometry:
         self.encoder_timeout = float(encoder_timeout)
         self.dr = DeadReckoning(y_icr, max_step)
         self.joint_stamp = None
+        self.treads = (0.0, 0.0)    # [m/s] left, right at joint_stamp
+        self.pending = deque()      # (stamp, roll, pitch, yaw) waiting for their encoders
+        self.imu_stamp = None       # [s] newest IMU update taken
         self.stale = True
 
     def on_joints(self, stamp, names, velocities):
-        """False when the message has none of the wheel joints (another publisher's joints);
-        ValueError when it has some but not all, or bad velocities."""
+        """The Poses of the IMU updates this message completes ([] when it has none of the
+        wheel joints: another publisher's); ValueError when it has some but not all, or bad
+        velocities."""
         if not any(n in names for n in self.left + self.right):
-            return False
-        vl, vr = treads_from_joints(names, velocities, self.left, self.right, self.wheel_radius)
-        self.dr.set_treads(vl, vr)
+            return []
+        self.treads = treads_from_joints(names, velocities, self.left, self.right,
+                                         self.wheel_radius)
         self.joint_stamp = float(stamp)
-        return True
+        return self._integrate(self.joint_stamp)
 
     def on_imu(self, stamp, qx, qy, qz, qw):
+        """Takes an attitude update; returns the Poses of the updates now complete."""
         if abs(qx * qx + qy * qy + qz * qz + qw * qw - 1.0) > 0.01:
             raise ValueError('orientation is not a unit quaternion')
-        self.stale = self.joint_stamp is None or stamp - self.joint_stamp > self.encoder_timeout
-        if self.stale:
-            self.dr.set_treads(0.0, 0.0)
-        return self.dr.update(float(stamp), *euler_from_quaternion(qx, qy, qz, qw))
+        attitude = euler_from_quaternion(qx, qy, qz, qw)
+        for name, value in zip(('stamp', 'roll', 'pitch', 'yaw'), (stamp,) + attitude):
+            if not math.isfinite(value):
+                raise ValueError('IMU %s is %r' % (name, value))
+        if self.imu_stamp is not None and stamp < self.imu_stamp:
+            raise ValueError('IMU stamp went back by %.3f s' % (self.imu_stamp - stamp))
+        self.imu_stamp = float(stamp)
+        self.pending.append((self.imu_stamp,) + attitude)
+        ready = self.imu_stamp - self.encoder_timeout
+        return self._integrate(ready if self.joint_stamp is None else max(ready, self.joint_stamp))
+
+    def _integrate(self, ready):
+        """Integrates the pending updates stamped up to ready [s]."""
+        poses = []
+        while self.pending and self.pending[0][0] <= ready:
+            stamp, roll, pitch, yaw = self.pending.popleft()
+            self.stale = self.joint_stamp is None or stamp - self.joint_stamp > self.encoder_timeout
+            self.dr.set_treads(*((0.0, 0.0) if self.stale else self.treads))
+            poses.append(self.dr.update(stamp, roll, pitch, yaw))
+        return poses

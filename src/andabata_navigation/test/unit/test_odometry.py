@@ -80,20 +80,43 @@ def test_wheel_imu_odometry_like_the_node(robot):
     odo = WheelImuOdometry(robot['y_icr'], robot['wheel_radius'], ['l'], ['r'],
                            encoder_timeout=0.5)
     q = quaternion_from_euler(0.0, 0.0, math.pi / 2)      # heading north
-    assert odo.on_joints(0.0, ['laser_rotation'], [10.0]) is False
+    assert odo.on_joints(0.0, ['laser_rotation'], [10.0]) == []
     w = 0.3 / robot['wheel_radius']                        # wheel speed for 0.3 m/s
     for k in range(51):
-        assert odo.on_joints(k * 0.02, ['l', 'r'], [w, w])
-        p = odo.on_imu(k * 0.02, *q)
+        assert odo.on_joints(k * 0.02, ['l', 'r'], [w, w]) == []
+        poses = odo.on_imu(k * 0.02, *q)                   # its encoders came first
+        assert [p.stamp for p in poses] == [k * 0.02]
+    p = poses[0]
     assert not odo.stale
     assert p.y == pytest.approx(0.3 * 1.0, rel=1e-6)
     assert abs(p.x) < 1e-9
     y = p.y
-    for k in range(51, 101):                               # encoders stop arriving
-        p = odo.on_imu(k * 0.02, *q)
+    poses = []
+    for k in range(51, 126):                               # encoders stop arriving: each
+        poses += odo.on_imu(k * 0.02, *q)                  # update waits encoder_timeout
+    assert [p.stamp for p in poses] == pytest.approx([k * 0.02 for k in range(51, 101)])
     assert odo.stale
-    assert p.y < y + 0.3 * 0.5 + 1e-6                      # at most encoder_timeout of motion
+    assert poses[-1].y < y + 0.3 * 0.5 + 1e-6              # at most encoder_timeout of motion
     with pytest.raises(ValueError, match='unit quaternion'):
         odo.on_imu(3.0, 0.0, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match='back'):
+        odo.on_imu(2.0, *q)
     with pytest.raises(ValueError, match="'r' not in joint_states"):
         odo.on_joints(3.0, ['l'], [1.0])
+
+
+def test_imu_updates_wait_for_their_encoders(robot):
+    """A stalled joint_states thread: the IMU updates wait, then move with the encoders' speed."""
+    from andabata_navigation.odometry import WheelImuOdometry, quaternion_from_euler
+    odo = WheelImuOdometry(robot['y_icr'], robot['wheel_radius'], ['l'], ['r'],
+                           encoder_timeout=0.5)
+    q = quaternion_from_euler(0.0, 0.0, 0.0)
+    w = 0.3 / robot['wheel_radius']
+    assert odo.on_joints(0.0, ['l', 'r'], [w, w]) == []
+    assert len(odo.on_imu(0.0, *q)) == 1
+    for k in range(1, 21):                                 # 0.4 s of IMU, no encoders
+        assert odo.on_imu(k * 0.02, *q) == []
+    poses = odo.on_joints(0.4, ['l', 'r'], [w, w])         # they come late
+    assert [p.stamp for p in poses] == [pytest.approx(k * 0.02) for k in range(1, 21)]
+    assert not odo.stale
+    assert poses[-1].x == pytest.approx(0.3 * 0.4, rel=1e-6)
