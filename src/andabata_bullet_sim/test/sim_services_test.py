@@ -128,7 +128,8 @@ class SimServices(unittest.TestCase):
         self.release(1e6)  # no more holds for maps
         self.assertTrue(self.wall_wait(lambda: self.odom_pub.get_num_connections() > 0, 30))
         # test_4's cmd_vel has stopped: the clock holds MAX_LAG after the last one arrived
-        # (until sync_timeout, 60 s). One more, received at the held time h, lets it run to h + MAX_LAG.
+        # (until sync_timeout, 60 s). One more, received at the held time h, lets it run to
+        # h + MAX_LAG.
         h = self.held()
         self.assertIsNotNone(h)
         self.cmd.publish(Twist())

@@ -64,15 +64,16 @@ def test_heightmap_png_and_npy(tmp_world, tmp_path):
 
 
 def test_padded_terrain_continues_at_the_edge_heights():
-    w = world.parse_world({'extent': [10, 10], 'terrain': {'type': 'procedural', 'seed': 3,
-                                                           'relief': 1.0, 'resolution': 0.2}}, 'w.yaml')
+    terrain = {'type': 'procedural', 'seed': 3, 'relief': 1.0, 'resolution': 0.2}
+    w = world.parse_world({'extent': [10, 10], 'terrain': terrain}, 'w.yaml')
     t = world.build_terrain(w)
     p = t.padded(3.0)
     assert p.heights.shape == (t.heights.shape[0] + 30, t.heights.shape[1] + 30)
     xs, ys = np.linspace(-8, 8, 33), np.linspace(-8, 8, 33)
     np.testing.assert_allclose(p.height_at(xs, ys), t.height_at(xs, ys))
     assert p.heights[0, 0] == t.heights[0, 0] and p.heights[-1, 5] == t.heights[-1, 0]
-    assert world.build_terrain(world.parse_world({'extent': [10, 10]}, 'f.yaml')).padded(3.0).is_plane
+    flat = world.build_terrain(world.parse_world({'extent': [10, 10]}, 'f.yaml'))
+    assert flat.padded(3.0) is flat
 
 
 def test_heightmap_of_the_wrong_size_is_rejected(tmp_world, tmp_path):

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""steering_node's watchdogs zero cmd_vel: IMU silent or late, stale map, no mission, no GPS direction."""
+"""steering_node's watchdogs zero cmd_vel: IMU silent or late, stale map, no mission, no GPS
+direction."""
 import math
 import os
 import sys
