@@ -87,7 +87,11 @@ class SimulatorProcess:
         if self._gone is not None:
             raise self._gone
         with self._send:
-            self._conn.send((name, args))
+            try:
+                self._conn.send((name, args))
+            except OSError:  # the child has ended (broken pipe): the reader names its exit code
+                self._reader.join(2.0)
+                raise self._gone or RuntimeError('the simulator process ended')
 
     def _read(self):
         try:
