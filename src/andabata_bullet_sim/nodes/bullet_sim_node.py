@@ -347,22 +347,10 @@ class BulletSimNode:
         self._hold_at = None
         if self.mapped is None:
             return False
-        self._publish_clock()  # the stack sees the time it is held at
-        wall = time.monotonic()
-        deadline = wall + self.sync_timeout
         # The assembler may see the half turn begin one 2D scan later than the simulator.
-        done = lambda: self.mapped >= start - 1e-4  # noqa: E731
-        with self.sync:
-            while not done() and not rospy.is_shutdown():
-                left = deadline - time.monotonic()
-                if left <= 0:
-                    self.holds[2] += 1
-                    rospy.logwarn('bullet_sim: no map of the 3D scan of %.3f s within %.1f s '
-                                  '(wall); running on', start, self.sync_timeout)
-                    break
-                self.sync.wait(min(left, 0.1))
-        self.holds[0] += 1
-        self.holds[1] += time.monotonic() - wall
+        if not self._hold(lambda: self.mapped >= start - 1e-4, self.holds):
+            rospy.logwarn('bullet_sim: no map of the 3D scan of %.3f s within %.1f s (wall); '
+                          'running on', start, self.sync_timeout)
         return True
 
     def _late(self):
@@ -376,26 +364,35 @@ class BulletSimNode:
         """
         if not self._late():
             return False
-        self._publish_clock()
+        if not self._hold(lambda: not self._late(), self.lag_holds):
+            with self.sync:
+                late = self._late()
+                for n in late:
+                    self.answered[n] = None
+            if late:  # (unless one answered just now)
+                rospy.logwarn('bullet_sim: no %s after sim time %.3f s within %.1f s (wall); '
+                              'running on without waiting for it', ' or '.join(late),
+                              self.sim.time - self.sync_max_lag, self.sync_timeout)
+        return True
+
+    def _hold(self, done, stats):
+        """Holds the clock until done() (checked under self.sync) or sync_timeout of wall time;
+        counts into stats [holds, wall time held, timeouts]. False when it timed out."""
+        self._publish_clock()  # the stack sees the time it is held at
         wall = time.monotonic()
         deadline = wall + self.sync_timeout
+        ok = True
         with self.sync:
-            late = self._late()
-            while late and not rospy.is_shutdown():
+            while not done() and not rospy.is_shutdown():
                 left = deadline - time.monotonic()
                 if left <= 0:
-                    self.lag_holds[2] += 1
-                    rospy.logwarn('bullet_sim: no %s after sim time %.3f s within %.1f s (wall); '
-                                  'running on without waiting for it', ' or '.join(late),
-                                  self.sim.time - self.sync_max_lag, self.sync_timeout)
-                    for n in late:
-                        self.answered[n] = None
+                    stats[2] += 1
+                    ok = False
                     break
                 self.sync.wait(min(left, 0.1))
-                late = self._late()
-        self.lag_holds[0] += 1
-        self.lag_holds[1] += time.monotonic() - wall
-        return True
+        stats[0] += 1
+        stats[1] += time.monotonic() - wall
+        return ok
 
     def close(self):
         if self.synchronous:
