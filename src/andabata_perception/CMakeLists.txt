@@ -46,6 +46,7 @@ target_link_libraries(perception_core_bench andabata_perception_core ${catkin_LI
 
 catkin_install_python(PROGRAMS
   nodes/ground_truth_tf_relay_node.py
+  nodes/label_recorder_node.py
   nodes/training_driver_node.py
   nodes/training_recorder_node.py
   nodes/traversability_classifier_node.py

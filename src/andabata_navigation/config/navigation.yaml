@@ -10,6 +10,10 @@ odometry_node:
   base_frame: base_link
   encoder_timeout: 0.5          # [s] joint_states older than this -> the treads count as stopped
   max_step: 0.5                 # [s] an IMU gap longer than this is not integrated
+  # Attitude filter (gyro rates + inclinometers / compass): time constants of the pull towards
+  # the readings; ~ reading noise / gyro noise (0.5 deg, 1 deg vs 0.005 rad/s); 0 = readings only.
+  attitude_tau_roll_pitch: 1.7  # [s]
+  attitude_tau_yaw: 3.5         # [s]
 
 reactive_navigator:
   num_sectors: 32               # [-] world-aligned sectors of 11.25 deg, edges on E/N/W/S

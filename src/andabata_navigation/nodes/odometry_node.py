@@ -30,7 +30,9 @@ class OdometryNode:
                                     list(rospy.get_param('~left_wheel_joints')),
                                     list(rospy.get_param('~right_wheel_joints')),
                                     float(rospy.get_param('~encoder_timeout', 0.5)),
-                                    float(rospy.get_param('~max_step', 0.5)))
+                                    float(rospy.get_param('~max_step', 0.5)),
+                                    float(rospy.get_param('~attitude_tau_roll_pitch')),
+                                    float(rospy.get_param('~attitude_tau_yaw')))
         self.odom_frame = rospy.get_param('~odom_frame', 'odom')
         self.base_frame = rospy.get_param('~base_frame', 'base_link')
         self.lock = threading.Lock()  # both callbacks integrate and publish
@@ -53,10 +55,11 @@ class OdometryNode:
             self.publish(poses)
 
     def on_imu(self, msg):
-        q = msg.orientation
+        q, w = msg.orientation, msg.angular_velocity
         with self.lock:
             try:
-                poses = self.odo.on_imu(msg.header.stamp.to_sec(), q.x, q.y, q.z, q.w)
+                poses = self.odo.on_imu(msg.header.stamp.to_sec(), q.x, q.y, q.z, q.w,
+                                        gyro=(w.x, w.y, w.z))
             except ValueError as err:
                 rospy.logerr_throttle(5.0, 'imu/data dropped: %s' % err)
                 return

@@ -1,7 +1,10 @@
 """Dead reckoning of Andabata from the tread encoders (eqs. 1-2) and the IMU attitude.
 
 Speed comes from the encoders, attitude from the IMU: roll and pitch from the inclinometers,
-yaw from the compass (counter-clockwise from east, so odom is x east, y north). The body
+yaw from the compass (counter-clockwise from east, so odom is x east, y north), fused with the
+gyro rates by a complementary filter (AttitudeFilter): each inclinometer and compass reading is
+noisy on its own (0.5 and 1 deg), and the scan assembler levels every 2D scan with the attitude
+of its 25 ms, so unfiltered noise tilts neighbouring scan lines against each other. The body
 velocity (v, 0, 0) is rotated by the attitude, which makes the dead reckoning 3D: driving up a
 slope raises z.
 """
@@ -59,6 +62,55 @@ def quaternion_from_euler(roll, pitch, yaw):
 
 def _wrap(a):
     return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def euler_rates(roll, pitch, wx, wy, wz):
+    """ZYX Euler angle rates (roll, pitch, yaw) [rad/s] of the body rates (wx, wy, wz) [rad/s]."""
+    sr, cr = math.sin(roll), math.cos(roll)
+    cp = math.cos(pitch)
+    if abs(cp) < 1e-6:
+        raise ValueError('pitch %.3f rad: Euler rates undefined' % pitch)
+    tp = math.sin(pitch) / cp
+    return (wx + (sr * wy + cr * wz) * tp, cr * wy - sr * wz, (sr * wy + cr * wz) / cp)
+
+
+class AttitudeFilter:
+    """Complementary filter: the gyro rates carry the attitude from one IMU update to the next,
+    the inclinometers (roll, pitch) and the compass (yaw) pull it back with time constants
+    tau_roll_pitch and tau_yaw [s]. White reading noise sigma is cut to about
+    sigma * sqrt(dt / (2 tau)) while the gyro noise adds sigma_g * sqrt(dt tau / 2); the two
+    balance at tau = sigma / sigma_g. tau = 0 passes the readings through (no gyro needed).
+    A gap longer than max_step [s], or no gyro rates, restarts from the reading."""
+
+    def __init__(self, tau_roll_pitch, tau_yaw, max_step=0.5):
+        for name, tau in (('tau_roll_pitch', tau_roll_pitch), ('tau_yaw', tau_yaw)):
+            if not (math.isfinite(tau) and tau >= 0.0):
+                raise ValueError('%s must be >= 0 s, got %r' % (name, tau))
+        self.tau_rp, self.tau_yaw = float(tau_roll_pitch), float(tau_yaw)
+        self.max_step = float(max_step)
+        self.state = None   # (stamp, roll, pitch, yaw, gyro)
+
+    def update(self, stamp, roll, pitch, yaw, gyro=None):
+        """Reading at stamp [s] (angles [rad], gyro (wx, wy, wz) [rad/s] body or None);
+        returns the filtered (roll, pitch, yaw)."""
+        if gyro is not None and not all(math.isfinite(w) for w in gyro):
+            raise ValueError('gyro rates %r are not finite' % (tuple(gyro),))
+        prev, self.state = self.state, None
+        if prev is None or gyro is None or prev[4] is None or not 0.0 <= stamp - prev[0] <= self.max_step:
+            self.state = (stamp, roll, pitch, yaw, gyro)
+            return roll, pitch, yaw
+        dt = stamp - prev[0]
+        # Trapezoid of the body rates over the step, rates taken at the previous attitude.
+        w = [0.5 * (a + b) for a, b in zip(prev[4], gyro)]
+        dr, dp, dy = euler_rates(prev[1], prev[2], *w)
+        r, p, y = prev[1] + dr * dt, prev[2] + dp * dt, prev[3] + dy * dt
+        a_rp = dt / (self.tau_rp + dt) if dt > 0.0 or self.tau_rp > 0.0 else 1.0
+        a_y = dt / (self.tau_yaw + dt) if dt > 0.0 or self.tau_yaw > 0.0 else 1.0
+        r += a_rp * _wrap(roll - r)
+        p += a_rp * (pitch - p)
+        y = _wrap(y + a_y * _wrap(yaw - y))
+        self.state = (stamp, r, p, y, gyro)
+        return r, p, y
 
 
 @dataclass
@@ -123,7 +175,7 @@ class WheelImuOdometry:
     """
 
     def __init__(self, y_icr, wheel_radius, left_joints, right_joints, encoder_timeout=0.5,
-                 max_step=0.5):
+                 max_step=0.5, tau_roll_pitch=0.0, tau_yaw=0.0):
         if not left_joints or not right_joints:
             raise ValueError('left and right wheel joint lists must not be empty')
         if not wheel_radius > 0.0:
@@ -132,6 +184,7 @@ class WheelImuOdometry:
         self.left, self.right = list(left_joints), list(right_joints)
         self.encoder_timeout = float(encoder_timeout)
         self.dr = DeadReckoning(y_icr, max_step)
+        self.attitude = AttitudeFilter(tau_roll_pitch, tau_yaw, max_step)
         self.joint_stamp = None
         self.treads = (0.0, 0.0)    # [m/s] left, right at joint_stamp
         self.pending = deque()      # (stamp, roll, pitch, yaw) waiting for their encoders
@@ -149,8 +202,9 @@ class WheelImuOdometry:
         self.joint_stamp = float(stamp)
         return self._integrate(self.joint_stamp)
 
-    def on_imu(self, stamp, qx, qy, qz, qw):
-        """Takes an attitude update; returns the Poses of the updates now complete."""
+    def on_imu(self, stamp, qx, qy, qz, qw, gyro=None):
+        """Takes an attitude update (orientation, and the body rates (wx, wy, wz) [rad/s] for
+        the attitude filter); returns the Poses of the updates now complete."""
         if abs(qx * qx + qy * qy + qz * qz + qw * qw - 1.0) > 0.01:
             raise ValueError('orientation is not a unit quaternion')
         attitude = euler_from_quaternion(qx, qy, qz, qw)
@@ -159,6 +213,7 @@ class WheelImuOdometry:
                 raise ValueError('IMU %s is %r' % (name, value))
         if self.imu_stamp is not None and stamp < self.imu_stamp:
             raise ValueError('IMU stamp went back by %.3f s' % (self.imu_stamp - stamp))
+        attitude = self.attitude.update(float(stamp), *attitude, gyro=gyro)
         self.imu_stamp = float(stamp)
         self.pending.append((self.imu_stamp,) + attitude)
         ready = self.imu_stamp - self.encoder_timeout
