@@ -19,6 +19,11 @@
   <arg name="pose" default="odometry"/>
   <arg name="classifier" default="false"/>
   <arg name="real_time_factor" default="0"/>
+  <!-- diagnosis only: the odometry's attitude filter time constants [s] (0 = raw readings)
+       and another model file; empty = the configured ones -->
+  <arg name="attitude_tau_roll_pitch" default=""/>
+  <arg name="attitude_tau_yaw" default=""/>
+  <arg name="model" default=""/>
 
   <include file="$(find andabata_bringup)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -31,6 +36,10 @@
     <rosparam command="load" file="$(find andabata_bringup)/config/robot.yaml"/>
     <rosparam command="load" file="$(find andabata_navigation)/config/navigation.yaml"/>
     <node pkg="andabata_navigation" type="odometry_node.py" name="odometry_node" output="screen"/>
+    <param if="$(eval attitude_tau_roll_pitch != '')" name="odometry_node/attitude_tau_roll_pitch"
+           value="$(arg attitude_tau_roll_pitch)"/>
+    <param if="$(eval attitude_tau_yaw != '')" name="odometry_node/attitude_tau_yaw"
+           value="$(arg attitude_tau_yaw)"/>
   </group>
   <node if="$(eval pose == 'ground_truth')" pkg="andabata_perception"
         type="ground_truth_tf_relay_node.py" name="ground_truth_tf_relay"/>
@@ -43,6 +52,7 @@
     <arg name="all_features" value="true"/>
     <arg name="classifier" value="$(arg classifier)"/>
   </include>
+  <param if="$(eval model != '')" name="traversability_classifier/model" value="$(arg model)"/>
   <node if="$(eval output != '')" pkg="andabata_perception" type="training_recorder_node.py"
         name="training_recorder" output="screen" required="true">
     <param name="output" value="$(arg output)"/>

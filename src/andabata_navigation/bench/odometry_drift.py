@@ -56,7 +56,8 @@ def read_bag(path, recorded):
     import rosbag  # only this tool needs it; the core stays free of it
     robot, p = load_params()
     odo = WheelImuOdometry(robot['y_icr'], robot['wheel_radius'], p['left_wheel_joints'],
-                           p['right_wheel_joints'], p['encoder_timeout'], p['max_step'])
+                           p['right_wheel_joints'], p['encoder_timeout'], p['max_step'],
+                           p['attitude_tau_roll_pitch'], p['attitude_tau_yaw'])
     o_t, o_xy, t_t, t_xy = [], [], [], []
     topics = ['ground_truth/odom', '/ground_truth/odom']
     topics += ['odom', '/odom'] if recorded else ['joint_states', '/joint_states', 'imu/data',
@@ -75,8 +76,8 @@ def read_bag(path, recorded):
                 if topic == 'joint_states':
                     poses = odo.on_joints(stamp, msg.name, msg.velocity)
                 else:
-                    q = msg.orientation
-                    poses = odo.on_imu(stamp, q.x, q.y, q.z, q.w)
+                    q, w = msg.orientation, msg.angular_velocity
+                    poses = odo.on_imu(stamp, q.x, q.y, q.z, q.w, gyro=(w.x, w.y, w.z))
                 o_t += [p.stamp for p in poses]
                 o_xy += [(p.x, p.y) for p in poses]
     if not o_t or not t_t:

@@ -30,6 +30,11 @@ CANDIDATES = ['scatterness', 'linearness', 'surfaceness', 'normal_verticality', 
 # Chosen by the ablation and sizing tables (README); `evaluate` prints them anew.
 FOREST_PARAMS = {'n_estimators': 5, 'max_depth': 14, 'min_samples_leaf': 5, 'random_state': 0}
 FOREST_N_JOBS = 1  # prediction threads, as config/perception.yaml (threads cost more than they save)
+# Seed roles (models/metrics.json repeats them). 1-99 are navigation's tuning seeds (1-10 the
+# missions bench, 1 the demo world); the rostest worlds are hand-written files.
+TRAIN_SEEDS = '100-119'       # fit the forests
+VALIDATION_SEEDS = '200-204'  # feature choice, forest size
+TEST_SEEDS = '300-302'        # reported numbers only (and bench_labels.py's worlds)
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1 MB)
 
 
@@ -53,30 +58,44 @@ def executable(package, name):
     return found[0]
 
 
+def world_file(args, seed):
+    world = os.path.join(args.recordings, 'world_%d.yaml' % seed)
+    if not os.path.exists(world):
+        subprocess.run([executable('andabata_bullet_sim', 'generate_world'), '--seed', str(seed), '--out', world],
+                       check=True)
+    return os.path.abspath(world)
+
+
+def record(args, seed, name, launch_args):
+    """One run of andabata_bringup's record_labelled.launch in the world of seed, on a master
+    of its own; its log is results/training/<name>.log."""
+    port = 11400 + seed % 500
+    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port, ROS_HOSTNAME='localhost')
+    cmd = ['roslaunch', '--port', str(port), 'andabata_bringup', 'record_labelled.launch',
+           'world:=%s' % world_file(args, seed), 'seed:=%d' % seed] + launch_args
+    print('%s: seed %d: %s' % (args.command, seed, ' '.join(cmd)), flush=True)
+    t0 = time.time()
+    with open(os.path.join(args.recordings, name + '.log'), 'w') as log:
+        try:
+            subprocess.run(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, timeout=args.timeout)
+        except subprocess.TimeoutExpired:
+            print('%s: seed %d timed out after %d s' % (args.command, seed, args.timeout))
+    return time.time() - t0
+
+
 def collect(args):
+    """Records every seed's clouds through the runtime's own nodes: navigation's odometry_node
+    (encoders + IMU, sensor noise on) levels the scans, never the ground-truth pose."""
     os.makedirs(args.recordings, exist_ok=True)
-    for seed in seeds(args.train_seeds) + seeds(args.test_seeds):
+    for seed in seeds(args.train_seeds) + seeds(args.validation_seeds) + seeds(args.test_seeds):
         out = os.path.join(args.recordings, 'seed_%d.npz' % seed)
         if os.path.exists(out) and not args.force:
             print('collect: %s exists, kept (--force to redo)' % out)
             continue
-        world = os.path.join(args.recordings, 'world_%d.yaml' % seed)
-        subprocess.run([executable('andabata_bullet_sim', 'generate_world'), '--seed', str(seed), '--out', world],
-                       check=True)
-        port = 11400 + seed % 500
-        env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port, ROS_HOSTNAME='localhost')
-        cmd = ['roslaunch', '--port', str(port), 'andabata_perception', 'training.launch',
-               'world:=%s' % os.path.abspath(world), 'seed:=%d' % seed, 'output:=%s' % os.path.abspath(out),
-               'clouds:=%d' % args.clouds]
-        print('collect: seed %d: %s' % (seed, ' '.join(cmd)), flush=True)
-        t0 = time.time()
-        with open(os.path.join(args.recordings, 'seed_%d.log' % seed), 'w') as log:
-            try:
-                subprocess.run(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, timeout=args.timeout)
-            except subprocess.TimeoutExpired:
-                print('collect: seed %d timed out after %d s' % (seed, args.timeout))
-        print('collect: seed %d done in %.0f s: %s' % (seed, time.time() - t0,
-                                                        'ok' if os.path.exists(out) else 'NO RECORDING'))
+        dt = record(args, seed, 'seed_%d' % seed, ['pose:=odometry', 'output:=%s' % os.path.abspath(out),
+                                                    'clouds:=%d' % args.clouds])
+        print('collect: seed %d done in %.0f s: %s' % (seed, dt, 'ok' if os.path.exists(out) else 'NO RECORDING'),
+              flush=True)
 
 
 def load(args, which):
@@ -91,65 +110,145 @@ def load(args, which):
 
 
 def evaluate(args):
-    train, test = load(args, args.train_seeds), load(args, args.test_seeds)
-    if not train or not test:
-        sys.exit('evaluate: need recordings of train and held-out seeds in %s (run collect)' % args.recordings)
+    """Choices on the validation seeds, the model from the training seeds, numbers on the test
+    seeds (evaluated once, at the end: nothing is chosen from them)."""
+    train, val, test = (load(args, args.train_seeds), load(args, args.validation_seeds),
+                        load(args, args.test_seeds))
+    if not train or not val or not test:
+        sys.exit('evaluate: need recordings of the training, validation and test seeds in %s (run collect)'
+                 % args.recordings)
     models = os.path.join(PKG, 'models')
     os.makedirs(models, exist_ok=True)
-    tr = list(train.values())
-    te = list(test.values())
+    tr, va, te = list(train.values()), list(val.values()), list(test.values())
     ablation_path = os.path.join(models, 'ablation.json')
     if args.reuse_ablation and os.path.exists(ablation_path):
         with open(ablation_path) as f:
             rows = json.load(f)['triples']
     else:
-        # Ablation on a subsample (speed); final numbers on every held-out point.
+        # Ablation on subsamples (speed): training seeds fit, validation seeds score.
         sub_tr = lambda f: training.labelled_subset(tr, f, max_points=60000, seed=1)  # noqa: E731
-        sub_te = lambda f: training.labelled_subset(te, f, max_points=60000, seed=2)  # noqa: E731
-        rows = training.ablation(sub_tr, sub_te, CANDIDATES, size=3)
-        singles = training.ablation(sub_tr, sub_te, CANDIDATES, size=1)
+        sub_va = lambda f: training.labelled_subset(va, f, max_points=60000, seed=2)  # noqa: E731
+        rows = training.ablation(sub_tr, sub_va, CANDIDATES, size=3)
+        singles = training.ablation(sub_tr, sub_va, CANDIDATES, size=1)
         plane_only = [r for r in rows if r['features'] == ['scatterness', 'linearness', 'surfaceness']]
         with open(ablation_path, 'w') as f:
-            json.dump({'triples': rows, 'singles': singles, 'plane_only': plane_only}, f, indent=1)
+            json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val),
+                       'triples': rows, 'singles': singles, 'plane_only': plane_only}, f, indent=1)
     chosen = rows[0]['features'] if args.features is None else args.features.split(',')
-    print('ablation (top 10 of %d):' % len(rows))
+    print('ablation on the validation seeds (top 10 of %d):' % len(rows))
     for r in rows[:10]:
         print('  %-60s %.4f' % (','.join(r['features']), r['accuracy']), flush=True)
 
     xtr, ytr = training.labelled_subset(tr, chosen, max_points=COMMITTED_POINTS, seed=3)
-    xte, yte = training.labelled_subset(te, chosen)
-    grid = [(n, d) for n in (1, 3, 5, 10, 20, 40) for d in (8, 14, 20)]
-    xsz, ysz = training.labelled_subset(te, chosen, max_points=200000, seed=4)
-    size_rows = training.sizing(xtr, ytr, xsz, ysz, grid, n_jobs=FOREST_N_JOBS)
-    print('sizing:')
-    for r in size_rows:
-        print('  trees %3d depth %3d  accuracy %.4f  predict %.1f ms / 32k points' %
-              (r['n_estimators'], r['max_depth'], r['accuracy'], r['predict_ms_32k']), flush=True)
-    with open(os.path.join(models, 'sizing.json'), 'w') as f:
-        json.dump(size_rows, f, indent=1)
+    if not args.skip_sizing:
+        grid = [(n, d) for n in (1, 3, 5, 10, 20) for d in (8, 14, 20)]
+        xsz, ysz = training.labelled_subset(va, chosen, max_points=200000, seed=4)
+        size_rows = training.sizing(xtr, ytr, xsz, ysz, grid, n_jobs=FOREST_N_JOBS)
+        print('sizing on the validation seeds:')
+        for r in size_rows:
+            print('  trees %3d depth %3d  accuracy %.4f  predict %.1f ms / 32k points' %
+                  (r['n_estimators'], r['max_depth'], r['accuracy'], r['predict_ms_32k']), flush=True)
+        with open(os.path.join(models, 'sizing.json'), 'w') as f:
+            json.dump(size_rows, f, indent=1)
 
     # Compact committed training data, then the model fitted on exactly that data.
     data_path = os.path.join(PKG, 'data', 'training_data.npz')
     np.savez_compressed(data_path, features=xtr.astype(np.float32), labels=ytr.astype(np.uint8),
                         feature_names=np.array(chosen), seeds=np.array(sorted(train)))
     forest = fit_committed(data_path)
-    pred = forest.predict(xte)
-    m = training.metrics(yte, pred)
-    total_points = int(sum(r['xyz'].shape[0] for r in tr + te))
+    xte, yte = training.labelled_subset(te, chosen)
+    m = training.metrics(yte, forest.predict(xte))
+    total_points = int(sum(r['xyz'].shape[0] for r in tr + va + te))
     m.update({
         'features': chosen, 'forest': FOREST_PARAMS,
-        'train_seeds': sorted(train), 'held_out_seeds': sorted(test),
+        'levelling': 'odometry_node (encoders + IMU with its attitude filter, sensor noise on), '
+                     'as at runtime; never the ground-truth pose',
+        'seeds': {'train': sorted(train), 'validation': sorted(val), 'test': sorted(test),
+                  'note': 'validation chose the features and the forest size; test only reported. '
+                          'Seeds 1-99 are navigation tuning seeds (1-10 bench_missions, the demo world is '
+                          'seed 1); the rostest worlds are hand-written; none of them is trained or '
+                          'validated on.'},
         'train_points_committed': int(xtr.shape[0]),
         'train_points_available': int(training.labelled_subset(tr, chosen)[0].shape[0]),
-        'held_out_points': int(xte.shape[0]), 'recorded_points': total_points,
-        'recorded_clouds': int(sum(len(r['centres']) for r in tr + te)),
-        'held_out_indefinite_fraction': float(np.mean([1.0 - r['valid'].mean() for r in te])),
+        'test_points': int(xte.shape[0]), 'recorded_points': total_points,
+        'recorded_clouds': int(sum(len(r['centres']) for r in tr + va + te)),
+        'test_indefinite_fraction': float(np.mean([1.0 - r['valid'].mean() for r in te])),
     })
-    with open(os.path.join(models, 'metrics.json'), 'w') as f:
+    metrics_path = os.path.join(models, 'metrics.json')
+    if os.path.exists(metrics_path):  # keep the runtime rates of `runtime` until measured anew
+        with open(metrics_path) as f:
+            old = json.load(f)
+        for key in ('runtime', 'runtime_before'):
+            if key in old:
+                m[key] = old[key]
+    with open(metrics_path, 'w') as f:
         json.dump(m, f, indent=1)
-    print('held-out accuracy %.4f on %d points (seeds %s)' % (m['accuracy'], xte.shape[0], sorted(test)))
-    figure(forest, test, chosen, os.path.join(models, 'classified_heldout.png'))
-    write_fixture(test, os.path.join(PKG, 'data', 'fixture_scan.npz'))
+    print('test accuracy %.4f on %d points (seeds %s)' % (m['accuracy'], xte.shape[0], sorted(test)))
+    figure(forest, test, chosen, os.path.join(models, 'classified_test.png'))
+
+
+def runtime(args):
+    """The per-band runtime rates of bench_labels.py (the whole stack, test seeds) into
+    models/metrics.json: `runtime` with the committed model and odometry; --before names a
+    bench_labels work folder measured before (stored as `runtime_before`)."""
+    sys.path.insert(0, os.path.join(PKG, 'bench'))
+    import bench_labels
+    from andabata_perception.label_rates import LabelTally
+    work = os.path.abspath(args.work or os.path.join(WS, 'results', 'bench_labels'))
+    out = os.path.join(work, 'bench.json')
+    if bench_labels.main(['--out', out, '--work', work, '--seeds', args.test_seeds,
+                          '--clouds', str(args.runtime_clouds)] + (['--reuse'] if args.reuse else [])):
+        sys.exit('runtime: bench_labels.py recorded nothing')
+    metrics_path = os.path.join(PKG, 'models', 'metrics.json')
+    with open(metrics_path) as f:
+        m = json.load(f)
+
+    def entry(tally, note):
+        return {'note': note, 'seeds': seeds(args.test_seeds), 'clouds': tally.clouds,
+                'false_red_worst_within_8m': tally.false_red(8.0), 'missed_0_4m': tally.missed(4.0),
+                'bands': [{'range_m': [lo, hi], 'ground_points': g, 'ground_labelled_nontraversable': fr,
+                           'obstacle_points': o, 'obstacles_labelled_traversable': mi}
+                          for lo, hi, g, fr, o, mi in tally.rows()]}
+    m['runtime'] = entry(LabelTally.load(os.path.join(work, 'labels_all.json')),
+                         'bench_labels.py: mission.launch, synchronous, noise on, publish_labels; '
+                         'points/classified against the true label per point, by distance from the robot')
+    if args.before:
+        m['runtime_before'] = entry(LabelTally.load(os.path.join(args.before, 'labels_all.json')),
+                                    'the same on main before issue 12: raw IMU attitude, the model trained '
+                                    'on ground-truth-levelled clouds')
+    with open(metrics_path, 'w') as f:
+        json.dump(m, f, indent=1)
+    print('runtime: %s updated' % metrics_path)
+
+
+def diagnose(args):
+    """How much of the runtime error the pose makes: the same seeded drive in each test world,
+    the scans levelled by (a) the raw IMU attitude, (b) the odometry with its attitude filter,
+    (c) the ground-truth pose; the classifier of --model labels them (default: the committed one).
+    Writes models/pose_diagnosis.json and prints one table per pose."""
+    from andabata_perception.label_rates import LabelTally
+    os.makedirs(args.recordings, exist_ok=True)
+    model = ['model:=%s' % os.path.abspath(args.model)] if args.model else []
+    poses = {'odometry_raw_attitude': ['pose:=odometry', 'attitude_tau_roll_pitch:=0', 'attitude_tau_yaw:=0'],
+             'odometry_filtered_attitude': ['pose:=odometry'],
+             'ground_truth': ['pose:=ground_truth']}
+    result = {'model': args.model or 'committed', 'seeds': seeds(args.test_seeds), 'poses': {}}
+    for name, launch_args in poses.items():
+        total = LabelTally()
+        for seed in seeds(args.test_seeds):
+            out = os.path.abspath(os.path.join(args.recordings, 'diag_%s_%d.json' % (name, seed)))
+            if not (args.reuse and os.path.exists(out)):
+                record(args, seed, 'diag_%s_%d' % (name, seed),
+                       launch_args + model + ['classifier:=true', 'labels_output:=%s' % out,
+                                              'clouds:=%d' % args.runtime_clouds])
+            if os.path.exists(out):
+                total.add_tally(LabelTally.load(out))
+        print('%s (%d clouds):\n%s' % (name, total.clouds, total.table()), flush=True)
+        result['poses'][name] = total.to_dict()
+        result['poses'][name].update({'false_red_worst_within_8m': total.false_red(8.0),
+                                      'missed_0_4m': total.missed(4.0)})
+    with open(os.path.join(PKG, 'models', 'pose_diagnosis%s.json' % args.suffix), 'w') as f:
+        json.dump(result, f, indent=1)
 
 
 def fixture_cloud(test):
@@ -160,14 +259,6 @@ def fixture_cloud(test):
     counts = [int(np.sum((rec['cloud'] == i) & (rec['label'] == 2))) if 'levelled_%d' % i in rec else -1
               for i in range(len(rec['centres']))]
     return seed, int(np.argmax(counts))
-
-
-def write_fixture(test, path):
-    seed, cloud = fixture_cloud(test)
-    rec = test[seed]
-    np.savez_compressed(path, xyz=rec['levelled_%d' % cloud], label=rec['levelled_label_%d' % cloud],
-                        centre=rec['centres'][cloud], seed=seed, cloud=cloud)
-    print('fixture: %s: seed %d scan %d, %d points' % (path, seed, cloud, rec['levelled_%d' % cloud].shape[0]))
 
 
 def figure(forest, test, chosen, path):
@@ -233,16 +324,24 @@ def fit_committed(data_path=None):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument('command', choices=['collect', 'evaluate', 'fit', 'all', 'tables'])
+    p.add_argument('command', choices=['collect', 'evaluate', 'fit', 'all', 'tables', 'runtime', 'diagnose'])
     p.add_argument('--top', type=int, default=8, help='tables: ablation rows shown')
     p.add_argument('--recordings', default=os.path.join(WS, 'results', 'training'))
-    p.add_argument('--train-seeds', default='1-8')
-    p.add_argument('--test-seeds', default='9-12')
-    p.add_argument('--clouds', type=int, default=6, help='3D scans recorded per world')
+    p.add_argument('--train-seeds', default=TRAIN_SEEDS)
+    p.add_argument('--validation-seeds', default=VALIDATION_SEEDS)
+    p.add_argument('--test-seeds', default=TEST_SEEDS)
+    p.add_argument('--clouds', type=int, default=8, help='3D scans recorded per world')
     p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
     p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')
     p.add_argument('--force', action='store_true', help='re-record worlds already recorded')
     p.add_argument('--reuse-ablation', action='store_true', help='evaluate: keep models/ablation.json')
+    p.add_argument('--skip-sizing', action='store_true', help='evaluate: keep models/sizing.json')
+    p.add_argument('--runtime-clouds', type=int, default=20, help='runtime, diagnose: 3D scans per world')
+    p.add_argument('--work', default=None, help='runtime: bench_labels.py work folder')
+    p.add_argument('--before', default=None, help='runtime: bench_labels.py work folder measured before')
+    p.add_argument('--reuse', action='store_true', help='runtime, diagnose: reuse counts already recorded')
+    p.add_argument('--model', default=None, help='diagnose: model file (default: the committed one)')
+    p.add_argument('--suffix', default='', help='diagnose: models/pose_diagnosis<suffix>.json')
     args = p.parse_args()
     if args.command in ('collect', 'all'):
         collect(args)
@@ -252,6 +351,10 @@ def main():
         fit_committed()
     if args.command == 'tables':
         tables(args)
+    if args.command == 'runtime':
+        runtime(args)
+    if args.command == 'diagnose':
+        diagnose(args)
 
 
 if __name__ == '__main__':
