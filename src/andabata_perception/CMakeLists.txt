@@ -52,6 +52,7 @@ catkin_install_python(PROGRAMS
   nodes/traversability_classifier_node.py
   scripts/train_model.py
   test/rostest/assembler_check.py
+  test/rostest/label_recorder_check.py
   test/rostest/no_model_check.py
   test/rostest/pipeline_check.py
   test/rostest/synthetic_scanner.py
@@ -87,4 +88,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/pipeline.test DEPENDENCIES andabata_perception_nodelets)
   add_rostest(test/rostest/pipeline_nodes.test DEPENDENCIES scan_assembler feature_extractor)
   add_rostest(test/rostest/classifier_no_model.test)
+  add_rostest(test/rostest/label_recorder.test)
 endif()

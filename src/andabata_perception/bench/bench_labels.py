@@ -2,7 +2,7 @@
 """Benchmark: the classifier's labels on the clouds the running stack makes, in test worlds.
 
     .venv/bin/python3 src/andabata_perception/bench/bench_labels.py --out FILE [--seeds 300-302]
-        [--clouds 12] [--work DIR] [--reuse] [--launch-arg name:=value ...]
+        [--clouds 20] [--work DIR] [--reuse] [--launch-arg name:=value ...]
 
 For each test seed N (never used for training or validation: models/metrics.json):
 `generate_world --seed N`, a one-waypoint mission 30 m away in a free direction (as
@@ -89,7 +89,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--out', required=True, help='JSON file to write')
     parser.add_argument('--seeds', default='300-302', help='test seeds (models/metrics.json)')
-    parser.add_argument('--clouds', type=int, default=12, help='3D scans compared per world')
+    parser.add_argument('--clouds', type=int, default=20, help='3D scans compared per world')
     parser.add_argument('--work', default=None, help='folder for worlds, reports and counts')
     parser.add_argument('--reuse', action='store_true', help='reuse the counts already in --work')
     parser.add_argument('--launch-arg', action='append', default=[],
