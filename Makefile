@@ -48,8 +48,9 @@ demo: build
 bench: build
 	$(ROS) && source devel/setup.bash && scripts/bench.sh
 
-# Retrains the traversability forest from the simulator (about 20 min): seeded worlds, recorded
-# clouds of the C++ nodes, ablation, sizing, metrics (src/andabata_perception/README.md).
+# Retrains the traversability forest from the simulator (about 30 min): seeded worlds, recorded
+# clouds of the C++ nodes levelled by the runtime odometry, ablation, sizing, metrics
+# (src/andabata_perception/README.md).
 model: build
 	$(ROS) && source devel/setup.bash && $(PY) src/andabata_perception/scripts/train_model.py all
 

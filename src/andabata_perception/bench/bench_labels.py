@@ -63,7 +63,9 @@ def record_world(seed, work, clouds, reuse, launch_args):
     gen = run([executable('andabata_bullet_sim', 'generate_world'), '--seed', str(seed),
                '--out', world_file])
     if gen.returncode != 0:
-        sys.exit('bench_labels: generate_world --seed %d failed:\n%s' % (seed, gen.stdout))
+        print('bench_labels: seed %d skipped: generate_world failed:\n%s' % (seed, gen.stdout),
+              file=sys.stderr)
+        return None
     goal = free_goal(load_world_view(world_file), 30.0)
     if goal is None:
         print('bench_labels: seed %d: no free goal, skipped' % seed, file=sys.stderr)

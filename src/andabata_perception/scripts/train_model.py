@@ -2,15 +2,22 @@
 """Reproducible training of the traversability forest (what `make model` runs).
 
   train_model.py collect  run the simulator with labels in seeded generated worlds, drive the
-                          robot, record the clouds of the C++ nodes (one npz per seed)
-  train_model.py evaluate feature ablation and forest sizing on train seeds vs held-out seeds;
-                          writes the model, models/metrics.json, the tables and the figure,
-                          and the compact committed training data
+                          robot, record the clouds of the C++ nodes levelled by navigation's
+                          odometry_node, as at runtime (one npz per seed)
+  train_model.py evaluate feature ablation and forest sizing: fitted on the training seeds,
+                          scored on the validation seeds; the model, its numbers on the test
+                          seeds (models/metrics.json), the tables, the figure and the compact
+                          committed training data
   train_model.py fit      refit the model from the committed training data only (seconds)
   train_model.py all      collect, then evaluate
   train_model.py tables   print the README's tables from models/*.json
+  train_model.py runtime  bench_labels.py (the whole stack in the test worlds): the per-band
+                          runtime rates into models/metrics.json
+  train_model.py diagnose the same drive levelled by the raw IMU attitude, the filtered odometry
+                          and the ground-truth pose: how much of the error the pose makes
 
-Seeds 1..8 train, 9..12 are held out by default. Recordings go to results/training/."""
+Seeds: training 100-119, validation 200-204, test 300-302 (TRAIN_SEEDS below). Recordings go to
+results/training/."""
 import argparse
 import json
 import os
@@ -33,9 +40,11 @@ FOREST_N_JOBS = 1  # prediction threads, as config/perception.yaml (threads cost
 # Seed roles (models/metrics.json repeats them). 1-99 are navigation's tuning seeds (1-10 the
 # missions bench, 1 the demo world); the rostest worlds are hand-written files.
 TRAIN_SEEDS = '100-119'       # fit the forests
-VALIDATION_SEEDS = '200-204'  # feature choice, forest size
+VALIDATION_SEEDS = '200-204'  # feature choice, forest size, nontraversable threshold
 TEST_SEEDS = '300-302'        # reported numbers only (and bench_labels.py's worlds)
-COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1 MB)
+COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.6 MB)
+THRESHOLDS = (0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares tried
+MAX_FALSE_RED = 0.02  # worst band within 8 m on the validation seeds: the runtime goal
 
 
 def seeds(text):
@@ -59,20 +68,29 @@ def executable(package, name):
 
 
 def world_file(args, seed):
+    """The generated world of seed, or None (and why) when generate_world fails for it."""
     world = os.path.join(args.recordings, 'world_%d.yaml' % seed)
     if not os.path.exists(world):
-        subprocess.run([executable('andabata_bullet_sim', 'generate_world'), '--seed', str(seed), '--out', world],
-                       check=True)
+        gen = subprocess.run([executable('andabata_bullet_sim', 'generate_world'), '--seed', str(seed),
+                              '--out', world], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                             universal_newlines=True)
+        if gen.returncode != 0:
+            print('%s: seed %d skipped: generate_world failed: %s'
+                  % (args.command, seed, gen.stdout.strip().splitlines()[-1:]), flush=True)
+            return None
     return os.path.abspath(world)
 
 
 def record(args, seed, name, launch_args):
     """One run of andabata_bringup's record_labelled.launch in the world of seed, on a master
     of its own; its log is results/training/<name>.log."""
+    world = world_file(args, seed)
+    if world is None:
+        return 0.0
     port = 11400 + seed % 500
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port, ROS_HOSTNAME='localhost')
     cmd = ['roslaunch', '--port', str(port), 'andabata_bringup', 'record_labelled.launch',
-           'world:=%s' % world_file(args, seed), 'seed:=%d' % seed] + launch_args
+           'world:=%s' % world, 'seed:=%d' % seed] + launch_args
     print('%s: seed %d: %s' % (args.command, seed, ' '.join(cmd)), flush=True)
     t0 = time.time()
     with open(os.path.join(args.recordings, name + '.log'), 'w') as log:
@@ -156,11 +174,27 @@ def evaluate(args):
     np.savez_compressed(data_path, features=xtr.astype(np.float32), labels=ytr.astype(np.uint8),
                         feature_names=np.array(chosen), seeds=np.array(sorted(train)))
     forest = fit_committed(data_path)
+    # The nontraversable threshold, on the validation seeds' clouds per distance band: the
+    # highest missed-obstacle share within 4 m is what drives the robot into things, false red
+    # within 8 m is what blocks free ground; take the threshold with the fewest missed obstacles
+    # whose false red stays within MAX_FALSE_RED.
+    tallies = training.band_tallies(va, forest, THRESHOLDS)
+    threshold_rows = [{'threshold': t, 'false_red_worst_within_8m': tallies[t].false_red(8.0),
+                       'missed_0_4m': tallies[t].missed(4.0)} for t in THRESHOLDS]
+    print('threshold on the validation seeds (false red worst band within 8 m, missed 0-4 m):')
+    for r in threshold_rows:
+        print('  %.2f  %.4f  %.4f' % (r['threshold'], r['false_red_worst_within_8m'], r['missed_0_4m']))
+    ok = [r for r in threshold_rows if r['false_red_worst_within_8m'] <= MAX_FALSE_RED]
+    threshold = min(ok, key=lambda r: (r['missed_0_4m'], -r['threshold']))['threshold'] if ok else 0.5
+    with open(os.path.join(models, 'threshold.json'), 'w') as f:
+        json.dump({'validation_seeds': sorted(val), 'max_false_red': MAX_FALSE_RED, 'chosen': threshold,
+                   'rows': threshold_rows}, f, indent=1)
+    forest = fit_committed(data_path, threshold)
     xte, yte = training.labelled_subset(te, chosen)
     m = training.metrics(yte, forest.predict(xte))
     total_points = int(sum(r['xyz'].shape[0] for r in tr + va + te))
     m.update({
-        'features': chosen, 'forest': FOREST_PARAMS,
+        'features': chosen, 'forest': FOREST_PARAMS, 'nontraversable_threshold': threshold,
         'levelling': 'odometry_node (encoders + IMU with its attitude filter, sensor noise on), '
                      'as at runtime; never the ground-truth pose',
         'seeds': {'train': sorted(train), 'validation': sorted(val), 'test': sorted(test),
@@ -289,7 +323,7 @@ def tables(args):
         t, n = r['classes']['traversable'], r['classes']['nontraversable']
         return '| %s%s | %.4f | %.3f / %.3f | %.3f / %.3f |' % (', '.join(r['features']), note, r['accuracy'],
                                                              t['precision'], t['recall'], n['precision'], n['recall'])
-    print('| features | held-out accuracy | traversable P / R | nontraversable P / R |')
+    print('| features | validation accuracy | traversable P / R | nontraversable P / R |')
     print('|---|---|---|---|')
     for r in ab['triples'][:args.top]:
         print(row(r))
@@ -298,27 +332,32 @@ def tables(args):
         print(row(r, ' (plane-only set)'))
     print(row(ab['triples'][-1], ' (worst triple)'))
     print()
-    print('| single feature | held-out accuracy |')
+    print('| single feature | validation accuracy |')
     print('|---|---|')
     for r in ab['singles']:
         print('| %s | %.4f |' % (r['features'][0], r['accuracy']))
     print()
     with open(os.path.join(models, 'sizing.json')) as f:
         sz = json.load(f)
-    print('| trees | max depth | held-out accuracy | predict 32,000 points (ms) | nodes |')
+    print('| trees | max depth | validation accuracy | predict 32,000 points (ms) | nodes |')
     print('|---|---|---|---|---|')
     for r in sz:
         print('| %d | %d | %.4f | %.1f | %d |' % (r['n_estimators'], r['max_depth'], r['accuracy'],
                                                 r['predict_ms_32k'], r['nodes']))
 
 
-def fit_committed(data_path=None):
+def fit_committed(data_path=None, threshold=None):
+    """The model from the committed data; the threshold of models/threshold.json unless given."""
     data_path = data_path or os.path.join(PKG, 'data', 'training_data.npz')
+    if threshold is None:
+        path = os.path.join(PKG, 'models', 'threshold.json')
+        threshold = json.load(open(path))['chosen'] if os.path.exists(path) else 0.5
     x, y, names = load_training_data(data_path)
-    forest = TraversabilityForest.fit(x, y, names, FOREST_PARAMS)
+    forest = TraversabilityForest.fit(x, y, names, FOREST_PARAMS, threshold)
     out = os.path.join(PKG, 'models', 'traversability_forest.pkl.gz')
     forest.save(out)
-    print('fit: %s from %d points of %s, features %s' % (out, len(y), data_path, names))
+    print('fit: %s from %d points of %s, features %s, nontraversable threshold %.2f'
+          % (out, len(y), data_path, names, threshold))
     return forest
 
 

@@ -121,3 +121,23 @@ def plot_top_view(xyz, labels, centre, path, title=''):
     fig.tight_layout()
     fig.savefig(path)
     plt.close(fig)
+
+
+def band_tallies(recordings, forest, thresholds):
+    """{threshold: LabelTally} of a TraversabilityForest on recordings: every valid point labelled
+    with each nontraversable threshold, counted per band of horizontal distance from its cloud's
+    scan centre, as label_recorder counts at runtime (indefinite points: neither red nor green)."""
+    from andabata_perception.label_rates import LabelTally
+    tallies = {t: LabelTally() for t in thresholds}
+    for rec in recordings:
+        columns = [rec['feature_names'].index(n) for n in forest.feature_names]
+        valid = rec['valid'] != 0
+        share = np.zeros(len(valid))
+        if valid.any():
+            share[valid] = forest.nontraversable_share(rec['features'][valid][:, columns])
+        for t, tally in tallies.items():
+            pred = np.where(valid, forest.nontraversable_share_to_labels(share, t), PointLabel.INDEFINITE)
+            for i, centre in enumerate(rec['centres']):
+                sel = rec['cloud'] == i
+                tally.add(rec['xyz'][sel][:, :2], rec['label'][sel], pred[sel], centre[:2])
+    return tallies

@@ -63,26 +63,32 @@ def load_training_data(path):
 class TraversabilityForest(object):
     """A fitted forest plus the feature names (cloud fields) it reads, in column order."""
 
-    def __init__(self, forest, feature_names, params, trained_here=False):
+    def __init__(self, forest, feature_names, params, trained_here=False, threshold=0.5):
         self.forest = forest
         self.feature_names = list(feature_names)
         self.params = dict(params)
         self.trained_here = trained_here
+        # A point is nontraversable when at least this share of the trees' votes says so
+        # (0.5: the majority, scikit-learn's predict); chosen on the validation seeds.
+        if not 0.0 < threshold < 1.0:
+            raise ModelError('nontraversable threshold %r outside (0, 1)' % (threshold,))
+        self.threshold = float(threshold)
         classes = set(int(c) for c in forest.classes_)
         if not classes <= {PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE}:
             raise ModelError('forest predicts classes %s, expected PointLabel TRAVERSABLE/NONTRAVERSABLE'
                              % sorted(classes))
 
     @classmethod
-    def fit(cls, features, labels, feature_names, params):
+    def fit(cls, features, labels, feature_names, params, threshold=0.5):
         forest = train_forest(features, labels, **params)
-        return cls(forest, feature_names, params, trained_here=True)
+        return cls(forest, feature_names, params, trained_here=True, threshold=threshold)
 
     def save(self, path):
         # Two pickles in one file: the plain header first, so that `load` can check the
         # scikit-learn version before it unpickles the forest (which may fail across versions).
         header = {'format': MODEL_FORMAT, 'sklearn_version': sklearn.__version__,
-                  'feature_names': self.feature_names, 'params': self.params}
+                  'feature_names': self.feature_names, 'params': self.params,
+                  'nontraversable_threshold': self.threshold}
         tmp = '%s.%d.tmp' % (path, os.getpid())  # two nodes may write the same cache file
         with gzip.open(tmp, 'wb', compresslevel=6) as f:
             pickle.dump(header, f, protocol=4)
@@ -111,11 +117,12 @@ class TraversabilityForest(object):
             raise ModelError('model file %s is unreadable (%s: %s); %s'
                              % (path, type(e).__name__, e, REBUILD_HINT))
         names, params = header['feature_names'], header['params']
+        threshold = header.get('nontraversable_threshold', 0.5)  # older files: the majority
         if same_version:
             if not isinstance(forest, RandomForestClassifier):
                 raise ModelError('model file %s holds a %s, not a random forest; %s'
                                  % (path, type(forest).__name__, REBUILD_HINT))
-            return cls(forest, names, params)
+            return cls(forest, names, params, threshold=threshold)
         # Different scikit-learn: refit on the committed data, same hyper-parameters and seed.
         if training_data_path is None or not os.path.isfile(training_data_path):
             raise ModelError('model file %s was written by scikit-learn %s (installed: %s) and the training '
@@ -130,7 +137,8 @@ class TraversabilityForest(object):
         if cached and os.path.isfile(cached):
             try:
                 forest = cls.load(cached)
-                if forest.feature_names == names and forest.params == params:
+                if (forest.feature_names == names and forest.params == params
+                        and forest.threshold == threshold):
                     if log:
                         log('model %s was written by scikit-learn %s: using its refit %s'
                             % (path, header['sklearn_version'], cached))
@@ -140,7 +148,7 @@ class TraversabilityForest(object):
         if log:
             log('model %s was written by scikit-learn %s, installed is %s: refitting on %d points of %s'
                 % (path, header['sklearn_version'], sklearn.__version__, len(labels), training_data_path))
-        forest = cls.fit(features, labels, names, params)
+        forest = cls.fit(features, labels, names, params, threshold)
         if cached:
             try:
                 os.makedirs(cache_dir, exist_ok=True)
@@ -158,4 +166,19 @@ class TraversabilityForest(object):
                              % (len(self.feature_names), self.feature_names, features.shape))
         if features.shape[0] == 0:
             return np.zeros(0, dtype=np.uint32)
-        return self.forest.predict(features).astype(np.uint32)
+        if self.threshold == 0.5:
+            return self.forest.predict(features).astype(np.uint32)
+        return self.nontraversable_share_to_labels(self.nontraversable_share(features), self.threshold)
+
+    def nontraversable_share(self, features):
+        """The trees' mean probability of NONTRAVERSABLE for every row of features (N x F)."""
+        proba = self.forest.predict_proba(np.asarray(features, dtype=np.float32))
+        cls = list(int(c) for c in self.forest.classes_)
+        if PointLabel.NONTRAVERSABLE not in cls:
+            return np.zeros(proba.shape[0])
+        return proba[:, cls.index(PointLabel.NONTRAVERSABLE)]
+
+    @staticmethod
+    def nontraversable_share_to_labels(share, threshold):
+        return np.where(share >= threshold, PointLabel.NONTRAVERSABLE,
+                        PointLabel.TRAVERSABLE).astype(np.uint32)

@@ -58,3 +58,23 @@ def test_top_view_png(tmp_path):
     path = tmp_path / 'top.png'
     training.plot_top_view(xyz, labels, np.zeros(3), str(path), 'test')
     assert path.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+
+
+def test_band_tallies_count_like_the_runtime_recorder():
+    from andabata_perception.traversability_forest import TraversabilityForest
+    rng = np.random.default_rng(0)
+    n = 400
+    label = np.where(np.arange(n) % 2 == 0, PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE)
+    feats = np.where(label[:, None] == PointLabel.TRAVERSABLE, 0.0, 1.0) + rng.normal(0, 0.01, (n, 1))
+    forest = TraversabilityForest.fit(feats.astype(np.float32), label, ['f'],
+                                      {'n_estimators': 3, 'max_depth': 3, 'random_state': 0})
+    xyz = np.zeros((n, 3), np.float32)
+    xyz[:, 0] = 100.0 + np.linspace(0.0, 11.9, n)    # 0-12 m east of the scan centre
+    rec = {'feature_names': ['f'], 'features': feats.astype(np.float32), 'xyz': xyz,
+           'valid': np.r_[np.zeros(10, np.uint8), np.ones(n - 10, np.uint8)], 'label': label.astype(np.uint8),
+           'cloud': np.zeros(n, np.uint16), 'centres': np.array([[100.0, 0.0, 1.0]], np.float32)}
+    t = training.band_tallies([rec], forest, (0.5,))[0.5]
+    assert t.clouds == 1
+    assert int(t.counts['ground'].sum()) == n // 2        # invalid points still counted as ground...
+    assert int(t.counts['ground_red'].sum()) == 0         # ...but indefinite: never red
+    assert t.false_red(8.0) == 0.0 and t.missed(4.0) == 0.0

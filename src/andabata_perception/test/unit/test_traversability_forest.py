@@ -140,3 +140,37 @@ def test_a_refit_is_kept_in_the_cache_and_loaded_from_it(tmp_path, monkeypatch):
         with open(os.path.join(cache, name), 'wb') as f:
             f.write(b'garbage')
     assert TraversabilityForest.load(path, data, cache_dir=cache).trained_here
+
+
+def test_threshold_moves_the_boundary_and_survives_save_load_and_refit(tmp_path):
+    x, y = synthetic()
+    noisy = y.copy()
+    flip = np.random.default_rng(3).random(len(y)) < 0.2   # overlapping classes: shares in between
+    noisy[flip] = np.where(y[flip] == PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE,
+                           PointLabel.TRAVERSABLE)
+    majority = TraversabilityForest.fit(x, noisy, NAMES, PARAMS)
+    low = TraversabilityForest.fit(x, noisy, NAMES, PARAMS, threshold=0.2)
+    xt, _ = synthetic(seed=1)
+    n_major = (majority.predict(xt) == PointLabel.NONTRAVERSABLE).sum()
+    n_low = (low.predict(xt) == PointLabel.NONTRAVERSABLE).sum()
+    assert n_low > n_major
+    share = low.nontraversable_share(xt)
+    assert np.array_equal(low.predict(xt), np.where(share >= 0.2, PointLabel.NONTRAVERSABLE,
+                                                    PointLabel.TRAVERSABLE))
+    path = str(tmp_path / 'm.pkl.gz')
+    low.save(path)
+    assert TraversabilityForest.load(path).threshold == 0.2
+    # Another scikit-learn: the refit keeps the threshold of the header.
+    data = str(tmp_path / 'd.npz')
+    write_data(data, x, noisy)
+    with gzip.open(path, 'rb') as f:
+        header = pickle.load(f)
+    header['sklearn_version'] = '0.1.0'
+    with gzip.open(path, 'wb') as f:
+        pickle.dump(header, f)
+        pickle.dump(None, f)
+    refit = TraversabilityForest.load(path, data)
+    assert refit.threshold == 0.2
+    assert np.array_equal(refit.predict(xt), low.predict(xt))
+    with pytest.raises(ModelError, match='threshold'):
+        TraversabilityForest.fit(x, y, NAMES, PARAMS, threshold=1.0)
