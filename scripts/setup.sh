@@ -26,7 +26,7 @@ debian_packages=(
   libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev libtf2-sensor-msgs-dev python3-tf2-sensor-msgs
   libtf2-geometry-msgs-dev ros-robot-state-publisher libactionlib-dev python3-actionlib
   python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev libnodelet-dev
-  liblaser-geometry-dev libpcl-conversions-dev libnanoflann-dev
+  liblaser-geometry-dev libpcl-conversions-dev libnanoflann-dev libcv-bridge-dev
   # C++ libraries and toolchain
   libpcl-dev libeigen3-dev libopencv-dev libgtest-dev g++ cmake make
   # Python libraries

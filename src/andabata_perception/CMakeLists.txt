@@ -1,28 +1,36 @@
 cmake_minimum_required(VERSION 3.10)
 project(andabata_perception)
 
-set(CATKIN_DEPS andabata_msgs nodelet pluginlib roscpp sensor_msgs tf2 tf2_eigen tf2_ros)
+set(CATKIN_DEPS andabata_msgs nodelet pluginlib roscpp sensor_msgs tf2 tf2_eigen tf2_ros
+  cv_bridge pcl_conversions)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenMP REQUIRED)
+# Half-turn cloud (PCL) and range image / no-return regions (OpenCV).
+find_package(PCL REQUIRED COMPONENTS common)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES andabata_perception_core
   CATKIN_DEPENDS ${CATKIN_DEPS}
-  DEPENDS EIGEN3)
+  DEPENDS EIGEN3 PCL OpenCV)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+include_directories(SYSTEM ${PCL_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 
 # ROS-free core: half-turn grouping, per-beam projection (levelling), kNN features.
 add_library(andabata_perception_core
+  src/core/half_turn_assembly.cpp
   src/core/half_turn_grouper.cpp
+  src/core/no_return_regions.cpp
   src/core/point_features.cpp
   src/core/scan_projection.cpp)
 # nanoflann is header-only (Debian: libnanoflann-dev).
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 target_include_directories(andabata_perception_core SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(andabata_perception_core OpenMP::OpenMP_CXX)
+target_link_libraries(andabata_perception_core ${PCL_LIBRARIES} ${OpenCV_LIBRARIES})
 
 # ROS wrappers, shared by the nodelets and the standalone nodes.
 add_library(andabata_perception_ros
@@ -71,6 +79,7 @@ if(CATKIN_ENABLE_TESTING)
     test/gtest/main.cpp
     test/gtest/test_half_turn_grouper.cpp
     test/gtest/test_point_features.cpp
+    test/gtest/test_range_image.cpp
     test/gtest/test_scan_projection.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test andabata_perception_core)
 

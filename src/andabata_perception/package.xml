@@ -10,6 +10,10 @@
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <depend>andabata_msgs</depend>
+  <depend>cv_bridge</depend>
+  <depend>libopencv-dev</depend>
+  <depend>libpcl-all-dev</depend>
+  <depend>pcl_conversions</depend>
   <depend>eigen</depend>
   <build_depend>libnanoflann-dev</build_depend>
   <depend>nodelet</depend>

@@ -7,6 +7,17 @@ scan_assembler:
   label_wait: 1.0            # s of wall time a scan waits for its labels when expect_labels is true
   publish_partial: false     # publish the half turn the node started in (incomplete 3D scan)
   min_scans: 60              # 2D scans a half turn needs to be published (132 at 3.3 s and 40 Hz)
+  max_scans: 400             # 2D scans after which an unfinished half turn is discarded (laser_rotation stalled)
+  # No-return regions (points/no_return): beams aimed below the horizon whose expected ground
+  # hit, from the beam's own levelled pose, lies within max_distance but came back empty.
+  no_return:
+    min_depression: 0.05     # rad: a beam must aim at least this far below the horizon (2.9 deg)
+    max_distance: 4.0        # m: horizontal distance to the expected ground hit (the simulator's returns fade from 2.8 m on: grazing incidence > 75 deg)
+    ground_radius: 3.0       # m: the expected ground is the median z of the returns this close (horizontally) to the scan centre...
+    min_ground_points: 200   # ...and below it, if at least this many; otherwise nothing is searched
+    open_rows: 3             # px (2D scans): height of the morphological opening that removes isolated dropouts
+    open_cols: 3             # px (beams, 0.25 deg each): its width
+    min_pixels: 40           # px: smallest 8-connected region reported (a 1 m puddle 3 m away: ~1,000 px)
 
 feature_extractor:
   sensor_frame: laser_link   # the scan centre is this frame's origin at the cloud's stamp

@@ -27,6 +27,8 @@ public:
   // Number of scans in the current group.
   int currentGroupSize() const { return group_size_; }
   int64_t currentHalfTurn() const { return half_turn_; }
+  // The current group will not be a full 3D scan (scans of it were discarded).
+  void markPartial() { partial_ = true; }
   // Forget the history (e.g. time jumped backwards): the next scan starts a partial group.
   void reset();
 

@@ -11,14 +11,17 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
-#include "andabata_perception/cloud_conversion.h"
+#include "andabata_perception/half_turn_assembly.h"
 #include "andabata_perception/half_turn_grouper.h"
+#include "andabata_perception/no_return_regions.h"
 
 namespace andabata_perception
 {
 
-// ROS wrapper: scan + joint_states + TF -> points/levelled, one cloud per half turn of the
-// spinning joint, every beam transformed into the gravity-aligned fixed frame at its own time.
+// ROS wrapper: scan + joint_states + TF -> points/levelled, points/no_return and
+// points/range_image, one of each per half turn of the spinning joint, every beam transformed
+// into the gravity-aligned fixed frame at its own time. Throws std::runtime_error naming the
+// parameter when one is missing or out of range.
 class ScanAssembler
 {
 public:
@@ -34,11 +37,12 @@ private:
   void processPending();
   bool jointAngleAt(const ros::Time& t, double& angle) const;
   void addScan(const sensor_msgs::LaserScan& scan, const andabata_msgs::ScanLabels* labels);
-  void publishCloud(bool partial_turn);
+  // Publishes the assembled half turn if it is complete, then empties it.
+  void publishTurn(bool partial_turn);
 
   ros::NodeHandle nh_;
   ros::Subscriber scan_sub_, labels_sub_, joint_sub_;
-  ros::Publisher cloud_pub_;
+  ros::Publisher cloud_pub_, no_return_pub_, image_pub_;
   ros::WallTimer timer_;  // wall time: scans still complete while a synchronous simulator holds the clock
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
@@ -52,16 +56,16 @@ private:
   double label_wait_;    // s, wall
   bool publish_partial_;
   int min_scans_;
+  int max_scans_;
+  NoReturnParams no_return_;
 
   std::mutex mutex_;
   std::deque<std::pair<sensor_msgs::LaserScan::ConstPtr, ros::WallTime>> pending_;  // scan, received
   std::deque<andabata_msgs::ScanLabels::ConstPtr> labels_;
   std::deque<std::pair<ros::Time, double>> joint_angles_;
   HalfTurnGrouper grouper_;
-  LabelledPoints cloud_;
-  bool cloud_has_labels_ = false;
-  ros::Time cloud_stamp_;
-  int cloud_scans_ = 0;
+  HalfTurnAssembly turn_;
+  ros::Time turn_stamp_;
   int dropped_scans_ = 0;
   ros::Time last_scan_stamp_;
 };

@@ -1,6 +1,7 @@
 #include "andabata_perception/scan_projection.h"
 
 #include <cmath>
+#include <sstream>
 
 namespace andabata_perception
 {
@@ -10,6 +11,49 @@ double scanDuration(const LaserScanData& scan)
   if (scan.ranges.size() < 2)
     return 0.0;
   return scan.time_increment * static_cast<double>(scan.ranges.size() - 1);
+}
+
+std::string checkScan(const LaserScanData& scan)
+{
+  std::ostringstream why;
+  if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_max) || !std::isfinite(scan.angle_increment))
+    why << "non-finite angle_min/angle_max/angle_increment (" << scan.angle_min << ", " << scan.angle_max << ", "
+        << scan.angle_increment << ")";
+  else if (scan.angle_increment == 0.0)
+    why << "angle_increment is 0";
+  else if (!std::isfinite(scan.time_increment) || scan.time_increment < 0.0)
+    why << "time_increment " << scan.time_increment << " is not a finite number >= 0";
+  else if (!std::isfinite(scan.range_min) || !std::isfinite(scan.range_max) || scan.range_min >= scan.range_max)
+    why << "range_min " << scan.range_min << " / range_max " << scan.range_max << " are not finite with min < max";
+  else
+  {
+    const double beams = (scan.angle_max - scan.angle_min) / scan.angle_increment + 1.0;
+    if (!(beams >= 0.5) || std::abs(beams - double(scan.ranges.size())) > 0.5)
+      why << scan.ranges.size() << " ranges, but angle_min " << scan.angle_min << " to angle_max " << scan.angle_max
+          << " at angle_increment " << scan.angle_increment << " make " << beams << " beams";
+  }
+  return why.str();
+}
+
+int countNanRanges(const LaserScanData& scan)
+{
+  int n = 0;
+  for (const float r : scan.ranges)
+    n += std::isnan(r) ? 1 : 0;
+  return n;
+}
+
+void beamRay(const LaserScanData& scan, const Eigen::Isometry3d& first, const Eigen::Isometry3d& last, int i,
+             Eigen::Vector3d& origin, Eigen::Vector3d& direction)
+{
+  const int n = static_cast<int>(scan.ranges.size());
+  const double t = n > 1 ? static_cast<double>(i) / (n - 1) : 0.0;
+  const double angle = scan.angle_min + i * scan.angle_increment;
+  const Eigen::Vector3d in_sensor(std::cos(angle), std::sin(angle), 0.0);
+  const Eigen::Quaterniond q_first(first.rotation());
+  const Eigen::Quaterniond q_last(last.rotation());
+  direction = q_first.slerp(t, q_last) * in_sensor;
+  origin = (1.0 - t) * first.translation() + t * last.translation();
 }
 
 Eigen::Isometry3d interpolatePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double t)

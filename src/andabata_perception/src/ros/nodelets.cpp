@@ -1,5 +1,6 @@
 // Both C++ nodes as nodelets, so that one manager passes clouds without copying them.
 #include <memory>
+#include <stdexcept>
 
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -14,7 +15,15 @@ class ScanAssemblerNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    impl_.reset(new ScanAssembler(getNodeHandle(), getPrivateNodeHandle()));
+    try
+    {
+      impl_.reset(new ScanAssembler(getNodeHandle(), getPrivateNodeHandle()));
+    }
+    catch (const std::runtime_error& e)
+    {
+      NODELET_FATAL("%s", e.what());
+      ros::requestShutdown();  // a missing parameter stops the node (here: its manager)
+    }
   }
   std::unique_ptr<ScanAssembler> impl_;
 };

@@ -1,9 +1,16 @@
 #include "andabata_perception/scan_assembler.h"
 
 #include <cmath>
+#include <sstream>
+#include <stdexcept>
 
 #include <andabata_msgs/PointLabel.h>
+#include <cv_bridge/cv_bridge.h>
+#include <pcl/common/io.h>
+#include <pcl_conversions/pcl_conversions.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/image_encodings.h>
 #include <tf2_eigen/tf2_eigen.h>
 
 #include "andabata_perception/scan_projection.h"
@@ -13,39 +20,66 @@ namespace andabata_perception
 
 namespace
 {
+// Every parameter comes from config/perception.yaml: a missing one stops the node.
 template <typename T>
-T requiredParam(const ros::NodeHandle& pnh, const std::string& name, const T& fallback)
+T requiredParam(const ros::NodeHandle& pnh, const std::string& name)
 {
   T value;
   if (!pnh.getParam(name, value))
-  {
-    ROS_WARN_STREAM(pnh.getNamespace() << ": parameter '" << name << "' not set, using " << fallback
-                                       << " (load config/perception.yaml)");
-    return fallback;
-  }
+    throw std::runtime_error("scan_assembler: parameter '" + pnh.resolveName(name) +
+                             "' not set (load config/perception.yaml)");
   return value;
+}
+
+LaserScanData toScanData(const sensor_msgs::LaserScan& scan)
+{
+  LaserScanData data;
+  data.angle_min = scan.angle_min;
+  data.angle_max = scan.angle_max;
+  data.angle_increment = scan.angle_increment;
+  data.time_increment = scan.time_increment;
+  data.range_min = scan.range_min;
+  data.range_max = scan.range_max;
+  data.ranges = scan.ranges;
+  return data;
+}
+
+ros::Time lastBeamTime(const sensor_msgs::LaserScan& scan)
+{
+  return scan.header.stamp + ros::Duration(scan.time_increment * (scan.ranges.size() - 1));
 }
 }  // namespace
 
 ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), tf_buffer_(ros::Duration(30.0)), tf_listener_(tf_buffer_, nh)
+  : nh_(nh), tf_buffer_(ros::Duration(30.0)), tf_listener_(tf_buffer_, nh), turn_(andabata_msgs::PointLabel::NONE)
 {
-  fixed_frame_ = requiredParam<std::string>(pnh, "fixed_frame", "odom");
-  joint_name_ = requiredParam<std::string>(pnh, "joint_name", "laser_rotation");
-  tf_wait_ = requiredParam(pnh, "tf_wait", 1.0);
-  expect_labels_ = requiredParam(pnh, "expect_labels", false);
-  label_wait_ = requiredParam(pnh, "label_wait", 1.0);
-  publish_partial_ = requiredParam(pnh, "publish_partial", false);
-  min_scans_ = requiredParam(pnh, "min_scans", 10);
-  if (tf_wait_ <= 0.0 || label_wait_ < 0.0 || min_scans_ < 1)
-  {
-    ROS_ERROR("scan_assembler: tf_wait must be > 0, label_wait >= 0, min_scans >= 1; using 1 s, 1 s, 10");
-    tf_wait_ = 1.0;
-    label_wait_ = 1.0;
-    min_scans_ = 10;
-  }
+  fixed_frame_ = requiredParam<std::string>(pnh, "fixed_frame");
+  joint_name_ = requiredParam<std::string>(pnh, "joint_name");
+  tf_wait_ = requiredParam<double>(pnh, "tf_wait");
+  expect_labels_ = requiredParam<bool>(pnh, "expect_labels");
+  label_wait_ = requiredParam<double>(pnh, "label_wait");
+  publish_partial_ = requiredParam<bool>(pnh, "publish_partial");
+  min_scans_ = requiredParam<int>(pnh, "min_scans");
+  max_scans_ = requiredParam<int>(pnh, "max_scans");
+  if (!(tf_wait_ > 0.0) || !(label_wait_ >= 0.0) || min_scans_ < 1 || max_scans_ <= min_scans_)
+    throw std::runtime_error("scan_assembler: tf_wait must be > 0, label_wait >= 0, min_scans >= 1 and "
+                             "max_scans > min_scans (config/perception.yaml)");
+  no_return_.min_depression = requiredParam<double>(pnh, "no_return/min_depression");
+  no_return_.max_distance = requiredParam<double>(pnh, "no_return/max_distance");
+  no_return_.ground_radius = requiredParam<double>(pnh, "no_return/ground_radius");
+  no_return_.min_ground_points = requiredParam<int>(pnh, "no_return/min_ground_points");
+  no_return_.open_rows = requiredParam<int>(pnh, "no_return/open_rows");
+  no_return_.open_cols = requiredParam<int>(pnh, "no_return/open_cols");
+  no_return_.min_pixels = requiredParam<int>(pnh, "no_return/min_pixels");
+  const std::string bad = checkNoReturnParams(no_return_);
+  if (!bad.empty())
+    throw std::runtime_error("scan_assembler: no_return/" + bad + " (config/perception.yaml)");
 
+  // points/no_return goes out before points/levelled of the same half turn, so the classifier
+  // has it by the time the features of that cloud reach it.
+  no_return_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/no_return", 2);
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/levelled", 2);
+  image_pub_ = nh_.advertise<sensor_msgs::Image>("points/range_image", 2);
   scan_sub_ = nh_.subscribe("scan", 400, &ScanAssembler::scanCallback, this);
   joint_sub_ = nh_.subscribe("joint_states", 400, &ScanAssembler::jointCallback, this);
   labels_sub_ = nh_.subscribe("ground_truth/scan_labels", 400, &ScanAssembler::labelsCallback, this);
@@ -65,10 +99,17 @@ void ScanAssembler::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan)
     joint_angles_.clear();
     tf_buffer_.clear();
     grouper_.reset();
-    cloud_ = LabelledPoints();
-    cloud_scans_ = 0;
+    turn_.clear();
   }
   last_scan_stamp_ = scan->header.stamp;
+  const std::string bad = checkScan(toScanData(*scan));
+  if (!bad.empty())
+  {
+    ++dropped_scans_;
+    ROS_ERROR_THROTTLE(5.0, "scan_assembler: scan at %.3f dropped (%d so far): %s", scan->header.stamp.toSec(),
+                       dropped_scans_, bad.c_str());
+    return;
+  }
   if (scan->ranges.empty())
   {
     ROS_WARN_THROTTLE(5.0, "scan_assembler: scan with no ranges dropped");
@@ -94,6 +135,12 @@ void ScanAssembler::jointCallback(const sensor_msgs::JointState::ConstPtr& joint
   {
     if (joints->name[i] != joint_name_)
       continue;
+    if (!std::isfinite(joints->position[i]))
+    {
+      ROS_ERROR_THROTTLE(5.0, "scan_assembler: joint_states position of '%s' is %f; ignored", joint_name_.c_str(),
+                         joints->position[i]);
+      continue;
+    }
     if (!joint_angles_.empty() && joints->header.stamp < joint_angles_.back().first)
       joint_angles_.clear();
     joint_angles_.emplace_back(joints->header.stamp, joints->position[i]);
@@ -135,7 +182,7 @@ void ScanAssembler::processPending()
     const sensor_msgs::LaserScan::ConstPtr scan = pending_.front().first;
     const double waited = (now - pending_.front().second).toSec();
     const ros::Time first = scan->header.stamp;
-    const ros::Time last = first + ros::Duration(std::max(0.0, double(scan->time_increment)) * (scan->ranges.size() - 1));
+    const ros::Time last = lastBeamTime(*scan);
     const bool waited_too_long = waited > tf_wait_;
 
     const andabata_msgs::ScanLabels* labels = nullptr;
@@ -176,13 +223,19 @@ void ScanAssembler::processPending()
     // A group that began mid-turn (start-up, reset) is not a full 3D scan.
     const bool group_was_partial = grouper_.currentGroupIsPartial();
     if (grouper_.addScan(angle) == HalfTurnGrouper::Event::kNewGroup)
-      publishCloud(group_was_partial);
-    if (cloud_scans_ == 0)
+      publishTurn(group_was_partial);
+    if (turn_.rows() == 0)
+      turn_stamp_ = first;
+    if (turn_.rows() >= max_scans_)
     {
-      cloud_stamp_ = first;
-      cloud_.xyz.clear();
-      cloud_.label.clear();
-      cloud_has_labels_ = false;
+      // The joint has not finished the half turn in far more scans than one takes: stalled.
+      ROS_ERROR_THROTTLE(5.0, "scan_assembler: %d 2D scans since %.3f and '%s' has not completed the half turn "
+                              "(stalled? max_scans %d); those scans are discarded, nothing published until the "
+                              "next full half turn",
+                         turn_.rows(), turn_stamp_.toSec(), joint_name_.c_str(), max_scans_);
+      turn_.clear();
+      grouper_.markPartial();
+      turn_stamp_ = first;
     }
     addScan(*scan, labels);
     pending_.pop_front();
@@ -191,13 +244,11 @@ void ScanAssembler::processPending()
 
 void ScanAssembler::addScan(const sensor_msgs::LaserScan& scan, const andabata_msgs::ScanLabels* labels)
 {
-  const ros::Time first = scan.header.stamp;
-  const ros::Time last = first + ros::Duration(std::max(0.0, double(scan.time_increment)) * (scan.ranges.size() - 1));
   Eigen::Isometry3d pose_first, pose_last;
   try
   {
-    pose_first = tf2::transformToEigen(tf_buffer_.lookupTransform(fixed_frame_, scan.header.frame_id, first));
-    pose_last = tf2::transformToEigen(tf_buffer_.lookupTransform(fixed_frame_, scan.header.frame_id, last));
+    pose_first = tf2::transformToEigen(tf_buffer_.lookupTransform(fixed_frame_, scan.header.frame_id, scan.header.stamp));
+    pose_last = tf2::transformToEigen(tf_buffer_.lookupTransform(fixed_frame_, scan.header.frame_id, lastBeamTime(scan)));
   }
   catch (const tf2::TransformException& e)
   {
@@ -205,44 +256,80 @@ void ScanAssembler::addScan(const sensor_msgs::LaserScan& scan, const andabata_m
     ROS_WARN_THROTTLE(2.0, "scan_assembler: TF lookup failed, scan dropped: %s", e.what());
     return;
   }
-  LaserScanData data;
-  data.angle_min = scan.angle_min;
-  data.angle_increment = scan.angle_increment;
-  data.time_increment = std::max(0.0f, scan.time_increment);
-  data.range_min = scan.range_min;
-  data.range_max = scan.range_max;
-  data.ranges = scan.ranges;
-  std::vector<ProjectedPoint> projected;
-  projectScan(data, pose_first, pose_last, projected);
-
-  if (labels && !cloud_has_labels_)
+  const LaserScanData data = toScanData(scan);
+  const int nan_ranges = countNanRanges(data);
+  if (nan_ranges > 0)
+    ROS_WARN_THROTTLE(5.0, "scan_assembler: scan at %.3f has %d NaN ranges of %zu (REP 117: erroneous "
+                           "measurements): no points there, and not counted as no return",
+                      scan.header.stamp.toSec(), nan_ranges, scan.ranges.size());
+  std::string error;
+  if (!turn_.addScan(data, pose_first, pose_last, labels ? labels->labels.data() : nullptr, error))
   {
-    cloud_.label.assign(cloud_.xyz.size(), andabata_msgs::PointLabel::NONE);
-    cloud_has_labels_ = true;
+    ++dropped_scans_;
+    ROS_ERROR_THROTTLE(5.0, "scan_assembler: scan at %.3f dropped (%d so far): %s", scan.header.stamp.toSec(),
+                       dropped_scans_, error.c_str());
   }
-  for (const auto& p : projected)
-  {
-    cloud_.xyz.push_back(p.position);
-    if (cloud_has_labels_)
-      cloud_.label.push_back(labels ? labels->labels[p.beam] : andabata_msgs::PointLabel::NONE);
-  }
-  ++cloud_scans_;
 }
 
-void ScanAssembler::publishCloud(bool partial_turn)
+void ScanAssembler::publishTurn(bool partial_turn)
 {
-  const bool partial = partial_turn || cloud_scans_ < min_scans_;
-  if (cloud_scans_ > 0 && (!partial || publish_partial_))
+  const int rows = turn_.rows();
+  if (rows > 0 && partial_turn && !publish_partial_)
+    ROS_INFO("scan_assembler: first half turn (%d 2D scans from %.3f) began mid-turn: not published", rows,
+             turn_stamp_.toSec());
+  else if (rows > 0 && rows < min_scans_ && !publish_partial_)
+    ROS_WARN_THROTTLE(5.0, "scan_assembler: half turn from %.3f has only %d 2D scans (min_scans %d; scans dropped?): "
+                           "not published",
+                      turn_stamp_.toSec(), rows, min_scans_);
+  else if (rows > 0)
   {
-    sensor_msgs::PointCloud2::Ptr msg(new sensor_msgs::PointCloud2);
     std_msgs::Header header;
-    header.stamp = cloud_stamp_;
+    header.stamp = turn_stamp_;
     header.frame_id = fixed_frame_;
-    toCloud(cloud_, header, *msg);
+
+    const NoReturnRegions regions = findNoReturnRegions(turn_, no_return_);
+    pcl::PointCloud<pcl::PointXYZL> no_return;
+    no_return.points.reserve(regions.points.size());
+    for (const auto& p : regions.points)
+    {
+      pcl::PointXYZL q;
+      q.x = p.x();
+      q.y = p.y();
+      q.z = p.z();
+      q.label = andabata_msgs::PointLabel::NO_RETURN;
+      no_return.points.push_back(q);
+    }
+    no_return.width = static_cast<uint32_t>(no_return.points.size());
+    no_return.height = 1;
+    no_return.is_dense = true;
+    sensor_msgs::PointCloud2::Ptr no_return_msg(new sensor_msgs::PointCloud2);
+    pcl::toROSMsg(no_return, *no_return_msg);
+    no_return_msg->header = header;
+    no_return_pub_.publish(no_return_msg);
+    if (!regions.ground_known)
+      ROS_WARN_THROTTLE(10.0, "scan_assembler: fewer than %d returns below the scanner within %.1f m: ground height "
+                              "unknown, no-return regions not searched",
+                        no_return_.min_ground_points, no_return_.ground_radius);
+
+    sensor_msgs::PointCloud2::Ptr msg(new sensor_msgs::PointCloud2);
+    if (turn_.hasLabels())
+      pcl::toROSMsg(turn_.cloud(), *msg);
+    else
+    {
+      pcl::PointCloud<pcl::PointXYZ> xyz;
+      pcl::copyPointCloud(turn_.cloud(), xyz);
+      pcl::toROSMsg(xyz, *msg);
+    }
+    msg->header = header;
     cloud_pub_.publish(msg);
-    ROS_DEBUG("scan_assembler: published %zu points from %d scans", cloud_.xyz.size(), cloud_scans_);
+
+    if (image_pub_.getNumSubscribers() > 0)
+      image_pub_.publish(cv_bridge::CvImage(header, sensor_msgs::image_encodings::TYPE_32FC1,
+                                            turn_.rangeImage()).toImageMsg());
+    ROS_DEBUG("scan_assembler: published %zu points from %d scans, %zu no-return points in %d regions",
+              turn_.cloud().size(), rows, no_return.size(), regions.regions);
   }
-  cloud_scans_ = 0;
+  turn_.clear();
 }
 
 }  // namespace andabata_perception

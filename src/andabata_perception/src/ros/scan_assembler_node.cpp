@@ -1,3 +1,5 @@
+#include <stdexcept>
+
 #include <ros/ros.h>
 
 #include "andabata_perception/scan_assembler.h"
@@ -5,7 +7,15 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "scan_assembler");
-  andabata_perception::ScanAssembler assembler(ros::NodeHandle(), ros::NodeHandle("~"));
-  ros::spin();
+  try
+  {
+    andabata_perception::ScanAssembler assembler(ros::NodeHandle(), ros::NodeHandle("~"));
+    ros::spin();
+  }
+  catch (const std::runtime_error& e)
+  {
+    ROS_FATAL("%s", e.what());
+    return 1;
+  }
   return 0;
 }
