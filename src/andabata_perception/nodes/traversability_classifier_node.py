@@ -1,15 +1,20 @@
 #!/usr/bin/env python3
 """points/features -> points/classified: the random forest labels every valid point
-traversable or nontraversable; indefinite points (fewer than five neighbours) stay indefinite."""
+traversable or nontraversable; indefinite points (fewer than five neighbours) stay indefinite.
+The no-return points of the same stamp (points/no_return, from the scan assembler) follow them
+with label NO_RETURN."""
 import os
 import sys
+import threading
+import time
 
 import rospkg
 import rospy
 from sensor_msgs.msg import PointCloud2
 
 from andabata_perception.cloud_arrays import CloudLayoutError, array_to_cloud, cloud_to_array
-from andabata_perception.point_classification import classify_points, required_fields
+from andabata_perception.point_classification import (NoReturnMerger, classify_points, no_return_points,
+                                                      required_fields)
 from andabata_perception.traversability_forest import ModelError, TraversabilityForest
 
 
@@ -30,9 +35,36 @@ class TraversabilityClassifier(object):
         self.forest.forest.n_jobs = int(rospy.get_param('~n_jobs', 1))
         rospy.loginfo('traversability_classifier: %s, features %s, %d trees',
                       model, self.forest.feature_names, len(self.forest.forest.estimators_))
+        if not rospy.has_param('~no_return_wait'):
+            raise ValueError('parameter %s not set (load config/perception.yaml)'
+                             % rospy.resolve_name('~no_return_wait'))
+        # s of wall time a classified cloud waits for its no-return points (they normally come first)
+        self.merger = NoReturnMerger(float(rospy.get_param('~no_return_wait')))
+        self.lock = threading.Lock()
+        self.frame_of_no_return = None
         self.pub = rospy.Publisher('points/classified', PointCloud2, queue_size=2)
+        self.no_return_sub = rospy.Subscriber('points/no_return', PointCloud2, self.on_no_return, queue_size=4,
+                                              buff_size=1 << 22)
         self.sub = rospy.Subscriber('points/features', PointCloud2, self.callback, queue_size=2,
                                     buff_size=1 << 24)
+        # Waiting clouds are released on wall time: a synchronous simulator holds its clock until
+        # points/classified arrives, so a sim-time timer would stand still.
+        self.expiry = threading.Thread(target=self.expire_on_wall_time, daemon=True)
+        self.expiry.start()
+
+    def publish(self, released):
+        for _, header, points in released:
+            self.pub.publish(array_to_cloud(points, header))
+
+    def on_no_return(self, cloud):
+        try:
+            points = no_return_points(cloud_to_array(cloud, required=['x', 'y', 'z']))
+        except CloudLayoutError as e:
+            rospy.logerr_throttle(5.0, 'traversability_classifier: cloud on points/no_return dropped: %s' % e)
+            return
+        with self.lock:
+            self.frame_of_no_return = cloud.header.frame_id
+            self.publish(self.merger.add_no_return(cloud.header.stamp.to_nsec(), points))
 
     def callback(self, cloud):
         try:
@@ -41,14 +73,33 @@ class TraversabilityClassifier(object):
         except CloudLayoutError as e:
             rospy.logerr_throttle(5.0, 'traversability_classifier: cloud on points/features dropped: %s' % e)
             return
-        self.pub.publish(array_to_cloud(out, cloud.header))
+        with self.lock:
+            if self.no_return_sub.get_num_connections() == 0:
+                self.publish(self.merger.expire(float('inf')))  # no assembler: nothing to wait for
+                self.pub.publish(array_to_cloud(out, cloud.header))
+                return
+            if self.frame_of_no_return not in (None, cloud.header.frame_id):
+                rospy.logerr_throttle(5.0, 'traversability_classifier: points/no_return in frame %r, points/features '
+                                      'in %r: no-return points not merged' % (self.frame_of_no_return,
+                                                                              cloud.header.frame_id))
+                self.publish(self.merger.expire(float('inf')))
+                self.pub.publish(array_to_cloud(out, cloud.header))
+                return
+            self.publish(self.merger.add_classified(cloud.header.stamp.to_nsec(), cloud.header, out,
+                                                    time.monotonic()))
+
+    def expire_on_wall_time(self):
+        while not rospy.is_shutdown():
+            time.sleep(0.05)
+            with self.lock:
+                self.publish(self.merger.expire(time.monotonic()))
 
 
 def main():
     rospy.init_node('traversability_classifier')
     try:
         TraversabilityClassifier()
-    except ModelError as e:
+    except (ModelError, ValueError) as e:
         rospy.logfatal('traversability_classifier: %s' % e)
         sys.exit(1)
     rospy.spin()
