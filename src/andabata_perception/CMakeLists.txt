@@ -60,6 +60,7 @@ catkin_install_python(PROGRAMS
   scripts/train_model.py
   test/rostest/assembler_check.py
   test/rostest/no_model_check.py
+  test/rostest/no_return_check.py
   test/rostest/pipeline_check.py
   test/rostest/synthetic_scanner.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -95,4 +96,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/pipeline.test DEPENDENCIES andabata_perception_nodelets)
   add_rostest(test/rostest/pipeline_nodes.test DEPENDENCIES scan_assembler feature_extractor)
   add_rostest(test/rostest/classifier_no_model.test)
+  add_rostest(test/rostest/no_return_puddle.test DEPENDENCIES andabata_perception_nodelets)
 endif()
