@@ -8,16 +8,20 @@ scan_assembler:
   publish_partial: false     # publish the half turn the node started in (incomplete 3D scan)
   min_scans: 60              # 2D scans a half turn needs to be published (132 at 3.3 s and 40 Hz)
   max_scans: 400             # 2D scans after which an unfinished half turn is discarded (laser_rotation stalled)
-  # No-return regions (points/no_return): beams aimed below the horizon whose expected ground
-  # hit, from the beam's own levelled pose, lies within max_distance but came back empty.
+  # No-return regions (points/no_return): beams aimed below the horizon that came back empty
+  # although, from the beam's own levelled pose, they should have met the ground within
+  # max_distance. The ground ahead is the line through the returns before the gap in the same 2D scan.
   no_return:
     min_depression: 0.05     # rad: a beam must aim at least this far below the horizon (2.9 deg)
     max_distance: 4.0        # m: horizontal distance to the expected ground hit (the simulator's returns fade from 2.8 m on: grazing incidence > 75 deg)
-    ground_radius: 3.0       # m: the expected ground is the median z of the returns this close (horizontally) to the scan centre...
-    min_ground_points: 200   # ...and below it, if at least this many; otherwise nothing is searched
+    fit_length: 1.0          # m: the ground line is fitted to the returns of the same 2D scan this far (horizontally) before the gap...
+    min_fit_points: 5        # ...at least this many of them...
+    max_ground_slope: 0.35   # rad: ...and must be no steeper than this (20 deg; steeper = an obstacle's face: no expected ground)
+    ground_radius: 3.0       # m: before a scan's first returns, the ground plane is the median z of the returns this close (horizontally) to the scan centre...
+    min_ground_points: 200   # ...and below it, if at least this many
     open_rows: 3             # px (2D scans): height of the morphological opening that removes isolated dropouts
     open_cols: 3             # px (beams, 0.25 deg each): its width
-    min_pixels: 40           # px: smallest 8-connected region reported (a 1 m puddle 3 m away: ~1,000 px)
+    min_pixels: 40           # px: smallest 8-connected region reported (a 1 m puddle 3 m away: ~900 px)
 
 feature_extractor:
   sensor_frame: laser_link   # the scan centre is this frame's origin at the cloud's stamp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <sstream>
 
 #include <opencv2/imgproc.hpp>
@@ -18,6 +19,12 @@ std::string checkNoReturnParams(const NoReturnParams& p)
     why << "max_distance " << p.max_distance << " m must be > 0";
   else if (!(p.ground_radius > 0.0) || !std::isfinite(p.ground_radius))
     why << "ground_radius " << p.ground_radius << " m must be > 0";
+  else if (!(p.fit_length > 0.0) || !std::isfinite(p.fit_length))
+    why << "fit_length " << p.fit_length << " m must be > 0";
+  else if (p.min_fit_points < 2)
+    why << "min_fit_points " << p.min_fit_points << " must be >= 2";
+  else if (!(p.max_ground_slope >= 0.0 && p.max_ground_slope < M_PI / 2.0))
+    why << "max_ground_slope " << p.max_ground_slope << " rad must lie in [0, pi/2)";
   else if (p.min_ground_points < 1)
     why << "min_ground_points " << p.min_ground_points << " must be >= 1";
   else if (p.open_rows < 1 || p.open_cols < 1)
@@ -47,6 +54,73 @@ bool groundHeightNear(const pcl::PointCloud<pcl::PointXYZL>& cloud, const Eigen:
   return true;
 }
 
+namespace
+{
+// Least-squares line z = a + b h through the last returns of a walk along one 2D scan, those
+// within `length` (horizontal) of the newest one, and at least the last `min_points`.
+class GroundLine
+{
+public:
+  GroundLine(double length, int min_points) : length_(length), min_points_(min_points) {}
+  void clear()
+  {
+    points_.clear();
+    fitted_ = false;
+  }
+  int size() const { return static_cast<int>(points_.size()); }
+  void add(double h, double z)
+  {
+    fitted_ = false;
+    points_.emplace_back(h, z);
+    // far out, at grazing incidence, the returns lie far apart: keep min_points of them anyway
+    while (static_cast<int>(points_.size()) > min_points_ && points_.front().first < h - length_)
+      points_.pop_front();
+  }
+  // Fits once per change: a run of no-return beams reuses the line.
+  bool fit(double& a, double& b)
+  {
+    if (!fitted_)
+    {
+      ok_ = fitNow(a_, b_);
+      fitted_ = true;
+    }
+    a = a_;
+    b = b_;
+    return ok_;
+  }
+
+private:
+  bool fitNow(double& a, double& b) const
+  {
+    const double n = double(points_.size());
+    double sh = 0.0, sz = 0.0;
+    for (const auto& p : points_)
+    {
+      sh += p.first;
+      sz += p.second;
+    }
+    const double mh = sh / n, mz = sz / n;
+    double shh = 0.0, shz = 0.0;
+    for (const auto& p : points_)
+    {
+      shh += (p.first - mh) * (p.first - mh);
+      shz += (p.first - mh) * (p.second - mz);
+    }
+    if (!(shh > 1e-6 * n))
+      return false;  // the returns stand above each other: a face, no ground
+    b = shz / shh;
+    a = mz - b * mh;
+    return true;
+  }
+
+  double length_;
+  int min_points_;
+  bool fitted_ = false, ok_ = false;
+  double a_ = 0.0, b_ = 0.0;
+  std::deque<std::pair<double, double>> points_;  // (h, z)
+};
+}  // namespace
+
 NoReturnRegions findNoReturnRegions(const HalfTurnAssembly& turn, const NoReturnParams& params)
 {
   NoReturnRegions out;
@@ -58,43 +132,97 @@ NoReturnRegions findNoReturnRegions(const HalfTurnAssembly& turn, const NoReturn
     return out;
   out.ground_known = groundHeightNear(turn.cloud(), turn.sensorCentre(), params.ground_radius,
                                       params.min_ground_points, out.ground_height);
-  if (!out.ground_known)
-    return out;
 
   // Expected ground hit of every no-return beam aimed low enough (CV_32FC3, x y z).
   const cv::Mat no_return = turn.noReturnMask();
+  const cv::Mat image = turn.rangeImage();
   cv::Mat hits(rows, cols, CV_32FC3, cv::Scalar::all(0.0));
   const LaserScanData& layout = turn.layout();
   const double max_rise = -std::sin(params.min_depression);  // direction z must be below this
-  const double max_d2 = params.max_distance * params.max_distance;
+  const double max_slope = std::tan(params.max_ground_slope);
+  std::vector<Eigen::Vector3d> dirs(cols), origins(cols);
+  GroundLine line(params.fit_length, params.min_fit_points);
   for (int r = 0; r < rows; ++r)
   {
     const RowPose& pose = turn.rowPoses()[r];
     const Eigen::Quaterniond q_first(pose.first.rotation());
     const Eigen::Quaterniond q_last(pose.last.rotation());
+    for (int c = 0; c < cols; ++c)
+    {
+      const double t = cols > 1 ? double(c) / (cols - 1) : 0.0;
+      const double angle = layout.angle_min + c * layout.angle_increment;
+      dirs[c] = q_first.slerp(t, q_last) * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+      origins[c] = (1.0 - t) * pose.first.translation() + t * pose.last.translation();
+    }
+    const float* range = image.ptr<float>(r);
     const uint8_t* none = no_return.ptr<uint8_t>(r);
     uint8_t* cand = out.candidates.ptr<uint8_t>(r);
     cv::Vec3f* hit = hits.ptr<cv::Vec3f>(r);
-    for (int c = 0; c < cols; ++c)
-    {
-      if (!none[c])
-        continue;
-      const double t = cols > 1 ? double(c) / (cols - 1) : 0.0;
-      const double angle = layout.angle_min + c * layout.angle_increment;
-      const Eigen::Vector3d dir = q_first.slerp(t, q_last) * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
-      if (!(dir.z() < max_rise))
-        continue;
-      const Eigen::Vector3d origin = (1.0 - t) * pose.first.translation() + t * pose.last.translation();
-      const double s = (out.ground_height - origin.z()) / dir.z();  // ray length to the ground plane
-      if (!(s > 0.0))
-        continue;  // the sensor is below the expected ground
-      const Eigen::Vector3d p = origin + s * dir;
-      const double dx = p.x() - origin.x();
-      const double dy = p.y() - origin.y();
-      if (dx * dx + dy * dy > max_d2)
-        continue;
+
+    // Judges beam c against the ground seen so far on this walk (closer ground first).
+    auto visit = [&](int c) {
+      const Eigen::Vector3d& d = dirs[c];
+      const Eigen::Vector3d& o = origins[c];
+      const double horizontal = std::hypot(d.x(), d.y());
+      if (std::isfinite(range[c]))
+      {
+        const Eigen::Vector3d p = o + double(range[c]) * d;
+        line.add(range[c] * horizontal, p.z());
+        return;
+      }
+      if (!none[c] || horizontal < 1e-9)
+        return;
+      // Ground ahead: the line through the returns just before the gap, if it looks like
+      // ground; with none yet, the turn's ground plane.
+      double a, b;
+      if (line.size() >= params.min_fit_points)
+      {
+        if (!line.fit(a, b) || std::abs(b) > max_slope)
+          return;  // the returns before the gap are no ground (an obstacle's face)
+      }
+      else if (out.ground_known)
+      {
+        a = out.ground_height;
+        b = 0.0;
+      }
+      else
+        return;
+      // Beam: z = o.z + k h; ground: z = a + b h (h horizontal distance from o).
+      const double k = d.z() / horizontal;
+      if (!(k - b < 0.0))
+        return;  // the beam does not descend onto the ground (it runs above a falling slope)
+      const double h = (a - o.z()) / (k - b);
+      if (!(h > 0.0) || h > params.max_distance)
+        return;
+      const Eigen::Vector3d p = o + (h / horizontal) * d;
       cand[c] = 255;
       hit[c] = cv::Vec3f(float(p.x()), float(p.y()), float(p.z()));
+    };
+
+    // Each run of beams below the horizon is walked outwards from its lowest beam, so that the
+    // reference ground is always the nearer ground (both halves of the fan, any mounting).
+    for (int c = 0; c < cols;)
+    {
+      if (!(dirs[c].z() < max_rise))
+      {
+        ++c;
+        continue;
+      }
+      int end = c;
+      int lowest = c;
+      while (end < cols && dirs[end].z() < max_rise)
+      {
+        if (dirs[end].z() < dirs[lowest].z())
+          lowest = end;
+        ++end;
+      }
+      line.clear();
+      for (int i = lowest; i < end; ++i)
+        visit(i);
+      line.clear();
+      for (int i = lowest; i >= c; --i)
+        visit(i);
+      c = end;
     }
   }
 

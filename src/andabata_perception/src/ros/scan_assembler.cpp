@@ -66,6 +66,9 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
                              "max_scans > min_scans (config/perception.yaml)");
   no_return_.min_depression = requiredParam<double>(pnh, "no_return/min_depression");
   no_return_.max_distance = requiredParam<double>(pnh, "no_return/max_distance");
+  no_return_.fit_length = requiredParam<double>(pnh, "no_return/fit_length");
+  no_return_.min_fit_points = requiredParam<int>(pnh, "no_return/min_fit_points");
+  no_return_.max_ground_slope = requiredParam<double>(pnh, "no_return/max_ground_slope");
   no_return_.ground_radius = requiredParam<double>(pnh, "no_return/ground_radius");
   no_return_.min_ground_points = requiredParam<int>(pnh, "no_return/min_ground_points");
   no_return_.open_rows = requiredParam<int>(pnh, "no_return/open_rows");
@@ -306,10 +309,6 @@ void ScanAssembler::publishTurn(bool partial_turn)
     pcl::toROSMsg(no_return, *no_return_msg);
     no_return_msg->header = header;
     no_return_pub_.publish(no_return_msg);
-    if (!regions.ground_known)
-      ROS_WARN_THROTTLE(10.0, "scan_assembler: fewer than %d returns below the scanner within %.1f m: ground height "
-                              "unknown, no-return regions not searched",
-                        no_return_.min_ground_points, no_return_.ground_radius);
 
     sensor_msgs::PointCloud2::Ptr msg(new sensor_msgs::PointCloud2);
     if (turn_.hasLabels())

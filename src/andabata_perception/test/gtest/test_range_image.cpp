@@ -61,6 +61,8 @@ LaserScanData emptyScan()
 // ground hit lies in a puddle come back empty (+Inf), as do beams that meet no ground in range.
 struct SyntheticTurn
 {
+  double slope_x = 0.0;  // ground z = slope_x * x (the robot stands at x = 0 on it)
+  double max_incidence = M_PI / 2.0;  // rad: beams meeting the ground more grazing than this do not return
   std::vector<Disc> puddles;
   HalfTurnAssembly turn;
   std::vector<LaserScanData> scans;
@@ -82,10 +84,12 @@ struct SyntheticTurn
       {
         Eigen::Vector3d o, d;
         beamRay(scan, first, last, i, o, d);
-        if (d.z() >= -1e-9)
+        // ground plane n . x = 0 with n = (-slope_x, 0, 1)
+        const Eigen::Vector3d n = Eigen::Vector3d(-slope_x, 0.0, 1.0).normalized();
+        if (n.dot(d) >= -1e-9)
           continue;  // sky
-        const double s = -o.z() / d.z();
-        if (s > kRangeMax)
+        const double s = -n.dot(o) / n.dot(d);
+        if (s > kRangeMax || std::acos(-n.dot(d)) > max_incidence)
           continue;
         const Eigen::Vector3d p = o + s * d;
         ground_hit[row][i] = p;
@@ -315,4 +319,33 @@ TEST(NoReturnRegions, ParameterCheckNamesTheBadOne)
   p = NoReturnParams();
   p.min_depression = 2.0;
   EXPECT_NE(checkNoReturnParams(p).find("min_depression"), std::string::npos);
+}
+
+TEST(NoReturnRegions, NoHolesOnASlopeFallingAway)
+{
+  // The robot stands level on a 12 deg slope (the scanner 0.75 m above it): downhill, beams
+  // meet the ground at grazing incidence and beyond 80 deg of incidence nothing returns. A flat
+  // ground plane through the robot would expect those beams to land 2.5-4 m away; the ground
+  // line of each scan says they run above the falling slope.
+  SyntheticTurn slope;
+  slope.slope_x = std::tan(12.0 * M_PI / 180.0);
+  slope.max_incidence = 80.0 * M_PI / 180.0;
+  slope.build();
+  const NoReturnRegions found = findNoReturnRegions(slope.turn, NoReturnParams());
+  EXPECT_EQ(found.regions, 0);
+  EXPECT_TRUE(found.points.empty()) << found.points.size() << " points, first " << found.points.front().transpose();
+
+  // The same slope with a puddle on it downhill, 3 m away: found, on the slope.
+  SyntheticTurn wet;
+  wet.slope_x = slope.slope_x;
+  wet.puddles = { Disc{ -3.0, 0.3, 0.8 } };
+  wet.build();
+  const NoReturnRegions puddle = findNoReturnRegions(wet.turn, NoReturnParams());
+  EXPECT_EQ(puddle.regions, 1);
+  ASSERT_GT(puddle.points.size(), 200u);
+  for (const auto& p : puddle.points)
+  {
+    EXPECT_TRUE(wet.puddles[0].contains(p.x(), p.y(), 0.15)) << p.transpose();
+    EXPECT_NEAR(p.z(), wet.slope_x * p.x(), 0.05);
+  }
 }
