@@ -20,6 +20,8 @@ struct NoReturnParams
                                    // 2D scan within this horizontal distance before it...
   int min_fit_points = 5;          // ...and at least this many of the last ones (the first ones: wait for them)...
   double max_ground_slope = 0.35;  // rad: ...and it is no steeper than this (else: an obstacle, no ground)
+  double shore_tolerance = 0.3;    // m: a gap counts only if a later return of the scan lies this close
+                                   // (in height) to the ground line (a far shore; not a crest's shadow)
   double ground_radius = 3.0;      // m: without such returns, the turn's ground plane: median z of the returns
   int min_ground_points = 200;     // this close to the scan centre and below it, if at least this many
   int open_rows = 3;               // px: opening kernel height (2D scans), removes dropouts narrower than this
@@ -53,7 +55,9 @@ bool groundHeightNear(const pcl::PointCloud<pcl::PointXYZL>& cloud, const Eigen:
 // its lowest beam, and the ground ahead of a beam is the line (height over horizontal distance)
 // through the returns just before it in that walk, so a slope falling away (beams that run
 // above it to beyond range at grazing incidence) is not a hole; before the first returns of a
-// walk, the turn's ground plane (groundHeightNear) stands in. Isolated dropouts (grazing
+// walk, the turn's ground plane (groundHeightNear) stands in. A gap counts only when a later
+// return of the same walk lies within shore_tolerance of that ground (the far shore): a gap
+// that stays open, or is closed far below the line, is the shadow of a crest. Isolated dropouts (grazing
 // incidence, noise) are removed by a morphological opening (open_rows x open_cols); what is
 // left is kept only as 8-connected regions of at least min_pixels. `params` must pass
 // checkNoReturnParams.

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deque>
+#include <map>
 #include <mutex>
 #include <string>
 
@@ -67,6 +68,7 @@ private:
   HalfTurnAssembly turn_;
   ros::Time turn_stamp_;
   int dropped_scans_ = 0;
+  std::map<std::string, ros::WallTime> last_scan_error_;  // kind of fault -> last logged
   ros::Time last_scan_stamp_;
 };
 

@@ -35,7 +35,9 @@ double scanDuration(const LaserScanData& scan);
 // range_min >= range_max, or a ranges array whose size differs from the number of beams
 // between angle_min and angle_max ((angle_max - angle_min) / angle_increment + 1, to within
 // half a beam). NaN ranges are not an error here (REP 117: an erroneous measurement of one beam).
-std::string checkScan(const LaserScanData& scan);
+// `kind`, if given, gets the field at fault ("angles", "angle_increment", "time_increment",
+// "range_limits", "size") so that a node can throttle each kind of error on its own.
+std::string checkScan(const LaserScanData& scan, std::string* kind = nullptr);
 
 // Number of NaN ranges (REP 117: erroneous measurements).
 int countNanRanges(const LaserScanData& scan);

@@ -25,6 +25,8 @@ std::string checkNoReturnParams(const NoReturnParams& p)
     why << "min_fit_points " << p.min_fit_points << " must be >= 2";
   else if (!(p.max_ground_slope >= 0.0 && p.max_ground_slope < M_PI / 2.0))
     why << "max_ground_slope " << p.max_ground_slope << " rad must lie in [0, pi/2)";
+  else if (!(p.shore_tolerance > 0.0))
+    why << "shore_tolerance " << p.shore_tolerance << " m must be > 0";
   else if (p.min_ground_points < 1)
     why << "min_ground_points " << p.min_ground_points << " must be >= 1";
   else if (p.open_rows < 1 || p.open_cols < 1)
@@ -159,6 +161,12 @@ NoReturnRegions findNoReturnRegions(const HalfTurnAssembly& turn, const NoReturn
     uint8_t* cand = out.candidates.ptr<uint8_t>(r);
     cv::Vec3f* hit = hits.ptr<cv::Vec3f>(r);
 
+    // The beams of the current gap that should have met the ground: candidates only once a
+    // return beyond the gap lies on the same ground line (the far shore of a puddle). A gap
+    // that no return closes, or closes far off the line, is the shadow of a crest or the end
+    // of what the scanner can see, not a hole.
+    std::vector<int> gap;
+    double gap_a = 0.0, gap_b = 0.0;
     // Judges beam c against the ground seen so far on this walk (closer ground first).
     auto visit = [&](int c) {
       const Eigen::Vector3d& d = dirs[c];
@@ -167,7 +175,12 @@ NoReturnRegions findNoReturnRegions(const HalfTurnAssembly& turn, const NoReturn
       if (std::isfinite(range[c]))
       {
         const Eigen::Vector3d p = o + double(range[c]) * d;
-        line.add(range[c] * horizontal, p.z());
+        const double h = range[c] * horizontal;
+        if (!gap.empty() && std::abs(p.z() - (gap_a + gap_b * h)) <= params.shore_tolerance)
+          for (const int g : gap)
+            cand[g] = 255;
+        gap.clear();
+        line.add(h, p.z());
         return;
       }
       if (!none[c] || horizontal < 1e-9)
@@ -195,7 +208,9 @@ NoReturnRegions findNoReturnRegions(const HalfTurnAssembly& turn, const NoReturn
       if (!(h > 0.0) || h > params.max_distance)
         return;
       const Eigen::Vector3d p = o + (h / horizontal) * d;
-      cand[c] = 255;
+      gap.push_back(c);
+      gap_a = a;
+      gap_b = b;
       hit[c] = cv::Vec3f(float(p.x()), float(p.y()), float(p.z()));
     };
 
@@ -217,11 +232,14 @@ NoReturnRegions findNoReturnRegions(const HalfTurnAssembly& turn, const NoReturn
         ++end;
       }
       line.clear();
+      gap.clear();
       for (int i = lowest; i < end; ++i)
         visit(i);
       line.clear();
+      gap.clear();
       for (int i = lowest; i >= c; --i)
         visit(i);
+      gap.clear();
       c = end;
     }
   }

@@ -13,25 +13,30 @@ double scanDuration(const LaserScanData& scan)
   return scan.time_increment * static_cast<double>(scan.ranges.size() - 1);
 }
 
-std::string checkScan(const LaserScanData& scan)
+std::string checkScan(const LaserScanData& scan, std::string* kind)
 {
   std::ostringstream why;
+  std::string what;
   if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_max) || !std::isfinite(scan.angle_increment))
     why << "non-finite angle_min/angle_max/angle_increment (" << scan.angle_min << ", " << scan.angle_max << ", "
-        << scan.angle_increment << ")";
+        << scan.angle_increment << ")", what = "angles";
   else if (scan.angle_increment == 0.0)
-    why << "angle_increment is 0";
+    why << "angle_increment is 0", what = "angle_increment";
   else if (!std::isfinite(scan.time_increment) || scan.time_increment < 0.0)
-    why << "time_increment " << scan.time_increment << " is not a finite number >= 0";
+    why << "time_increment " << scan.time_increment << " is not a finite number >= 0", what = "time_increment";
   else if (!std::isfinite(scan.range_min) || !std::isfinite(scan.range_max) || scan.range_min >= scan.range_max)
-    why << "range_min " << scan.range_min << " / range_max " << scan.range_max << " are not finite with min < max";
+    why << "range_min " << scan.range_min << " / range_max " << scan.range_max << " are not finite with min < max",
+        what = "range_limits";
   else
   {
     const double beams = (scan.angle_max - scan.angle_min) / scan.angle_increment + 1.0;
     if (!(beams >= 0.5) || std::abs(beams - double(scan.ranges.size())) > 0.5)
       why << scan.ranges.size() << " ranges, but angle_min " << scan.angle_min << " to angle_max " << scan.angle_max
-          << " at angle_increment " << scan.angle_increment << " make " << beams << " beams";
+          << " at angle_increment " << scan.angle_increment << " make " << beams << " beams",
+          what = "size";
   }
+  if (kind)
+    *kind = what;
   return why.str();
 }
 

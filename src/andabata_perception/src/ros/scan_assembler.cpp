@@ -69,6 +69,7 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
   no_return_.fit_length = requiredParam<double>(pnh, "no_return/fit_length");
   no_return_.min_fit_points = requiredParam<int>(pnh, "no_return/min_fit_points");
   no_return_.max_ground_slope = requiredParam<double>(pnh, "no_return/max_ground_slope");
+  no_return_.shore_tolerance = requiredParam<double>(pnh, "no_return/shore_tolerance");
   no_return_.ground_radius = requiredParam<double>(pnh, "no_return/ground_radius");
   no_return_.min_ground_points = requiredParam<int>(pnh, "no_return/min_ground_points");
   no_return_.open_rows = requiredParam<int>(pnh, "no_return/open_rows");
@@ -105,12 +106,19 @@ void ScanAssembler::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan)
     turn_.clear();
   }
   last_scan_stamp_ = scan->header.stamp;
-  const std::string bad = checkScan(toScanData(*scan));
+  std::string kind;
+  const std::string bad = checkScan(toScanData(*scan), &kind);
   if (!bad.empty())
   {
     ++dropped_scans_;
-    ROS_ERROR_THROTTLE(5.0, "scan_assembler: scan at %.3f dropped (%d so far): %s", scan->header.stamp.toSec(),
-                       dropped_scans_, bad.c_str());
+    // Throttled per kind of fault, so that one does not hide another.
+    ros::WallTime& last = last_scan_error_[kind];
+    if (last.isZero() || (ros::WallTime::now() - last).toSec() > 5.0)
+    {
+      last = ros::WallTime::now();
+      ROS_ERROR("scan_assembler: scan at %.3f dropped (%d so far): %s", scan->header.stamp.toSec(), dropped_scans_,
+                bad.c_str());
+    }
     return;
   }
   if (scan->ranges.empty())

@@ -195,7 +195,9 @@ TEST(ScanCheck, NamesWrongSizesAndBadFields)
   LaserScanData scan = emptyScan();
   EXPECT_EQ(checkScan(scan), "");
   scan.ranges.resize(1000);
-  EXPECT_NE(checkScan(scan).find("1000 ranges"), std::string::npos) << checkScan(scan);
+  std::string kind;
+  EXPECT_NE(checkScan(scan, &kind).find("1000 ranges"), std::string::npos) << checkScan(scan);
+  EXPECT_EQ(kind, "size");
   scan = emptyScan();
   scan.angle_increment = 0.0;
   EXPECT_NE(checkScan(scan).find("angle_increment"), std::string::npos);

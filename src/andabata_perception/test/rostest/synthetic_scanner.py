@@ -7,7 +7,10 @@ TF base_link -> laser_link (spinning) and, unless ~publish_odom_tf is false, odo
 them; with ~labels, ground_truth/scan_labels with the scan's stamp (every return TRAVERSABLE).
 ~real_time_factor > 0: publishes /clock itself, that much faster than wall time (use_sim_time);
 ~odom_tf_delay [s of wall time]: odom -> base_link only that long after its stamp came due (a
-late odometry node on a loaded machine)."""
+late odometry node on a loaded machine). Bad input on request: ~puddle [x, y, radius] (m, odom)
+swallows the beams that hit it (+Inf); ~bad_scans: every 7th scan has 10 ranges too few for its
+angles, every 13th a NaN time_increment, every 5th 20 NaN ranges (erroneous beams); ~stall
+[start, duration] (s since the first scan): the spinning joint stands still meanwhile."""
 import collections
 import math
 import time
@@ -62,6 +65,9 @@ def main():
     labels = rospy.get_param('~labels', False)
     rtf = rospy.get_param('~real_time_factor', 0.0)
     odom_tf_delay = rospy.get_param('~odom_tf_delay', 0.0)
+    puddle = rospy.get_param('~puddle', None)
+    bad_scans = rospy.get_param('~bad_scans', False)
+    stall = rospy.get_param('~stall', None)
     clock_pub = rospy.Publisher('/clock', Clock, queue_size=10) if rtf > 0 else None
     late_odom = collections.deque()
     spin_rate = math.pi / half_turn
@@ -77,6 +83,7 @@ def main():
     start = rospy.Time(1.0) if clock_pub else rospy.Time.now()
     rate = rospy.Rate(200) if not clock_pub else None
     last_scan = None
+    n_scan = 0  # scans published
     k, wall0 = 0, time.monotonic()
     while not rospy.is_shutdown():
         if clock_pub:  # the same 5 ms steps as on wall time, rtf times as fast
@@ -88,7 +95,10 @@ def main():
         else:
             now = rospy.Time.now()
         t = (now - start).to_sec()
-        spin = spin_rate * t
+        t_spin = t
+        if stall:  # the joint stands still from stall[0] for stall[1] seconds
+            t_spin = t if t < stall[0] else max(stall[0], t - stall[1])
+        spin = spin_rate * t_spin
         tfs = [transform('base_link', 'laser_link', now, (0.0, 0.0, HEIGHT),
                          quat_mul(quat_about((0, 0, 1), spin), laser_mount))]
         if publish_odom_tf:
@@ -102,7 +112,7 @@ def main():
         if last_scan is None or (now - last_scan).to_sec() >= 0.025:
             last_scan = now
             # Each beam's pose: base tilted, column spinning during the 18.75 ms of the scan.
-            beam_t = t + np.arange(BEAMS) * time_increment
+            beam_t = t_spin + np.arange(BEAMS) * time_increment
             ranges = np.empty(BEAMS, dtype=np.float32)
             r_base = rot(q_base)
             for i in range(0, BEAMS, 60):  # pose per block of 60 beams (< 0.06 deg of spin)
@@ -111,8 +121,15 @@ def main():
                 a = angles[i:i + 60]
                 d = r[:, 0:1] * np.cos(a) + r[:, 1:2] * np.sin(a)
                 origin_z = (r_base @ np.array([0.0, 0.0, HEIGHT]))[2]
-                with np.errstate(divide='ignore'):
+                with np.errstate(divide='ignore', invalid='ignore'):
                     hit = np.where(d[2] < -1e-6, -origin_z / d[2], np.inf)
+                if puddle:
+                    origin = r_base @ np.array([0.0, 0.0, HEIGHT])
+                    px = origin[0] + hit * d[0]
+                    py = origin[1] + hit * d[1]
+                    with np.errstate(invalid='ignore'):
+                        wet = np.hypot(px - puddle[0], py - puddle[1]) <= puddle[2]
+                    hit = np.where(wet, np.inf, hit)
                 ranges[i:i + 60] = np.where(hit <= 30.0, hit, np.inf)
             scan = LaserScan()
             scan.header.stamp = now
@@ -122,8 +139,16 @@ def main():
             scan.time_increment = time_increment
             scan.scan_time = 0.025
             scan.range_min, scan.range_max = 0.1, 30.0
+            if bad_scans and n_scan % 5 == 1:
+                ground = np.nonzero(np.isfinite(ranges))[0]
+                ranges[ground[::max(1, len(ground) // 20)][:20]] = np.nan
             scan.ranges = ranges.tolist()
+            if bad_scans and n_scan % 7 == 3:
+                scan.ranges = scan.ranges[:-10]
+            if bad_scans and n_scan % 13 == 5:
+                scan.time_increment = float('nan')
             scan_pub.publish(scan)
+            n_scan += 1
             if labels:
                 lab = np.where(np.isfinite(ranges), PointLabel.TRAVERSABLE, PointLabel.NONE).astype(np.uint8)
                 label_pub.publish(ScanLabels(header=scan.header, labels=lab.tobytes(),
