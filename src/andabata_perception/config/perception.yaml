@@ -7,6 +7,22 @@ scan_assembler:
   label_wait: 1.0            # s of wall time a scan waits for its labels when expect_labels is true
   publish_partial: false     # publish the half turn the node started in (incomplete 3D scan)
   min_scans: 60              # 2D scans a half turn needs to be published (132 at 3.3 s and 40 Hz)
+  max_scans: 400             # 2D scans after which an unfinished half turn is discarded (laser_rotation stalled)
+  # No-return regions (points/no_return): beams aimed below the horizon that came back empty
+  # although, from the beam's own levelled pose, they should have met the ground within
+  # max_distance. The ground ahead is the line through the returns before the gap in the same 2D scan.
+  no_return:
+    min_depression: 0.05     # rad: a beam must aim at least this far below the horizon (2.9 deg)
+    max_distance: 4.0        # m: horizontal distance to the expected ground hit (the simulator's returns fade from 2.8 m on: grazing incidence > 75 deg)
+    fit_length: 1.0          # m: the ground line is fitted to the returns of the same 2D scan this far (horizontally) before the gap...
+    min_fit_points: 5        # ...at least this many of them...
+    max_ground_slope: 0.35   # rad: ...and must be no steeper than this (20 deg; steeper = an obstacle's face: no expected ground)
+    shore_tolerance: 0.3     # m: a gap counts only once a later return of the scan lies this close in height to that line (the far shore; else: a crest's shadow, the end of sight)
+    ground_radius: 3.0       # m: before a scan's first returns, the ground plane is the median z of the returns this close (horizontally) to the scan centre...
+    min_ground_points: 200   # ...and below it, if at least this many
+    open_rows: 3             # px (2D scans): height of the morphological opening that removes isolated dropouts
+    open_cols: 3             # px (beams, 0.25 deg each): its width
+    min_pixels: 40           # px: smallest 8-connected region reported (a 1 m puddle 3 m away: ~900 px)
 
 feature_extractor:
   sensor_frame: laser_link   # the scan centre is this frame's origin at the cloud's stamp
@@ -22,3 +38,4 @@ traversability_classifier:
   model: models/traversability_forest.pkl.gz  # relative to the package
   training_data: data/training_data.npz       # refits the model if scikit-learn's version differs
   n_jobs: 1                  # threads for the trees' predictions (2 cost more than they save: sizing table)
+  no_return_wait: 0.5        # s of wall time a classified cloud waits for points/no_return of its stamp (sent before points/levelled, so normally there already), then goes out without
