@@ -1,28 +1,34 @@
 cmake_minimum_required(VERSION 3.10)
 project(andabata_perception)
 
-set(CATKIN_DEPS andabata_msgs nodelet pluginlib roscpp sensor_msgs tf2 tf2_eigen tf2_ros)
+set(CATKIN_DEPS andabata_msgs nodelet pcl_conversions pluginlib roscpp sensor_msgs tf2 tf2_eigen tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenMP REQUIRED)
+# The feature extractor's clouds, filters, covariance and neighbour search (PCL 1.13 / 1.15).
+find_package(PCL REQUIRED COMPONENTS common filters kdtree octree search)
 catkin_python_setup()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES andabata_perception_core
   CATKIN_DEPENDS ${CATKIN_DEPS}
-  DEPENDS EIGEN3)
+  DEPENDS EIGEN3 PCL)
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+include_directories(SYSTEM ${PCL_INCLUDE_DIRS})
+add_definitions(${PCL_DEFINITIONS})
 
 # ROS-free core: half-turn grouping, per-beam projection (levelling), kNN features.
 add_library(andabata_perception_core
   src/core/half_turn_grouper.cpp
+  src/core/neighbour_search.cpp
   src/core/point_features.cpp
   src/core/scan_projection.cpp)
-# nanoflann is header-only (Debian: libnanoflann-dev).
+# nanoflann is header-only (Debian: libnanoflann-dev); used through PCL's KdTreeNanoflann where
+# PCL has it (neighbour_search.cpp checks), else through include/.../nanoflann_search.h.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 target_include_directories(andabata_perception_core SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
-target_link_libraries(andabata_perception_core OpenMP::OpenMP_CXX)
+target_link_libraries(andabata_perception_core OpenMP::OpenMP_CXX ${PCL_LIBRARIES})
 
 # ROS wrappers, shared by the nodelets and the standalone nodes.
 add_library(andabata_perception_ros
@@ -69,10 +75,28 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_core_test
     test/gtest/main.cpp
+    test/gtest/test_fixture_features.cpp
     test/gtest/test_half_turn_grouper.cpp
+    test/gtest/test_neighbour_search.cpp
     test/gtest/test_point_features.cpp
     test/gtest/test_scan_projection.cpp)
   target_link_libraries(${PROJECT_NAME}_core_test andabata_perception_core)
+  target_include_directories(${PROJECT_NAME}_core_test SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})  # nanoflann_search.h
+  # The fixture's x, y, z and scan centre as float32 for test_fixture_features (build tree only).
+  set(FIXTURE_XYZ ${CMAKE_CURRENT_BINARY_DIR}/fixture_xyz.f32)
+  add_custom_command(OUTPUT ${FIXTURE_XYZ}
+    COMMAND ${PYTHON_EXECUTABLE} -c "import sys, numpy as n; d = n.load(sys.argv[1]); d['xyz'].astype('<f4').tofile(sys.argv[2]); d['centre'].astype('<f4').tofile(sys.argv[2] + '.centre')"
+      ${PROJECT_SOURCE_DIR}/data/fixture_scan.npz ${FIXTURE_XYZ}
+    DEPENDS ${PROJECT_SOURCE_DIR}/data/fixture_scan.npz VERBATIM)
+  add_custom_target(${PROJECT_NAME}_fixture_xyz DEPENDS ${FIXTURE_XYZ})
+  add_dependencies(${PROJECT_NAME}_core_test ${PROJECT_NAME}_fixture_xyz)
+  target_compile_definitions(${PROJECT_NAME}_core_test PRIVATE FIXTURE_XYZ="${FIXTURE_XYZ}")
+
+  # Message conversions of the ROS wrappers (no master needed).
+  catkin_add_gtest(${PROJECT_NAME}_ros_test
+    test/gtest/main.cpp
+    test/gtest/test_cloud_conversion.cpp)
+  target_link_libraries(${PROJECT_NAME}_ros_test andabata_perception_ros)
 
   catkin_run_tests_target("pytest" "${PROJECT_NAME}_unit" "pytest-${PROJECT_NAME}.xml"
     COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/unit --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${PROJECT_NAME}.xml")

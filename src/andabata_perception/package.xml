@@ -3,7 +3,7 @@
   <name>andabata_perception</name>
   <version>0.1.0</version>
   <description>Perception of Andabata: assembles the spinning 2D scans into levelled 3D scans,
-    computes per-point kNN features with nanoflann, and labels points with a random forest.</description>
+    computes per-point kNN features on PCL (search backend: PCL's kd-tree or octree, or nanoflann), and labels points with a random forest.</description>
   <maintainer email="andabata@example.org">Andabata developers</maintainer>
   <license>BSD-3-Clause</license>
 
@@ -12,6 +12,8 @@
   <depend>andabata_msgs</depend>
   <depend>eigen</depend>
   <build_depend>libnanoflann-dev</build_depend>
+  <depend>libpcl-all-dev</depend>
+  <depend>pcl_conversions</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>

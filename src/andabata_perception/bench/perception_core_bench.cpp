@@ -1,7 +1,9 @@
 // Benchmark helper of bench/bench_perception.py (not a test). Two modes:
-//   perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32]
-//     times computeFeatures on a cloud of float32 x, y, z triples (scan centre CX CY CZ);
-//     OUT gets, per classified point, its input index, the features and the valid flag (float32).
+//   perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32|- [BACKENDS [OCTREE_RES]]]
+//     times computeFeatures on a cloud of float32 x, y, z triples (scan centre CX CY CZ) with
+//     each search backend of the comma-separated BACKENDS (default nanoflann), in turn;
+//     OUT gets the first backend's result: per classified point, its input index, the features
+//     and the valid flag (float32). differing_B: points whose result differs from the first's.
 //   perception_core_bench assembler REPEATS
 //     times the per-2D-scan work of the scan_assembler: two TF lookups (tf2::BufferCore, a
 //     moving odom -> base_link -> laser_link chain) and the per-beam projection of 1081 beams.
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,11 +35,37 @@ double median(std::vector<double> v)
   return v[v.size() / 2];
 }
 
+std::vector<std::string> split(const std::string& list)
+{
+  std::vector<std::string> out;
+  std::string item;
+  std::stringstream in(list);
+  while (std::getline(in, item, ','))
+    out.push_back(item);
+  return out;
+}
+
+// Points whose valid flag or features differ between two results on the same cloud.
+size_t differing(const andabata_perception::FeatureResult& a, const andabata_perception::FeatureResult& b)
+{
+  if (a.index != b.index)
+    return std::max(a.index.size(), b.index.size());
+  size_t n = 0;
+  for (size_t j = 0; j < a.index.size(); ++j)
+  {
+    bool same = a.points[j].valid == b.points[j].valid;
+    for (int f = 0; same && f < andabata_perception::kNumFeatures; ++f)
+      same = a.points[j].feature[f] == b.points[j].feature[f];
+    n += same ? 0 : 1;
+  }
+  return n;
+}
+
 int features(int argc, char** argv)
 {
   if (argc < 7)
   {
-    std::cerr << "usage: perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32]\n";
+    std::cerr << "usage: perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32 [BACKENDS [OCTREE_RES]]]\n";
     return 2;
   }
   std::ifstream in(argv[2], std::ios::binary | std::ios::ate);
@@ -49,35 +78,63 @@ int features(int argc, char** argv)
   in.seekg(0);
   std::vector<float> data(size / sizeof(float));
   in.read(reinterpret_cast<char*>(data.data()), data.size() * sizeof(float));
-  std::vector<Eigen::Vector3f> pts(data.size() / 3);
-  for (size_t i = 0; i < pts.size(); ++i)
-    pts[i] = Eigen::Vector3f(data[3 * i], data[3 * i + 1], data[3 * i + 2]);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (size_t i = 0; i + 2 < data.size(); i += 3)
+    cloud->push_back(pcl::PointXYZ(data[i], data[i + 1], data[i + 2]));
   const Eigen::Vector3f centre(std::stof(argv[3]), std::stof(argv[4]), std::stof(argv[5]));
   const int repeats = std::max(1, std::stoi(argv[6]));
+  const std::string out_file = argc > 7 ? argv[7] : "-";
+  const std::vector<std::string> names = split(argc > 8 ? argv[8] : "nanoflann");
   andabata_perception::FeatureParams params;  // the defaults = config/perception.yaml
   params.threads = 2;
-  std::vector<double> ms;
-  andabata_perception::FeatureResult result;
+  if (argc > 9)
+    params.octree_resolution = std::stod(argv[9]);
+  std::vector<andabata_perception::SearchBackend> backends;
+  for (const auto& name : names)
+  {
+    andabata_perception::SearchBackend b;
+    if (!andabata_perception::parseSearchBackend(name, b))
+    {
+      std::cerr << "unknown backend " << name << "\n";
+      return 2;
+    }
+    backends.push_back(b);
+  }
+  // Round robin over the backends, so that a burst of load on a shared machine falls on all of them.
+  std::vector<std::vector<double>> ms(backends.size());
+  std::vector<andabata_perception::FeatureResult> results(backends.size());
   for (int r = 0; r < repeats; ++r)
   {
-    const auto t0 = Clock::now();
-    result = andabata_perception::computeFeatures(pts, centre, params);
-    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    for (size_t b = 0; b < backends.size(); ++b)
+    {
+      params.search_backend = backends[b];
+      const auto t0 = Clock::now();
+      results[b] = andabata_perception::computeFeatures(cloud, centre, params);
+      ms[b].push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
   }
-  if (argc > 7)
+  const auto& result = results.front();
+  if (out_file != "-")
   {
-    std::ofstream out(argv[7], std::ios::binary);
+    std::ofstream out(out_file, std::ios::binary);
     for (size_t j = 0; j < result.index.size(); ++j)
     {
       std::vector<float> row = { float(result.index[j]) };
-      row.insert(row.end(), result.features[j].begin(), result.features[j].end());
-      row.push_back(result.valid[j]);
+      row.insert(row.end(), result.points[j].feature, result.points[j].feature + andabata_perception::kNumFeatures);
+      row.push_back(result.points[j].valid);
       out.write(reinterpret_cast<const char*>(row.data()), row.size() * sizeof(float));
     }
   }
-  const size_t valid = std::count(result.valid.begin(), result.valid.end(), 1);
-  std::printf("{\"points\": %zu, \"classified\": %zu, \"valid\": %zu, \"features_ms\": %.3f}\n", pts.size(),
-              result.index.size(), valid, median(ms));
+  size_t valid = 0;
+  for (const auto& p : result.points)
+    valid += p.valid;
+  std::printf("{\"points\": %zu, \"classified\": %zu, \"valid\": %zu, \"features_ms\": %.3f", cloud->size(),
+              result.index.size(), valid, median(ms.front()));
+  for (size_t b = 0; b < backends.size(); ++b)
+    std::printf(", \"features_ms_%s\": %.3f, \"differing_%s\": %zu", names[b].c_str(), median(ms[b]),
+                names[b].c_str(), differing(result, results[b]));
+  std::printf(", \"nanoflann_impl\": \"%s\"}\n",
+              andabata_perception::pclHasKdTreeNanoflann() ? "pcl::search::KdTreeNanoflann" : "NanoflannSearch");
   return 0;
 }
 

@@ -19,6 +19,7 @@ namespace andabata_perception
 class FeatureExtractor
 {
 public:
+  // Throws std::invalid_argument (after a ROS_FATAL naming it) for a missing or bad parameter.
   FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh);
 
 private:
@@ -32,7 +33,7 @@ private:
   std::string sensor_frame_;
   double tf_wait_;  // s
   FeatureParams params_;
-  std::vector<int> feature_ids_;  // which features to publish, in this order
+  std::vector<int> feature_ids_;  // which features to publish
 };
 
 }  // namespace andabata_perception

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
-#include <Eigen/Eigenvalues>
-#include <nanoflann.hpp>
+#include <pcl/common/centroid.h>
+#include <pcl/common/eigen.h>
+#include <pcl/common/point_tests.h>
+#include <pcl/filters/experimental/functor_filter.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -29,51 +32,21 @@ int featureIndex(const std::string& name)
 
 namespace
 {
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
-// nanoflann dataset adaptor over the finite input points. nanoflann rather than PCL's
-// KdTreeFLANN: on a 49,000-point scan its k-NN queries took half the time (bench/README).
-struct PointSet
+// Features of the points `hood` of `cloud`; hood[0] is the query point.
+void featuresOf(const Cloud& cloud, const pcl::Indices& hood, float centre_z, float* f)
 {
-  std::vector<Eigen::Vector3f> pts;
-  size_t kdtree_get_point_count() const { return pts.size(); }
-  float kdtree_get_pt(size_t i, size_t dim) const { return pts[i][dim]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const
-  {
-    return false;
-  }
-};
-#if NANOFLANN_VERSION < 0x150
-const nanoflann::SearchParams kSearchParams;
-#else
-const nanoflann::SearchParameters kSearchParams;
-#endif
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointSet>, PointSet, 3, uint32_t>;
-
-// Features from the first `count` points of `pts`; pts[0] is the query point.
-std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count, float centre_z)
-{
-  std::array<float, kNumFeatures> f{};
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  double z_min = pts[0].z(), z_max = pts[0].z();
-  for (int i = 0; i < count; ++i)
-  {
-    mean += pts[i].cast<double>();
-    z_min = std::min<double>(z_min, pts[i].z());
-    z_max = std::max<double>(z_max, pts[i].z());
-  }
-  mean /= count;
+  std::fill(f, f + kNumFeatures, 0.0f);
+  // Double precision as before the port to PCL: the covariance of points 0.1 m apart at 12 m
+  // from the origin would lose digits in float.
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < count; ++i)
-  {
-    const Eigen::Vector3d d = pts[i].cast<double>() - mean;
-    cov.noalias() += d * d.transpose();
-  }
-  cov /= count;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-  solver.computeDirect(cov);
-  // Ascending eigenvalues: l3 <= l2 <= l1.
-  const Eigen::Vector3d ev = solver.eigenvalues().cwiseMax(0.0);
+  Eigen::Vector4d mean = Eigen::Vector4d::Zero();
+  pcl::computeMeanAndCovarianceMatrix(cloud, hood, cov, mean);  // divides by N, as the numpy reference
+  Eigen::Matrix3d vectors;
+  Eigen::Vector3d values;
+  pcl::eigen33(cov, vectors, values);  // ascending: l3 <= l2 <= l1
+  const Eigen::Vector3d ev = values.cwiseMax(0.0);
   const double l1 = ev(2), l2 = ev(1), l3 = ev(0);
   if (l1 > 1e-12)
   {
@@ -81,14 +54,20 @@ std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count
     f[kLinearness] = static_cast<float>((l1 - l2) / l1);
     f[kSurfaceness] = static_cast<float>((l2 - l3) / l1);
   }
-  f[kNormalVerticality] = static_cast<float>(std::abs(solver.eigenvectors()(2, 0)));
-  f[kLineVerticality] = static_cast<float>(std::abs(solver.eigenvectors()(2, 2)));
+  f[kNormalVerticality] = static_cast<float>(std::abs(vectors(2, 0)));
+  f[kLineVerticality] = static_cast<float>(std::abs(vectors(2, 2)));
+  const double z0 = cloud[hood[0]].z;
+  double z_min = z0, z_max = z0;
+  for (const auto i : hood)
+  {
+    z_min = std::min<double>(z_min, cloud[i].z);
+    z_max = std::max<double>(z_max, cloud[i].z);
+  }
   const double range = z_max - z_min;
   f[kHeightRange] = static_cast<float>(range);
-  f[kHeightAboveMin] = static_cast<float>(pts[0].z() - z_min);
-  f[kRelativeHeight] = range > 1e-3 ? static_cast<float>((pts[0].z() - z_min) / range) : 0.0f;
+  f[kHeightAboveMin] = static_cast<float>(z0 - z_min);
+  f[kRelativeHeight] = range > 1e-3 ? static_cast<float>((z0 - z_min) / range) : 0.0f;
   f[kHeightAboveSensor] = static_cast<float>(mean.z() - centre_z);
-  return f;
 }
 
 }  // namespace
@@ -96,77 +75,92 @@ std::array<float, kNumFeatures> featuresOf(const Eigen::Vector3f* pts, int count
 std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood,
                                                       float centre_z)
 {
+  std::array<float, kNumFeatures> f{};
   if (neighbourhood.empty())
-    return {};
-  return featuresOf(neighbourhood.data(), static_cast<int>(neighbourhood.size()), centre_z);
+    return f;
+  Cloud cloud;
+  pcl::Indices hood;
+  for (const auto& p : neighbourhood)
+  {
+    hood.push_back(static_cast<pcl::index_t>(cloud.size()));
+    cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  }
+  featuresOf(cloud, hood, centre_z, f.data());
+  return f;
 }
 
-FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& centre,
-                              const FeatureParams& params)
+FeatureResult computeFeatures(const Cloud::ConstPtr& cloud, const Eigen::Vector3f& centre, const FeatureParams& params)
 {
   FeatureResult result;
+  if (!cloud || cloud->empty())
+    return result;
   const int k = std::max(1, params.neighbours);
   const double max_range_sq = params.max_range * params.max_range;
-  const float radius_sq = static_cast<float>(params.search_radius * params.search_radius);
 
-  PointSet cloud;
-  cloud.pts.reserve(points.size());
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    const Eigen::Vector3f& p = points[i];
-    if (!p.allFinite())
-      continue;
-    cloud.pts.push_back(p);
-    if ((p - centre).squaredNorm() < max_range_sq)
-      result.index.push_back(static_cast<int>(i));
-  }
+  // NaN / Inf removal and the range cut as PCL filters over indices: the search index gets every
+  // finite point (those beyond max_range still serve as neighbours), the output the finite
+  // points within max_range, in input order. is_dense is not trusted (it comes from a message).
+  auto finite = std::make_shared<pcl::Indices>();
+  using Keep = pcl::experimental::FilterFunction<pcl::PointXYZ>;
+  pcl::experimental::FunctionFilter<pcl::PointXYZ> finite_filter(
+      Keep([](const Cloud& c, pcl::index_t i) { return pcl::isXYZFinite(c[i]); }));
+  finite_filter.setInputCloud(cloud);
+  finite_filter.filter(*finite);
+  result.non_finite = static_cast<int>(cloud->size() - finite->size());
+  pcl::experimental::FunctionFilter<pcl::PointXYZ> range_filter(Keep([&](const Cloud& c, pcl::index_t i) {
+    return static_cast<double>((c[i].getVector3fMap() - centre).squaredNorm()) < max_range_sq;
+  }));
+  range_filter.setInputCloud(cloud);
+  range_filter.setIndices(finite);
+  range_filter.filter(result.index);
+
   const int n = static_cast<int>(result.index.size());
-  result.features.assign(n, std::array<float, kNumFeatures>{});
-  result.valid.assign(n, 0);
-  if (n == 0 || static_cast<int>(cloud.pts.size()) < k + 1)
+  result.points.resize(n);  // value-initialised: features 0, valid 0
+  for (int j = 0; j < n; ++j)
+  {
+    const pcl::PointXYZ& p = (*cloud)[result.index[j]];
+    result.points[j].x = p.x;
+    result.points[j].y = p.y;
+    result.points[j].z = p.z;
+  }
+  result.points.header = cloud->header;
+  if (n == 0 || static_cast<int>(finite->size()) < k + 1)
     return result;
 
-  const KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // builds the index
+  NeighbourSearch search(params.search_backend, params.octree_resolution);
+  search.setInputCloud(cloud, finite);
 
 #ifdef _OPENMP
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
 #endif
 #pragma omp parallel num_threads(threads) if (n > 256)
   {
-    std::vector<uint32_t> nn_index(k + 1);
-    std::vector<float> nn_dist(k + 1);
-    std::vector<Eigen::Vector3f> hood(k + 1);
+    pcl::Indices found;
+    std::vector<float> sqr_distances;
+    pcl::Indices hood;
+    hood.reserve(k + 1);
 #pragma omp for schedule(dynamic, 512)  // dynamic: a core taken by another process does not hold back half the points
     for (int j = 0; j < n; ++j)
     {
-      const Eigen::Vector3f& p = points[result.index[j]];
-      // k + 1: the query point is its own nearest neighbour (at distance 0). Seeding the
-      // worst distance with the search radius prunes the tree walk to the radius.
-      nanoflann::KNNResultSet<float, uint32_t> found_set(k + 1);
-      found_set.init(nn_index.data(), nn_dist.data());
-      nn_dist[k] = radius_sq;
-      tree.findNeighbors(found_set, p.data(), kSearchParams);
-      const size_t found = found_set.size();
-      int count = 1;
-      hood[0] = p;
+      const pcl::index_t q = result.index[j];
+      // k + 1: the query point is its own nearest neighbour (at distance 0).
+      const int count = search.nearestWithin((*cloud)[q], k + 1, params.search_radius, found, sqr_distances);
+      hood.assign(1, q);
       bool self_seen = false;
-      for (size_t m = 0; m < found; ++m)
+      for (int m = 0; m < count; ++m)
       {
-        if (nn_dist[m] > radius_sq)
-          continue;  // cannot happen with the seeding above; kept in case nanoflann changes it
-        const Eigen::Vector3f& q = cloud.pts[nn_index[m]];
-        if (!self_seen && q == p)
+        if (!self_seen && found[m] == q)
         {
           self_seen = true;  // the query point itself (an exact duplicate of it still counts)
           continue;
         }
-        if (count <= k)
-          hood[count++] = q;
+        if (static_cast<int>(hood.size()) <= k)
+          hood.push_back(found[m]);
       }
-      if (count - 1 < k)
+      if (static_cast<int>(hood.size()) - 1 < k)
         continue;  // indefinite: fewer than k neighbours within the search radius
-      result.features[j] = featuresOf(hood.data(), count, centre.z());
-      result.valid[j] = 1;
+      featuresOf(*cloud, hood, centre.z(), result.points[j].feature);
+      result.points[j].valid = 1;
     }
   }
   return result;

@@ -1,9 +1,13 @@
 #include "andabata_perception/cloud_conversion.h"
 
+#include <algorithm>
 #include <cstring>
 
+#include <pcl_conversions/pcl_conversions.h>
 #include <sensor_msgs/PointField.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
+
+#include "andabata_perception/point_features.h"
 
 namespace andabata_perception
 {
@@ -19,10 +23,9 @@ const sensor_msgs::PointField* findField(const sensor_msgs::PointCloud2& cloud, 
 }
 }  // namespace
 
-bool fromCloud(const sensor_msgs::PointCloud2& cloud, LabelledPoints& out, std::string& error)
+bool checkLevelledLayout(const sensor_msgs::PointCloud2& cloud, bool& has_label, std::string& error)
 {
-  out.xyz.clear();
-  out.label.clear();
+  has_label = false;
   const sensor_msgs::PointField* xyz[3] = { findField(cloud, "x"), findField(cloud, "y"), findField(cloud, "z") };
   for (int i = 0; i < 3; ++i)
   {
@@ -38,15 +41,16 @@ bool fromCloud(const sensor_msgs::PointCloud2& cloud, LabelledPoints& out, std::
     error = "field 'label' is not a single UINT32";
     return false;
   }
-  const size_t n = static_cast<size_t>(cloud.width) * cloud.height;
   if (cloud.is_bigendian)
   {
     error = "big-endian clouds are not supported";
     return false;
   }
-  if (cloud.row_step < cloud.width * cloud.point_step || cloud.data.size() < static_cast<size_t>(cloud.row_step) * cloud.height)
+  if (static_cast<size_t>(cloud.row_step) < static_cast<size_t>(cloud.width) * cloud.point_step ||
+      cloud.data.size() < static_cast<size_t>(cloud.row_step) * cloud.height)
   {
-    error = "data shorter than width * height * point_step";
+    error = "data (" + std::to_string(cloud.data.size()) + " bytes) shorter than " + std::to_string(cloud.height) +
+            " rows of " + std::to_string(cloud.width) + " points of " + std::to_string(cloud.point_step) + " bytes";
     return false;
   }
   for (const auto* f : { xyz[0], xyz[1], xyz[2], label })
@@ -57,25 +61,39 @@ bool fromCloud(const sensor_msgs::PointCloud2& cloud, LabelledPoints& out, std::
       return false;
     }
   }
-  out.xyz.resize(n);
-  if (label)
-    out.label.resize(n);
-  size_t k = 0;
-  for (uint32_t row = 0; row < cloud.height; ++row)
-  {
-    const uint8_t* base = cloud.data.data() + static_cast<size_t>(row) * cloud.row_step;
-    for (uint32_t col = 0; col < cloud.width; ++col, ++k)
-    {
-      const uint8_t* p = base + static_cast<size_t>(col) * cloud.point_step;
-      float v[3];
-      for (int i = 0; i < 3; ++i)
-        std::memcpy(&v[i], p + xyz[i]->offset, 4);
-      out.xyz[k] = Eigen::Vector3f(v[0], v[1], v[2]);
-      if (label)
-        std::memcpy(&out.label[k], p + label->offset, 4);
-    }
-  }
+  has_label = label != nullptr;
   return true;
+}
+
+bool fromLevelledCloud(const sensor_msgs::PointCloud2& cloud, pcl::PointCloud<pcl::PointXYZ>& xyz,
+                       pcl::PointCloud<pcl::Label>& labels, bool& has_label, std::string& error)
+{
+  xyz.clear();
+  labels.clear();
+  if (!checkLevelledLayout(cloud, has_label, error))
+    return false;
+  pcl::fromROSMsg(cloud, xyz);
+  if (has_label)
+    pcl::fromROSMsg(cloud, labels);
+  return true;
+}
+
+void toFeatureCloud(const pcl::PointCloud<FeaturePoint>& points, const std::vector<int>& feature_ids, bool labelled,
+                    const std_msgs::Header& header, sensor_msgs::PointCloud2& cloud)
+{
+  pcl::toROSMsg(points, cloud);
+  std::vector<std::string> declared = { "x", "y", "z", "valid" };
+  for (const int id : feature_ids)
+    declared.push_back(featureNames().at(id));
+  if (labelled)
+    declared.push_back("label");
+  auto& fields = cloud.fields;
+  fields.erase(std::remove_if(fields.begin(), fields.end(),
+                              [&](const sensor_msgs::PointField& f) {
+                                return std::find(declared.begin(), declared.end(), f.name) == declared.end();
+                              }),
+               fields.end());
+  cloud.header = header;
 }
 
 void toCloud(const LabelledPoints& points, const std_msgs::Header& header, sensor_msgs::PointCloud2& cloud)

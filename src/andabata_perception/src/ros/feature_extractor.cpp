@@ -1,29 +1,55 @@
 #include "andabata_perception/feature_extractor.h"
 
-#include <cstring>
-
-#include <sensor_msgs/PointField.h>
+#include <stdexcept>
 
 #include "andabata_perception/cloud_conversion.h"
 
 namespace andabata_perception
 {
 
+namespace
+{
+// A missing parameter stops the node: every value lives in config/perception.yaml.
+template <typename T>
+T requiredParam(const ros::NodeHandle& pnh, const std::string& name)
+{
+  T value;
+  if (!pnh.getParam(name, value))
+  {
+    ROS_FATAL_STREAM("feature_extractor: parameter '" << pnh.resolveName(name)
+                                                      << "' missing (load config/perception.yaml)");
+    throw std::invalid_argument("missing parameter " + name);
+  }
+  return value;
+}
+
+std::string joined(const std::vector<std::string>& names)
+{
+  std::string out;
+  for (const auto& n : names)
+    out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+}  // namespace
+
 FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), tf_buffer_(ros::Duration(30.0)), tf_listener_(tf_buffer_, nh)
 {
-  pnh.param<std::string>("sensor_frame", sensor_frame_, "laser_link");
-  pnh.param("tf_wait", tf_wait_, 1.0);
-  pnh.param("neighbours", params_.neighbours, 5);
-  pnh.param("search_radius", params_.search_radius, 0.5);
-  pnh.param("max_range", params_.max_range, 12.0);
-  pnh.param("threads", params_.threads, 0);
-  std::vector<std::string> names;
-  if (!pnh.getParam("features", names) || names.empty())
+  sensor_frame_ = requiredParam<std::string>(pnh, "sensor_frame");
+  tf_wait_ = requiredParam<double>(pnh, "tf_wait");
+  params_.neighbours = requiredParam<int>(pnh, "neighbours");
+  params_.search_radius = requiredParam<double>(pnh, "search_radius");
+  params_.max_range = requiredParam<double>(pnh, "max_range");
+  params_.threads = requiredParam<int>(pnh, "threads");
+  const auto backend = requiredParam<std::string>(pnh, "search_backend");
+  if (!parseSearchBackend(backend, params_.search_backend))
   {
-    ROS_WARN("feature_extractor: parameter 'features' not set; publishing every candidate feature");
-    names.assign(featureNames().begin(), featureNames().end());
+    ROS_FATAL("feature_extractor: unknown search_backend '%s' (one of: %s)", backend.c_str(),
+              joined(searchBackendNames()).c_str());
+    throw std::invalid_argument("unknown search_backend " + backend);
   }
+  params_.octree_resolution = requiredParam<double>(pnh, "octree_resolution");
+  const auto names = requiredParam<std::vector<std::string>>(pnh, "features");
   for (const auto& name : names)
   {
     const int id = featureIndex(name);
@@ -34,20 +60,28 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
     }
     feature_ids_.push_back(id);
   }
-  if (params_.neighbours < 1 || params_.search_radius <= 0.0 || params_.max_range <= 0.0)
+  if (feature_ids_.empty() || params_.neighbours < 1 || params_.search_radius <= 0.0 || params_.max_range <= 0.0 ||
+      params_.threads < 0 || params_.octree_resolution <= 0.0 || tf_wait_ <= 0.0)
   {
-    ROS_FATAL("feature_extractor: neighbours >= 1, search_radius > 0 and max_range > 0 are required");
+    ROS_FATAL("feature_extractor: features not empty, neighbours >= 1, search_radius > 0, max_range > 0, "
+              "threads >= 0, octree_resolution > 0 and tf_wait > 0 are required");
     throw std::invalid_argument("bad feature_extractor parameters");
   }
+  ROS_INFO("feature_extractor: %d nearest neighbours within %.2f m, search backend %s (%s), %d threads",
+           params_.neighbours, params_.search_radius, backend.c_str(),
+           NeighbourSearch(params_.search_backend, params_.octree_resolution).search().getName().c_str(),
+           params_.threads);
   features_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/features", 2);
   cloud_sub_ = nh_.subscribe("points/levelled", 2, &FeatureExtractor::cloudCallback, this);
 }
 
 void FeatureExtractor::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& cloud)
 {
-  LabelledPoints in;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr xyz(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::PointCloud<pcl::Label> labels;
+  bool labelled = false;
   std::string error;
-  if (!fromCloud(*cloud, in, error))
+  if (!fromLevelledCloud(*cloud, *xyz, labels, labelled, error))
   {
     ROS_ERROR_THROTTLE(5.0, "feature_extractor: cloud on points/levelled dropped: %s", error.c_str());
     return;
@@ -66,47 +100,21 @@ void FeatureExtractor::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& c
     return;
   }
 
-  const FeatureResult result = computeFeatures(in.xyz, centre, params_);
-  const bool labelled = !in.label.empty();
+  FeatureResult result = computeFeatures(xyz, centre, params_);
+  // An empty or partly non-finite cloud still gets its (smaller) feature cloud: downstream
+  // nodes, and a synchronous simulator waiting for the map, see that the scan was processed.
+  if (xyz->empty())
+    ROS_WARN_THROTTLE(5.0, "feature_extractor: cloud on points/levelled has no points: empty feature cloud");
+  else if (result.non_finite > 0)
+    ROS_WARN_THROTTLE(5.0, "feature_extractor: %d of %zu points on points/levelled have non-finite coordinates: "
+                           "left out of points/features",
+                      result.non_finite, xyz->size());
+  if (labelled)
+    for (size_t j = 0; j < result.index.size(); ++j)
+      result.points[j].label = labels[result.index[j]].label;
 
   sensor_msgs::PointCloud2::Ptr out(new sensor_msgs::PointCloud2);
-  out->header = cloud->header;
-  uint32_t offset = 0;
-  auto addField = [&](const std::string& name, uint8_t type, uint32_t size) {
-    sensor_msgs::PointField f;
-    f.name = name;
-    f.offset = offset;
-    f.datatype = type;
-    f.count = 1;
-    out->fields.push_back(f);
-    offset += size;
-  };
-  for (const char* axis : { "x", "y", "z" })
-    addField(axis, sensor_msgs::PointField::FLOAT32, 4);
-  for (int id : feature_ids_)
-    addField(featureNames()[id], sensor_msgs::PointField::FLOAT32, 4);
-  const uint32_t label_offset = offset;
-  if (labelled)
-    addField("label", sensor_msgs::PointField::UINT32, 4);
-  const uint32_t valid_offset = offset;
-  addField("valid", sensor_msgs::PointField::UINT8, 1);
-  out->point_step = (offset + 3) / 4 * 4;
-  out->height = 1;
-  out->width = static_cast<uint32_t>(result.index.size());
-  out->row_step = out->point_step * out->width;
-  out->is_bigendian = false;
-  out->is_dense = true;
-  out->data.assign(static_cast<size_t>(out->row_step), 0);
-  for (size_t j = 0; j < result.index.size(); ++j)
-  {
-    uint8_t* p = out->data.data() + j * out->point_step;
-    std::memcpy(p, in.xyz[result.index[j]].data(), 12);
-    for (size_t f = 0; f < feature_ids_.size(); ++f)
-      std::memcpy(p + 12 + 4 * f, &result.features[j][feature_ids_[f]], 4);
-    if (labelled)
-      std::memcpy(p + label_offset, &in.label[result.index[j]], 4);
-    p[valid_offset] = result.valid[j];
-  }
+  toFeatureCloud(result.points, feature_ids_, labelled, cloud->header, *out);
   features_pub_.publish(out);
 }
 

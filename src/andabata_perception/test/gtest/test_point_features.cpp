@@ -23,13 +23,27 @@ std::vector<Eigen::Vector3f> grid(const Eigen::Vector3f& origin, const Eigen::Ve
   return pts;
 }
 
+pcl::PointCloud<pcl::PointXYZ>::Ptr cloudOf(const std::vector<Eigen::Vector3f>& pts)
+{
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : pts)
+    cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  return cloud;
+}
+
+FeatureResult computeFeatures(const std::vector<Eigen::Vector3f>& pts, const Eigen::Vector3f& centre,
+                              const FeatureParams& params)
+{
+  return andabata_perception::computeFeatures(cloudOf(pts), centre, params);
+}
+
 // Median of one feature over the valid points.
 float median(const FeatureResult& r, Feature f)
 {
   std::vector<float> v;
   for (size_t j = 0; j < r.index.size(); ++j)
-    if (r.valid[j])
-      v.push_back(r.features[j][f]);
+    if (r.points[j].valid)
+      v.push_back(r.points[j].feature[f]);
   EXPECT_FALSE(v.empty());
   if (v.empty())
     return NAN;
@@ -136,7 +150,7 @@ TEST(PointFeatures, OnlyPointsWithinMaxRangeAreClassified)
     EXPECT_LT(pts[idx].norm(), 12.0f);
   EXPECT_EQ(r.index.size(), 200u);  // 10.00 ... 11.99 m
   // Points just inside the cut-off still find neighbours beyond it.
-  EXPECT_TRUE(r.valid.back());
+  EXPECT_TRUE(r.points.back().valid);
   // The cut-off is measured from the scan centre, not from the origin.
   const auto shifted = computeFeatures(pts, Eigen::Vector3f(4.0f, 0.0f, 0.0f), params());
   EXPECT_EQ(shifted.index.size(), pts.size());
@@ -158,24 +172,37 @@ TEST(PointFeatures, FewerThanFiveNeighboursIsIndefinite)
   const auto r = computeFeatures(pts, Eigen::Vector3f::Zero(), p);
   ASSERT_EQ(r.index.size(), pts.size());
   for (int i = 0; i < 5; ++i)
-    EXPECT_FALSE(r.valid[i]) << "point " << i;
+    EXPECT_FALSE(r.points[i].valid) << "point " << i;
   for (int i = 5; i < 11; ++i)
-    EXPECT_TRUE(r.valid[i]) << "point " << i;
+    EXPECT_TRUE(r.points[i].valid) << "point " << i;
   for (int i = 11; i < 17; ++i)
-    EXPECT_FALSE(r.valid[i]) << "point " << i;  // at most 3 neighbours within 0.5 m
+    EXPECT_FALSE(r.points[i].valid) << "point " << i;  // at most 3 neighbours within 0.5 m
   // With the radius widened to 2 m, cluster C has its five neighbours.
   p.search_radius = 2.0;
   const auto wide = computeFeatures(pts, Eigen::Vector3f::Zero(), p);
   for (int i = 11; i < 17; ++i)
-    EXPECT_TRUE(wide.valid[i]) << "point " << i;
+    EXPECT_TRUE(wide.points[i].valid) << "point " << i;
 }
 
 TEST(PointFeatures, EmptyAndNonFiniteInput)
 {
-  const auto empty = computeFeatures({}, Eigen::Vector3f::Zero(), params());
+  const auto empty = computeFeatures(std::vector<Eigen::Vector3f>{}, Eigen::Vector3f::Zero(), params());
   EXPECT_TRUE(empty.index.empty());
   std::vector<Eigen::Vector3f> pts = grid({ 1, 1, 0 }, { 0.05f, 0, 0 }, { 0, 0.05f, 0 }, 5, 5, 0.0, 7);
   pts.emplace_back(NAN, 0.0f, 0.0f);
+  pts.emplace_back(1.1f, 1.1f, INFINITY);
   const auto r = computeFeatures(pts, Eigen::Vector3f::Zero(), params());
   EXPECT_EQ(r.index.size(), 25u);
+  EXPECT_EQ(r.non_finite, 2);
+  // A cloud that claims to be dense is checked all the same (is_dense comes from a message).
+  auto cloud = cloudOf(pts);
+  cloud->is_dense = true;
+  const auto dense = andabata_perception::computeFeatures(cloud, Eigen::Vector3f::Zero(), params());
+  EXPECT_EQ(dense.index.size(), 25u);
+  for (size_t j = 0; j < dense.index.size(); ++j)
+    EXPECT_TRUE(std::isfinite(dense.points[j].feature[kHeightRange]));
+  // Only non-finite points: nothing to classify.
+  const auto nan_only = computeFeatures({ Eigen::Vector3f(NAN, NAN, NAN) }, Eigen::Vector3f::Zero(), params());
+  EXPECT_TRUE(nan_only.index.empty());
+  EXPECT_EQ(nan_only.non_finite, 1);
 }

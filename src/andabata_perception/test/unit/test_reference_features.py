@@ -1,5 +1,5 @@
-"""The C++ core (through its benchmark binary) and the numpy/scipy reference compute the same
-features on the same cloud: the benchmark compares like with like."""
+"""The C++ core (through its benchmark binary), with each search backend, and the numpy/scipy
+reference compute the same features on the same cloud: the benchmark compares like with like."""
 import os
 import subprocess
 
@@ -21,16 +21,19 @@ def scene(seed=0):
     return np.concatenate([ground, wall, blob]).astype(np.float32)
 
 
-@pytest.fixture(scope='module')
-def both(tmp_path_factory):
+BACKENDS = ['nanoflann', 'kdtree', 'octree']
+
+
+@pytest.fixture(scope='module', params=BACKENDS)
+def both(request, tmp_path_factory):
     if not os.path.exists(BINARY):
         pytest.fail('%s missing: build the workspace first (make build)' % BINARY)
     xyz = scene()
     centre = np.array([0.0, 0.0, 0.73])
     tmp = tmp_path_factory.mktemp('features')
     xyz.tofile(str(tmp / 'cloud.f32'))
-    subprocess.run([BINARY, 'features', str(tmp / 'cloud.f32'), '0', '0', '0.73', '1', str(tmp / 'out.f32')],
-                   check=True, capture_output=True)
+    subprocess.run([BINARY, 'features', str(tmp / 'cloud.f32'), '0', '0', '0.73', '1', str(tmp / 'out.f32'),
+                    request.param], check=True, capture_output=True)
     rows = np.fromfile(str(tmp / 'out.f32'), dtype=np.float32).reshape(-1, 2 + len(NAMES))
     return rows, compute_features(xyz, centre)
 
