@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The three perception nodes wired together (launch/perception.launch) on the committed
 simulator scan: publishes it as points/levelled with its scan centre in TF, and checks
-points/classified; first the bad inputs (wrong field layout, empty cloud)."""
+points/features and points/classified; first the bad inputs (wrong field layout, empty cloud,
+non-finite points), each refused or handled with an error naming it, the nodes still running.
+~search_backend: the backend the launch file set for the feature extractor."""
 import os
 import unittest
 
@@ -12,6 +14,7 @@ import rostest
 import tf2_ros
 from andabata_msgs.msg import PointLabel
 from geometry_msgs.msg import TransformStamped
+from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 
@@ -30,6 +33,8 @@ class PipelineCheck(unittest.TestCase):
         cls.received = {'points/features': [], 'points/classified': []}
         for topic, store in cls.received.items():
             rospy.Subscriber(topic, PointCloud2, store.append, queue_size=10, buff_size=1 << 24)
+        cls.log = []
+        rospy.Subscriber('/rosout', Log, cls.log.append, queue_size=100)
         cls.levelled = rospy.Publisher('points/levelled', PointCloud2, queue_size=5)
         cls.features = rospy.Publisher('points/features', PointCloud2, queue_size=5)
         cls.tf = tf2_ros.StaticTransformBroadcaster()
@@ -42,6 +47,7 @@ class PipelineCheck(unittest.TestCase):
         while rospy.Time.now() < deadline and (cls.levelled.get_num_connections() < 2 or
                                                cls.features.get_num_connections() < 2):
             rospy.sleep(0.1)  # the feature extractor + us, the classifier + us
+        rospy.sleep(1.0)  # our /rosout subscription reaches the nodes started last
 
     def publish_and_wait(self, pub, cloud, topic, seconds):
         before = len(self.received[topic])
@@ -54,13 +60,44 @@ class PipelineCheck(unittest.TestCase):
     def header(self, secs):
         return Header(frame_id='odom', stamp=rospy.Time(secs))
 
+    def logged(self, *parts, seconds=5.0):
+        """True once a /rosout message contains every one of `parts`."""
+        deadline = rospy.Time.now() + rospy.Duration(seconds)
+        while True:
+            if any(all(p in m.msg for p in parts) for m in self.log):
+                return True
+            if rospy.Time.now() > deadline:
+                return False
+            rospy.sleep(0.05)
+
+    def levelled_cloud(self, xyz, label):
+        cloud = np.zeros(xyz.shape[0], LEVELLED)
+        for i, axis in enumerate('xyz'):
+            cloud[axis] = xyz[:, i]
+        cloud['label'] = label
+        return cloud
+
+    def test_0_configured_backend(self):
+        expected = rospy.get_param('~search_backend')
+        self.assertEqual(rospy.get_param('feature_extractor/search_backend'), expected)
+
     def test_1_wrong_layout_is_dropped(self):
         no_z = np.zeros(100, dtype=[('x', np.float32), ('y', np.float32)])
         self.assertEqual(self.publish_and_wait(self.levelled, array_to_cloud(no_z, self.header(1)),
                                                'points/features', 3.0), [])
+        # The first problem is named (later ones fall within the 5 s throttle).
+        self.assertTrue(self.logged('feature_extractor', 'points/levelled dropped', "field 'z' missing"),
+                        [m.msg for m in self.log if 'feature_extractor' in m.msg])
         float64 = np.zeros(100, dtype=[('x', np.float64), ('y', np.float64), ('z', np.float64)])
         self.assertEqual(self.publish_and_wait(self.levelled, array_to_cloud(float64, self.header(2)),
                                                'points/features', 3.0), [])
+        float_label = np.zeros(100, dtype=[('x', np.float32), ('y', np.float32), ('z', np.float32),
+                                           ('label', np.float32)])
+        self.assertEqual(self.publish_and_wait(self.levelled, array_to_cloud(float_label, self.header(2)),
+                                               'points/features', 3.0), [])
+        truncated = array_to_cloud(np.zeros(100, LEVELLED), self.header(2))
+        truncated.data = truncated.data[:-16]
+        self.assertEqual(self.publish_and_wait(self.levelled, truncated, 'points/features', 3.0), [])
         no_features = np.zeros(100, dtype=[('x', np.float32), ('y', np.float32), ('z', np.float32),
                                            ('valid', np.uint8)])
         self.assertEqual(self.publish_and_wait(self.features, array_to_cloud(no_features, self.header(3)),
@@ -71,15 +108,40 @@ class PipelineCheck(unittest.TestCase):
                                     'points/classified', 20.0)
         self.assertEqual(len(out), 1, 'no classified cloud for an empty levelled cloud')
         self.assertEqual(out[0].width * out[0].height, 0)
+        self.assertTrue(self.logged('feature_extractor', 'has no points'))
 
-    def test_3_fixture_is_classified(self):
-        cloud = np.zeros(self.xyz.shape[0], LEVELLED)
-        for i, axis in enumerate('xyz'):
-            cloud[axis] = self.xyz[:, i]
-        cloud['label'] = self.label
-        out = self.publish_and_wait(self.levelled, array_to_cloud(cloud, self.header(5)), 'points/classified', 30.0)
+    def test_3_non_finite_points_are_left_out(self):
+        xyz = self.xyz[:3000].copy()
+        xyz[::10, 1] = np.nan
+        xyz[5::10, 2] = np.inf
+        out = self.publish_and_wait(self.levelled, array_to_cloud(self.levelled_cloud(xyz, self.label[:3000]),
+                                                                  self.header(5)), 'points/features', 20.0)
+        self.assertEqual(len(out), 1, 'no feature cloud for a cloud with non-finite points')
+        points = cloud_to_array(out[0], required=['x', 'y', 'z', 'valid', 'label'])
+        keep = np.isfinite(xyz).all(axis=1) & (np.linalg.norm(xyz - self.centre, axis=1) < 12.0)
+        self.assertEqual(points.shape[0], int(keep.sum()))
+        np.testing.assert_array_equal(points['x'], xyz[keep, 0])
+        np.testing.assert_array_equal(points['label'], self.label[:3000][keep])
+        self.assertTrue(np.isfinite(points['y']).all() and np.isfinite(points['z']).all())
+        self.assertTrue(self.logged('feature_extractor', 'non-finite coordinates'))
+        # Nothing but non-finite points: an empty feature cloud.
+        nan = np.full((50, 3), np.nan, np.float32)
+        out = self.publish_and_wait(self.levelled, array_to_cloud(self.levelled_cloud(nan, 0), self.header(6)),
+                                    'points/features', 20.0)
+        self.assertEqual(len(out), 1)
+        self.assertEqual(out[0].width * out[0].height, 0)
+
+    def test_4_fixture_is_classified(self):
+        cloud = self.levelled_cloud(self.xyz, self.label)
+        before = len(self.received['points/features'])
+        out = self.publish_and_wait(self.levelled, array_to_cloud(cloud, self.header(7)), 'points/classified', 30.0)
         self.assertEqual(len(out), 1, 'no classified cloud for the fixture')
         self.assertEqual(out[0].header.frame_id, 'odom')
+        # The feature cloud declares the configured features, the label and valid, as before PCL.
+        features = self.received['points/features'][before]
+        self.assertEqual([f.name for f in features.fields][:3], ['x', 'y', 'z'])
+        self.assertEqual(sorted(f.name for f in features.fields[3:]),
+                         sorted(rospy.get_param('feature_extractor/features') + ['label', 'valid']))
         points = cloud_to_array(out[0], required=['x', 'y', 'z', 'label'])
         within = np.linalg.norm(self.xyz - self.centre, axis=1) < 12.0
         self.assertEqual(points.shape[0], int(within.sum()))
