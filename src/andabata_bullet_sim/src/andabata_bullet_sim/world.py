@@ -96,9 +96,11 @@ TERRAIN_SCHEMA = {
 }
 
 TOP_SCHEMA = {'name': (_str, 'world'), 'extent': (_vec(2, _pos), REQ), 'datum': (None, None),
-              'terrain': (None, None), 'start': (None, None), 'objects': (None, None)}
+              'terrain': (None, None), 'start': (None, None), 'goal': (None, None),
+              'objects': (None, None)}
 DATUM_SCHEMA = {'latitude': (_num, REQ), 'longitude': (_num, REQ), 'altitude': (_num, 0.0)}
 START_SCHEMA = {'x': (_num, 0.0), 'y': (_num, 0.0), 'yaw': (_num, 0.0)}
+GOAL_SCHEMA = {'x': (_num, REQ), 'y': (_num, REQ)}
 
 
 def _check_fields(where, data, schema):
@@ -126,8 +128,9 @@ def _check_fields(where, data, schema):
 class World:
     """A validated world description; build_terrain() turns it into heights."""
 
-    def __init__(self, path, name, extent, datum, terrain, start, objects):
+    def __init__(self, path, name, extent, datum, terrain, start, objects, goal=None):
         self.path = path
+        self.goal = goal   # {'x', 'y'} of a suggested mission goal (generated worlds), or None
         self.name = name
         self.extent = extent
         self.datum = datum
@@ -194,9 +197,15 @@ def parse_world(data, path='<world>'):
             objects.append(obj)
         if abs(start['x']) > half[0] or abs(start['y']) > half[1]:
             raise ValueError('start: (%g, %g) is outside the extent' % (start['x'], start['y']))
+        goal = None
+        if top['goal'] is not None:
+            goal = _check_fields('goal', top['goal'], GOAL_SCHEMA)
+            if abs(goal['x']) > half[0] or abs(goal['y']) > half[1]:
+                raise ValueError('goal: (%g, %g) is outside the extent %r'
+                                 % (goal['x'], goal['y'], top['extent']))
     except ValueError as e:
         raise WorldError('%s: %s' % (fname, e))
-    return World(path, top['name'], top['extent'], datum, terrain, start, objects)
+    return World(path, top['name'], top['extent'], datum, terrain, start, objects, goal)
 
 
 def load_world(path):
