@@ -2,8 +2,8 @@
 
   .venv/bin/python3 src/andabata_navigation/bench/bench_navigation.py --out FILE
 
-Writes one flat JSON object: navigation.map_ms, navigation.direction_ms (medians, vectorised
-core) and, measured in the same run, navigation.baseline_map_ms and
+Writes one flat JSON object: navigation.map_ms (cells and obstacle points),
+navigation.direction_ms (footprint rule over 256 lines, J = G / T; medians, vectorised core) and, measured in the same run, navigation.baseline_map_ms and
 navigation.baseline_direction_ms (straightforward per-point / per-cell Python loops);
 navigation.parse_ms is the PointCloud2 -> numpy conversion the node does first.
 """
@@ -30,6 +30,7 @@ from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE,  # noqa: E4
                                         CELL_NONTRAVERSABLE, CELL_TRAVERSABLE,
                                         POINT_INDEFINITE, POINT_NONTRAVERSABLE,
                                         POINT_TRAVERSABLE)
+from andabata_navigation.footprint import footprint_from_urdf, half_width  # noqa: E402
 from andabata_navigation.polar_map import PolarMapBuilder, paper_radii  # noqa: E402
 
 
@@ -45,6 +46,15 @@ def scan(n=32000, seed=1):
     near = np.min(np.hypot(pts[:, None, 0] - centres[None, :, 0],
                            pts[:, None, 1] - centres[None, :, 1]), axis=1) < 1.0
     labels[near] = POINT_NONTRAVERSABLE
+    pts[near, 2] += rng.uniform(0.0, 1.2, near.sum())   # rocks and trees stand up
+    # a wall of posts 1.5 m from the robot and 12 % of the ground misclassified nontraversable
+    # (the runtime classifier's false red): obstacle points for the footprint rule
+    wall = rng.choice(n, 1500, replace=False)
+    pts[wall, 0] = 0.3 + 1.5 + rng.normal(0.0, 0.05, wall.size)
+    pts[wall, 1] = rng.uniform(-3.0, 1.0, wall.size)
+    pts[wall, 2] = rng.uniform(0.0, 1.5, wall.size)
+    labels[wall] = POINT_NONTRAVERSABLE
+    labels[rng.uniform(size=n) < 0.12] = POINT_NONTRAVERSABLE
     pts[rng.choice(n, 100, replace=False)] = np.nan
     return pts + np.array([2.0, -1.0, 0.0]), labels.astype(np.uint32)
 
@@ -130,13 +140,17 @@ def main():
         c = yaml.safe_load(f)['reactive_navigator']
     radii = paper_radii(c['tau'], c['num_radii'], c['max_radius'])
     builder = PolarMapBuilder(radii, c['num_sectors'], c['nontraversable_fraction'],
-                              c['traversable_fraction'])
-    chooser = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'],
-                               c['clearance_sectors'])
+                              c['traversable_fraction'], c['overhang_height'],
+                              c['step_height'], c['clearance_reach'])
+    with open(os.path.join(HERE, '..', '..', 'andabata_bringup', 'urdf', 'andabata.urdf')) as f:
+        width = half_width(footprint_from_urdf(f.read())) + c['footprint_padding']
+    chooser = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], width, c['clearance_reach'],
+                               c['lines_per_sector'], c['negative_annuli'],
+                               c['negative_blocked_annuli'], c['drop_height'], radii)
     pts, labels = scan()
-    center = (2.3, -0.8)
+    center = (2.3, -0.8, 0.0)
     grid = builder.build(pts, labels, center)
-    base_cells = baseline_map(pts, labels, center, radii.tolist(), c['num_sectors'])
+    base_cells = baseline_map(pts, labels, center[:2], radii.tolist(), c['num_sectors'])
     if not np.array_equal(np.array(base_cells), grid.labels):
         sys.exit('bench: baseline and vectorised maps differ')
     goal, heading, prev = 1.0, 0.8, 0.9
@@ -145,15 +159,16 @@ def main():
     args_dir = (goal, heading, prev, c['k1'], c['k2'], c['k3'], c['k4'])
     result = {
         'navigation.map_ms': median_ms(lambda: builder.build(pts, labels, center), args.repeats),
-        'navigation.direction_ms': median_ms(lambda: chooser.choose(grid.labels, goal, heading,
-                                                                    prev), args.repeats),
+        'navigation.direction_ms': median_ms(lambda: chooser.choose(
+            grid.labels, goal, heading, prev, grid.heights, grid.obstacles), args.repeats),
         'navigation.baseline_map_ms': median_ms(
-            lambda: baseline_map(pts, labels, center, radii.tolist(), c['num_sectors']),
+            lambda: baseline_map(pts, labels, center[:2], radii.tolist(), c['num_sectors']),
             max(5, args.repeats // 20)),
         'navigation.baseline_direction_ms': median_ms(
             lambda: baseline_direction(base_cells, *args_dir), args.repeats),
         'navigation.parse_ms': median_ms(lambda: classified_points(cloud), args.repeats),
         'navigation.scan_points': int(len(pts)),
+        'navigation.obstacle_points': int(len(grid.obstacles)),
     }
     result['navigation.map_direction_ms'] = (result['navigation.map_ms']
                                              + result['navigation.direction_ms'])

@@ -22,25 +22,44 @@ reactive_navigator:
   k2: 0.15                      # [-] (live) weight of the previous-direction difference, eq. (9)
   k3: 1.0                       # [-] (live) weight of the sector's own clear cells, eq. (10)
   k4: 0.3                       # [-] (live) weight of the neighbours' clear cells, eq. (10)
-  blocked_annuli: 1             # [-] (live) a red cell in the innermost this-many annuli blocks a sector
-  clearance_sectors: 1          # [-] (live) ... and this many neighbours on each side (robot width)
   # Departures from the paper (README.md, "Departures from the paper"):
+  footprint: robot_description  # costmap-style polygon [[x, y], ...] [m] in base_link, or
+                                #     robot_description: the bounding rectangle of the URDF's
+                                #     collision geometry (param /robot_description)
+  footprint_padding: 0.03       # [m] (live) added to the footprint's half width for the corridor
+  clearance_reach: 2.5          # [m] (live) obstacle points closer than this block the lines whose
+                                #     swept corridor (footprint half width + padding) they touch
+  lines_per_sector: 8           # [-] candidate lines per sector (1 = the paper's centre lines)
+  step_height: 0.2              # [m] (live) a nontraversable point this high above its cell's ground
+                                #     is an obstacle point (misclassified flat ground is not)
+  overhang_height: 1.5          # [m] (live) ... and no higher than this (a canopy the robot
+                                #     drives under is not; the robot is 0.81 m tall)
   negative_annuli: 4            # [-] (live) empty cell right after a green one, with points beyond,
                                 #     within this many innermost annuli (r < 4.18 m) -> drop-off,
                                 #     stops n(i) like red; 0 = paper (empty never stops)
-  negative_blocked_annuli: 3    # [-] (live) a drop-off within this many annuli (r < 3.23 m) blocks
-                                #     its sector and clearance_sectors neighbours
+  negative_blocked_annuli: 3    # [-] (live) a drop-off within this many annuli (r < 3.23 m) adds
+                                #     the near edge of the green cell before it to the obstacles
   drop_height: 0.35             # [m] (live) a cell whose mean point height is this much below the
                                 #     cell before it (1.5x: two before) is a drop-off too
-  clearance_radius: 0.45        # [m] (live) no sector whose centre line passes this close to a red
-                                #     or drop cell (half the 0.54 m width + margin; corners 0.43 m)
-  clearance_annuli: 3           # [-] (live) ... of the innermost this-many annuli (r < 3.23 m)
-  obstacle_span: 0.3            # [m] (live) ... red counts there only if its points span this much
-                                #     height (flat ground misclassified red spans < 0.2 m)
-  overhang_height: 1.5          # [m] points higher than this above their cell's lowest point (tree
-                                #     canopy the robot passes under) do not count in that span
   fill_from_previous_scan: true # [-] cells with no point of the current scan take the previous
                                 #     scan's points (angular gaps of a scan while turning)
+  recovery:                     # instead of standing still (README, "Recovery"); sim time
+    blocked_time: 1.0           # [s] no admissible line this long -> next recovery step
+    stuck_window: 20.0          # [s] moved less than stuck_distance within this -> stuck
+    stuck_distance: 0.5         # [m]
+    oscillation_window: 20.0    # [s] this many side swaps of the direction vs the goal within
+    oscillation_flips: 6        # [-]     the window -> oscillating
+    loop_radius: 1.0            # [m] back within this of where it was loop_time before -> loop
+    loop_time: 40.0             # [s]
+    progress_distance: 1.5      # [m] goal distance this far below its best -> progress, chain reset
+    rescan_angle: 1.5708        # [rad] rescan turns in place by this much (toward the goal side)
+    back_up_distance: 1.5       # [m] back_up reverses this far along the way it came
+    wide_goal_weight: 0.3       # [-] wide_goal: weight of |goal - d| in G (paper: 1)
+    budgets:                    # [s] sim time of each step, in this order
+      rescan: 8.0
+      back_up: 10.0
+      other_side: 30.0
+      wide_goal: 40.0
   t_d: 0.95                     # [s] (live) delay between the three maps of one scan, eq. (12)
   maps_per_scan: 3              # [-]
   goal_timeout: 2.0             # [s] navigation_goal older than this -> no goal direction
@@ -64,7 +83,8 @@ waypoint_navigator:
   gps_timeout: 10.0             # [s] no valid fix this long during a mission -> abort (no_gps)
   fix_timeout: 2.0              # [s] a fix older than this gives no goal direction
   mission_timeout: 1800.0       # [s] a longer mission is aborted (timeout); 0 = none
-  no_progress_timeout: 90.0     # [s] distance to the waypoint not 1 no_progress_distance below its
-                                #     best for this long -> abort (stuck); 0 = off (not in the paper)
+  no_progress_timeout: 300.0    # [s] distance to the waypoint not 1 no_progress_distance below its
+                                #     best for this long -> abort (stuck); 0 = off (not in the paper);
+                                #     a backstop: the recovery chain ends first (unreachable: ...)
   no_progress_distance: 1.0     # [m]
   rate: 5.0                     # [Hz] feedback and navigation_goal rate

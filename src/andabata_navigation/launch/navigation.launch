@@ -6,7 +6,7 @@
   <arg name="world" default=""/>
   <arg name="datum_latitude" default=""/>
   <arg name="datum_longitude" default=""/>
-  <!-- Drive constants (robot/*): loaded here unless the including launch already does. -->
+  <!-- Drive constants (robot/*) and robot_description: loaded here unless the including launch already does. -->
   <arg name="load_robot_params" default="true"/>
   <arg name="config" default="$(find andabata_navigation)/config/navigation.yaml"/>
   <!-- false: something else publishes navigation_goal (tests, a teleoperation tool). -->
@@ -14,6 +14,9 @@
 
   <rosparam if="$(arg load_robot_params)" command="load"
             file="$(find andabata_bringup)/config/robot.yaml"/>
+  <!-- The URDF: reactive_navigator's footprint (footprint: robot_description) -->
+  <param if="$(arg load_robot_params)" name="robot_description"
+         textfile="$(find andabata_bringup)/urdf/andabata.urdf"/>
   <!-- One section per node name: each becomes that node's private parameters. -->
   <rosparam command="load" file="$(arg config)"/>
 

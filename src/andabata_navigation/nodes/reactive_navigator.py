@@ -22,8 +22,12 @@ from andabata_msgs.msg import MotionDirection, NavigationGoal, PolarTraversabili
 from andabata_navigation.cfg import NavigatorConfig
 from andabata_navigation.cloud import CloudError, classified_points
 from andabata_navigation.direction import DirectionChooser
+from andabata_navigation.footprint import (FootprintError, check_footprint, footprint_from_urdf,
+                                           half_width)
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
+from andabata_navigation.recovery import (REVERSE, TURN, Command, RecoveryChain,
+                                          RecoveryParams)
 from andabata_navigation.schedule import MapSchedule
 
 CELL_COLOURS = {PolarTraversabilityMap.EMPTY: (1.0, 1.0, 1.0, 0.15),
@@ -43,16 +47,19 @@ class ReactiveNavigator:
 
     def __init__(self):
         gp = lambda k: rospy.get_param('~' + k)  # noqa: E731 - required private parameter
+        self.footprint = self.read_footprint(gp('footprint'))
         self.builder = PolarMapBuilder(
             paper_radii(float(gp('tau')), int(gp('num_radii')), float(gp('max_radius'))),
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
-            float(gp('traversable_fraction')), float(gp('overhang_height')))
-        self.chooser = DirectionChooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
-                                        gp('blocked_annuli'), gp('clearance_sectors'),
-                                        gp('negative_annuli'), gp('negative_blocked_annuli'),
-                                        gp('drop_height'), gp('clearance_radius'),
-                                        gp('clearance_annuli'), self.builder.radii,
-                                        gp('obstacle_span'))
+            float(gp('traversable_fraction')), float(gp('overhang_height')),
+            float(gp('step_height')), float(gp('clearance_reach')))
+        self.lines_per_sector = int(gp('lines_per_sector'))
+        self.chooser = self.make_chooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
+                                         gp('footprint_padding'), gp('clearance_reach'),
+                                         gp('negative_annuli'), gp('negative_blocked_annuli'),
+                                         gp('drop_height'))
+        self.recovery = RecoveryChain(RecoveryParams.from_dict(gp('recovery')))
+        self.command = Command()
         self.fill_from_previous = bool(gp('fill_from_previous_scan'))
         self.last_scan = None
         self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
@@ -75,14 +82,38 @@ class ReactiveNavigator:
                          buff_size=2 ** 24)
         self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer)
 
+    @staticmethod
+    def read_footprint(value):
+        """~footprint: a polygon [[x, y], ...] [m] or 'robot_description' (from the URDF)."""
+        try:
+            if value == 'robot_description':
+                return footprint_from_urdf(rospy.get_param('robot_description'))
+            return check_footprint(value)
+        except FootprintError as err:
+            raise ValueError('~footprint: %s' % err)
+
+    def make_chooser(self, k1, k2, k3, k4, padding, reach, negative_annuli,
+                     negative_blocked_annuli, drop_height):
+        if not padding >= 0.0:
+            raise ValueError('footprint_padding must be >= 0 m, got %r' % (padding,))
+        return DirectionChooser(k1, k2, k3, k4, half_width(self.footprint) + padding, reach,
+                                self.lines_per_sector, negative_annuli,
+                                negative_blocked_annuli, drop_height, self.builder.radii)
+
     def on_reconfigure(self, config, _level):
         with self.lock:
-            self.chooser = DirectionChooser(config.k1, config.k2, config.k3, config.k4,
-                                            config.blocked_annuli, config.clearance_sectors,
-                                            config.negative_annuli,
-                                            config.negative_blocked_annuli, config.drop_height,
-                                            config.clearance_radius, config.clearance_annuli,
-                                            self.builder.radii, config.obstacle_span)
+            try:
+                self.chooser = self.make_chooser(
+                    config.k1, config.k2, config.k3, config.k4, config.footprint_padding,
+                    config.clearance_reach, config.negative_annuli,
+                    config.negative_blocked_annuli, config.drop_height)
+                if config.step_height < config.overhang_height:
+                    self.builder.step_height = config.step_height
+                    self.builder.overhang_height = config.overhang_height
+                self.builder.obstacle_range = min(config.clearance_reach,
+                                                  float(self.builder.radii[-1]))
+            except ValueError as err:
+                rospy.logerr('reactive_navigator: reconfigure rejected: %s' % err)
             self.schedule.t_d = config.t_d
         return config
 
@@ -93,6 +124,9 @@ class ReactiveNavigator:
     def on_goal(self, msg):
         with self.lock:
             self.goal, self.goal_rx = msg, rospy.Time.now()
+            if not msg.active and (self.recovery.history or self.recovery.unreachable):
+                self.recovery.reset_mission()   # the next mission starts the chain afresh
+                self.command = Command()
 
     def on_cloud(self, msg):
         if msg.header.frame_id.lstrip('/') != self.frame_id:
@@ -136,20 +170,50 @@ class ReactiveNavigator:
         pos = self.odom.pose.pose.position
         q = self.odom.pose.pose.orientation
         heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
-        grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y), scan.previous)
+        grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y, pos.z),
+                                  scan.previous)
         goal = self.goal_direction(now)
         previous = heading if self.previous is None else self.previous
-        # Without a goal the map is still evaluated (for display) toward the heading, but the
-        # direction is not valid: no goal direction, no motion.
-        choice = self.chooser.choose(grid.labels, heading if goal is None else goal, heading,
-                                     previous, grid.heights, grid.spans)
-        valid = choice.valid and goal is not None
-        if valid:
-            self.previous = choice.direction
+        cmd = self.command
+        if goal is None:
+            # Without a goal the map is still evaluated (for display) toward the heading, but
+            # the direction is not valid: no goal direction, no motion.
+            choice = self.chooser.choose(grid.labels, heading, heading, previous, grid.heights,
+                                         grid.obstacles)
+            valid, mode, direction, step = False, MotionDirection.DRIVE, choice.direction, ''
+        else:
+            choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.heights,
+                                         grid.obstacles, cmd.goal_weight, cmd.exclude_side)
+            cmd = self.recovery.update(now.to_sec(), pos.x, pos.y, heading, goal,
+                                       self.goal.distance, self.goal.waypoint_index,
+                                       choice.valid, choice.direction)
+            if cmd.goal_weight != self.command.goal_weight or \
+                    cmd.exclude_side != self.command.exclude_side:
+                choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.heights,
+                                             grid.obstacles, cmd.goal_weight, cmd.exclude_side)
+            if cmd.step != self.command.step or cmd.unreachable != self.command.unreachable:
+                why = [h[1] for h in self.recovery.history[-3:] if h[1] != 'step']
+                (rospy.logwarn if cmd.step or cmd.unreachable else rospy.loginfo)(
+                    'reactive_navigator: %s' % (cmd.unreachable or (
+                        'recovery step %s (%s)' % (cmd.step, why[-1] if why else '')
+                        if cmd.step else 'recovery step over: driving')))
+            self.command = cmd
+            step = cmd.unreachable or cmd.step
+            if cmd.unreachable:
+                valid, mode, direction = False, MotionDirection.DRIVE, previous
+            elif cmd.mode in (TURN, REVERSE):
+                valid, direction = True, cmd.direction
+                mode = MotionDirection.TURN if cmd.mode == TURN else MotionDirection.REVERSE
+            else:
+                valid, mode, direction = choice.valid, MotionDirection.DRIVE, choice.direction
+        if valid and mode == MotionDirection.DRIVE:
+            self.previous = direction
         self.schedule.done(now.to_sec())
-        self.publish(now, scan, index, pos, grid, choice, valid, goal, heading, previous)
+        self.publish(now, scan, index, pos, grid, choice, valid, goal, heading, previous,
+                     mode, direction, step)
 
-    def publish(self, now, scan, index, pos, grid, choice, valid, goal, heading, previous):
+    def publish(self, now, scan, index, pos, grid, choice, valid, goal, heading, previous,
+                mode, direction, step):
         m = PolarTraversabilityMap()
         m.header.stamp, m.header.frame_id = now, self.frame_id
         m.scan_id, m.map_index, m.scan_stamp = scan.scan_id, index, scan.stamp
@@ -163,8 +227,9 @@ class ReactiveNavigator:
         d = MotionDirection()
         d.header = m.header
         d.scan_id, d.map_index, d.valid = scan.scan_id, index, valid
-        d.sector = choice.sector if valid else -1
-        d.direction = choice.direction if valid else previous
+        d.sector = choice.sector if valid and mode == MotionDirection.DRIVE else -1
+        d.mode, d.recovery = mode, step
+        d.direction = direction if valid else previous
         d.goal_direction = float('nan') if goal is None else goal
         d.heading, d.previous_direction = heading, previous
         d.g, d.t, d.j = choice.g.tolist(), choice.t.tolist(), choice.j.tolist()

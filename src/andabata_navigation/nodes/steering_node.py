@@ -16,7 +16,11 @@ from sensor_msgs.msg import Imu
 from andabata_msgs.msg import MotionDirection, NavigationGoal
 from andabata_navigation.cfg import SteeringConfig
 from andabata_navigation.odometry import euler_from_quaternion
-from andabata_navigation.steering import DRIVING, STOP_IMU_SILENT, Steering, SteeringParams
+from andabata_navigation.steering import (DRIVING, MODE_DRIVE, MODE_REVERSE, MODE_TURN,
+                                          STOP_IMU_SILENT, Steering, SteeringParams)
+
+MODES = {MotionDirection.DRIVE: MODE_DRIVE, MotionDirection.TURN: MODE_TURN,
+         MotionDirection.REVERSE: MODE_REVERSE}
 
 
 class SteeringNode:
@@ -48,8 +52,15 @@ class SteeringNode:
         return config
 
     def on_direction(self, msg):
+        if msg.mode not in MODES:
+            rospy.logerr_throttle(5.0, 'motion_direction with unknown mode %d: stopping'
+                                  % msg.mode)
+            with self.lock:
+                self.steering.set_direction(False, float('nan'), msg.header.stamp.to_sec())
+            return
         with self.lock:
-            self.steering.set_direction(msg.valid, msg.direction, msg.header.stamp.to_sec())
+            self.steering.set_direction(msg.valid, msg.direction, msg.header.stamp.to_sec(),
+                                        MODES[msg.mode])
 
     def on_goal(self, msg):
         with self.lock:

@@ -4,7 +4,8 @@
 Goal direction and proximity come from gps/fix only (geodesics, geographiclib). The mission state
 goes to reactive_navigator and steering_node on `navigation_goal` (andabata_msgs/NavigationGoal)
 at ~rate, with active = a mission runs and valid = a recent GPS fix gives the goal direction.
-Results: all_reached | preempted | no_gps | timeout | stuck: <how long> | rejected: <why>
+Results: all_reached | preempted | no_gps | timeout | stuck: <how long> | rejected: <why> |
+unreachable: <why> (from reactive_navigator's motion_direction: its recovery chain is exhausted)
 (a rejected goal is aborted before anything moves).
 """
 import math
@@ -17,7 +18,7 @@ import yaml
 from sensor_msgs.msg import NavSatFix, NavSatStatus
 
 from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsFeedback,
-                               FollowWaypointsResult, NavigationGoal, Waypoint)
+                               FollowWaypointsResult, MotionDirection, NavigationGoal, Waypoint)
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
                                            check_geo, check_radius_and_speed,
                                            datum_from_world, resolve_waypoints)
@@ -44,7 +45,9 @@ class WaypointNavigator:
         self.state = NavigationGoal(active=False, valid=False, direction=float('nan'),
                                     distance=float('nan'))
         self.pub = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=5)
+        self.unreachable = None  # (stamp, reason) of the navigator's exhausted recovery chain
         rospy.Subscriber('gps/fix', NavSatFix, self.on_fix, queue_size=5)
+        rospy.Subscriber('motion_direction', MotionDirection, self.on_direction, queue_size=5)
         self.server = actionlib.SimpleActionServer('follow_waypoints', FollowWaypointsAction,
                                                    execute_cb=self.execute, auto_start=False)
         self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer)
@@ -85,6 +88,11 @@ class WaypointNavigator:
             return
         with self.lock:
             self.fix, self.fix_rx = Geo(msg.latitude, msg.longitude), rospy.Time.now()
+
+    def on_direction(self, msg):
+        if msg.recovery.startswith('unreachable'):
+            with self.lock:
+                self.unreachable = (msg.header.stamp, msg.recovery)
 
     def on_timer(self, _event):
         self.publish_state()
@@ -137,6 +145,11 @@ class WaypointNavigator:
                 return
             with self.lock:
                 fix, fix_rx = self.fix, self.fix_rx
+                unreachable = self.unreachable
+            if unreachable is not None and unreachable[0] >= start:
+                # The reactive navigator's recovery chain is exhausted (README, "Recovery").
+                self.finish(self.server.set_aborted, False, unreachable[1], mission.index)
+                return
             fresh = fix is not None and (now - fix_rx).to_sec() <= self.fix_timeout
             if fresh:
                 last_fix_seen = now

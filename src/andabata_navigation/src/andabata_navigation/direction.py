@@ -1,33 +1,31 @@
 """Choice of the motion direction on a polar map: minimise J = G / T (paper eqs. 8-10).
 
-Candidate d_i is the centre line of sector i. n(i) counts the traversable (green) cells of sector
-i from the inside out and stops at the first nontraversable (red) cell or at the outer edge;
-empty (white) and indefinite (grey) cells are neither counted nor stop the count. Sector indices
-wrap around (sector -1 is sector num_sectors - 1).
+n(i) counts the traversable (green) cells of sector i from the inside out and stops at the
+first nontraversable (red) cell or at the outer edge; empty (white) and indefinite (grey) cells
+are neither counted nor stop the count. Sector indices wrap around (sector -1 is sector
+num_sectors - 1). T(i) is the paper's.
 
-Admissibility (our rule, the paper has none): a sector is blocked, J = +inf, when
-  * its count stopped at a red cell before any green one (n(i) = 0 and the sector has red), or
-  * one of the innermost `blocked_annuli` cells of this sector or of its `clearance_sectors`
-    neighbours on each side is red: an obstacle right next to the robot. The neighbours count
-    because the robot is wider than a sector near it (0.54 m against 0.29 m at r_2 = 1.51 m):
-    an obstacle beside the centre line would hit the robot's side.
-Negative obstacles (our rule, the paper has none): the paper lets empty cells pass, so a ditch,
-whose near edge shadows the floor behind it, reads as green, white, then red far wall, and the
-robot drives in. A *drop* cell is an EMPTY cell in the innermost `negative_annuli` annuli that
-directly follows a green cell of its sector and whose first non-empty cell beyond is red or grey
-(a ditch's far wall; nothing or green ground beyond is a gap or blind spot of the scan).
-A drop stops n(i) like red, and a drop in the innermost `negative_blocked_annuli` annuli
-blocks its sector and the `clearance_sectors` neighbours on each side. A non-empty cell whose mean point height lies
-more than `drop_height` below the cell before it is a drop as well (the floor of a ditch seen
-from close by is flat, hence green).
-Clearance (ours): a sector is also blocked when its centre line passes within
-`clearance_radius` of a red or drop cell of the innermost `clearance_annuli` annuli. Red counts
-there only when its points span at least `obstacle_span` in height: the classifier labels
-12-19 % of flat-ground points at 2.3-4.2 m nontraversable, so 28-35 % of those cells are red on
-flat ground, while a rock, trunk or fence stands tall.
-When every sector is blocked - e.g. a map that is all red - there is no valid direction and
-the robot stops instead of driving into the least bad obstacle. A map with no points at all
-(all white) blocks nothing: every sector is admissible with n = 0 and the goal decides.
+Candidate lines (ours; the paper's d_i is the centre line of sector i): each sector holds
+`lines_per_sector` evenly spaced lines, and d_i is the admissible line of sector i with the
+least G (the centre line when the goal is elsewhere and nothing blocks it). One line per sector
+(lines_per_sector 1) is the paper's. A gap 0.15 m wider than the robot admits a band of lines
+a few centimetres wide: 11.25 deg apart, centre lines miss it from 2 m on.
+
+Admissibility (ours; the paper has none), from the robot's footprint as in costmap_2d: a line
+is blocked when an obstacle point (PolarMapBuilder: nontraversable points standing above their
+ground, plus the near edge of drop-off cells) lies in the corridor the footprint sweeps along
+it, i.e. ahead of the robot (within `reach`) and closer to the line than the footprint's half
+width + padding; a point nearer than that half width blocks every line within 90 deg of it
+(turning toward it would swing the robot into it). A sector is blocked when all its lines are.
+Negative obstacles (ours): a *drop* cell is an EMPTY cell in the innermost `negative_annuli`
+annuli that directly follows a green cell of its sector and whose first non-empty cell beyond
+is red or grey (a ditch's far wall; nothing or green ground beyond is a gap or blind spot of
+the scan), or a non-empty cell whose mean point height lies more than `drop_height` below the
+cell before it (the floor of a ditch seen from close by is flat, hence green). A drop stops
+n(i) like red; a drop within `negative_blocked_annuli` annuli adds the inner edge of the green
+cell before it to the obstacle points.
+When every line is blocked there is no valid direction (the recovery chain takes over). A map
+with no points at all blocks nothing: every sector is admissible with n = 0 and the goal decides.
 """
 from dataclasses import dataclass
 
@@ -100,10 +98,51 @@ def traversability(n, k3, k4):
     return k3 * (1.0 + n) + k4 * (nxt + prv - np.abs(nxt - prv))
 
 
-def goal_match(d, goal, heading, previous, k1, k2):
-    """G(d_i) = |Delta_i| + k1 |delta_i| + k2 |gamma_i| with wrapped angular differences."""
-    return (np.abs(wrap_angle(d - goal)) + k1 * np.abs(wrap_angle(d - heading))
+def goal_match(d, goal, heading, previous, k1, k2, goal_weight=1.0):
+    """G(d_i) = w |Delta_i| + k1 |delta_i| + k2 |gamma_i| with wrapped angular differences
+    (w = 1 in the paper; the recovery chain widens it)."""
+    return (goal_weight * np.abs(wrap_angle(d - goal)) + k1 * np.abs(wrap_angle(d - heading))
             + k2 * np.abs(wrap_angle(d - previous)))
+
+
+def blocked_lines(obstacles, num_lines, half_width, reach):
+    """(num_lines,) bool: line c, at (c + 1/2) 2 pi / num_lines ccw from east, passes within
+    half_width [m] of an obstacle point (x, y) [m] relative to the robot that lies ahead of it,
+    closer than reach [m]; a point nearer than half_width blocks the lines within 90 deg.
+
+    Each point blocks the lines within asin(half_width / rho) of its bearing: a cumulative sum
+    over the start and end of those intervals marks them all at once (no loop over lines)."""
+    pts = np.asarray(obstacles, dtype=float).reshape(-1, 2)
+    rho = np.hypot(pts[:, 0], pts[:, 1])
+    keep = rho < reach
+    if not keep.any():
+        return np.zeros(num_lines, dtype=bool)
+    rho, pts = rho[keep], pts[keep]
+    theta = np.arctan2(pts[:, 1], pts[:, 0])
+    alpha = np.arcsin(np.minimum(half_width / np.maximum(rho, 1e-9), 1.0))
+    step = TWO_PI / num_lines
+    lo = np.ceil((theta - alpha) / step - 0.5).astype(np.int64)
+    hi = np.floor((theta + alpha) / step - 0.5).astype(np.int64)
+    ok = hi >= lo
+    n = 3 * num_lines + 1   # intervals reach from -3/4 to +3/4 turn: unrolled, then folded
+    edges = (np.bincount(lo[ok] + num_lines, minlength=n)
+             - np.bincount(hi[ok] + 1 + num_lines, minlength=n))
+    cover = np.cumsum(edges)[:3 * num_lines].reshape(3, num_lines).sum(axis=0)
+    return cover > 0
+
+
+def drop_points(drop, radii, max_annuli, per_cell=5):
+    """(N, 2) points along the inner edge of the green cell before each drop cell of the
+    innermost max_annuli annuli (where the ground may already fall away), relative to the
+    centre [m]."""
+    s, a = np.nonzero(np.asarray(drop)[:, :max(int(max_annuli), 0)])
+    if s.size == 0:
+        return np.zeros((0, 2))
+    width = TWO_PI / drop.shape[0]
+    r = np.asarray(radii, dtype=float)[np.maximum(a - 1, 0)]
+    ang = (s[:, None] + (np.arange(per_cell) + 0.5)[None, :] / per_cell) * width
+    return np.column_stack([(r[:, None] * np.cos(ang)).ravel(),
+                            (r[:, None] * np.sin(ang)).ravel()])
 
 
 @dataclass
@@ -111,98 +150,79 @@ class Choice:
     valid: bool
     sector: int           # -1 when not valid
     direction: float      # [rad]; previous direction when not valid
-    g: np.ndarray
+    g: np.ndarray         # per sector: G of its best admissible line (of its centre if none)
     t: np.ndarray
-    j: np.ndarray         # +inf for blocked sectors
+    j: np.ndarray         # per sector: least J of its lines, +inf when all are blocked
     n: np.ndarray
-    blocked: np.ndarray
+    blocked: np.ndarray   # per sector: every line blocked
 
 
 class DirectionChooser:
 
-    def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, blocked_annuli=1, clearance_sectors=1,
-                 negative_annuli=0, negative_blocked_annuli=0, drop_height=float('inf'),
-                 clearance_radius=0.0, clearance_annuli=0, radii=None, obstacle_span=0.0):
+    def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, half_width=0.0, reach=0.0,
+                 lines_per_sector=1, negative_annuli=0, negative_blocked_annuli=0,
+                 drop_height=float('inf'), radii=None):
+        """half_width: footprint half width + padding [m]; reach: how far ahead obstacle
+        points block a line [m] (0 = no footprint rule); radii: the map's radii [m] (for
+        drops)."""
         if k3 <= 0.0 or k4 < 0.0 or k1 < 0.0 or k2 < 0.0:
             raise ValueError('gains must satisfy k1, k2, k4 >= 0 and k3 > 0 (got %r, %r, %r, %r)'
                              % (k1, k2, k3, k4))
-        if min(blocked_annuli, clearance_sectors, negative_annuli, negative_blocked_annuli) < 0:
-            raise ValueError('blocked_annuli, clearance_sectors, negative_annuli and '
-                             'negative_blocked_annuli must be >= 0, got %r, %r, %r, %r'
-                             % (blocked_annuli, clearance_sectors, negative_annuli,
-                                negative_blocked_annuli))
+        if min(negative_annuli, negative_blocked_annuli) < 0 or lines_per_sector < 1:
+            raise ValueError('negative_annuli and negative_blocked_annuli must be >= 0 and '
+                             'lines_per_sector >= 1, got %r, %r, %r'
+                             % (negative_annuli, negative_blocked_annuli, lines_per_sector))
         if not drop_height > 0.0:
             raise ValueError('drop_height must be > 0 m, got %r' % (drop_height,))
-        if not clearance_radius >= 0.0 or clearance_annuli < 0:
-            raise ValueError('clearance_radius must be >= 0 m and clearance_annuli >= 0, got '
-                             '%r, %r' % (clearance_radius, clearance_annuli))
-        if clearance_radius > 0.0 and clearance_annuli > 0:
-            if radii is None or len(radii) < 2:
-                raise ValueError('clearance_radius needs the map radii')
-            self.inner_radii = np.asarray(radii, dtype=float)[:-1]
-        else:
-            self.inner_radii = None
-        if not obstacle_span >= 0.0:
-            raise ValueError('obstacle_span must be >= 0 m, got %r' % (obstacle_span,))
-        self.obstacle_span = float(obstacle_span)
-        self.clearance_radius = float(clearance_radius)
-        self.clearance_annuli = int(clearance_annuli)
+        if not (half_width >= 0.0 and reach >= 0.0):
+            raise ValueError('half_width and reach must be >= 0 m, got %r, %r'
+                             % (half_width, reach))
+        if negative_blocked_annuli > 0 and radii is None:
+            raise ValueError('negative_blocked_annuli needs the map radii')
+        self.radii = None if radii is None else np.asarray(radii, dtype=float)
+        self.half_width, self.reach = float(half_width), float(reach)
+        self.lines_per_sector = int(lines_per_sector)
         self.drop_height = float(drop_height)
         self.negative_annuli = int(negative_annuli)
         self.negative_blocked_annuli = int(negative_blocked_annuli)
-        self.clearance_sectors = int(clearance_sectors)
         self.k1, self.k2, self.k3, self.k4 = float(k1), float(k2), float(k3), float(k4)
-        self.blocked_annuli = int(blocked_annuli)
 
-    def choose(self, labels, goal, heading, previous, heights=None, spans=None):
+    def choose(self, labels, goal, heading, previous, heights=None, obstacles=None,
+               goal_weight=1.0, exclude_side=0):
         """Direction on a map of cell labels (num_sectors, num_annuli); angles in rad.
 
-        heights: optional mean point height per cell [m] for the drop-off rule; spans:
-        optional height span per cell [m]: only red cells spanning at least obstacle_span
-        count for the clearance rule."""
+        heights: optional mean point height per cell [m] for the drop-off rule; obstacles:
+        optional (N, 2) obstacle points relative to the centre [m] (PolarMap.obstacles);
+        goal_weight: factor on |Delta| in G (< 1 widens it: the recovery chain lets the
+        robot stray farther from the goal direction); exclude_side: +1 blocks the lines left
+        of the goal direction (ccw), -1 those right of it, 0 none (recovery: the other side)."""
         labels = np.asarray(labels)
         for name, value in (('goal', goal), ('heading', heading), ('previous', previous)):
             if not np.isfinite(value):
                 raise ValueError('%s direction must be finite, got %r' % (name, value))
-        d = sector_centres(labels.shape[0])
+        num_sectors, k = labels.shape[0], self.lines_per_sector
         drop = drop_cells(labels, self.negative_annuli, heights, self.drop_height)
-        n, has_red = count_clear(labels, drop)
-        near = ((labels[:, :self.blocked_annuli] == CELL_NONTRAVERSABLE).any(axis=1)
-                | drop[:, :self.negative_blocked_annuli].any(axis=1))
-        near = np.logical_or.reduce([np.roll(near, k) for k in
-                                     range(-self.clearance_sectors, self.clearance_sectors + 1)])
-        tall = labels == CELL_NONTRAVERSABLE
-        if spans is not None and self.obstacle_span > 0.0:
-            with np.errstate(invalid='ignore'):
-                tall &= np.asarray(spans) >= self.obstacle_span
-        blocked = ((n == 0) & has_red) | near | self.too_close(tall, drop)
-        g = goal_match(d, goal, heading, previous, self.k1, self.k2)
+        n, _ = count_clear(labels, drop)
         t = traversability(n, self.k3, self.k4)
-        j = np.where(blocked, np.inf, g / t)
+        lines = sector_centres(num_sectors * k)
+        g_lines = goal_match(lines, goal, heading, previous, self.k1, self.k2, goal_weight)
+        blocked_l = np.zeros(lines.size, dtype=bool)
+        if self.reach > 0.0:
+            pts = [np.zeros((0, 2))] if obstacles is None else [np.asarray(obstacles, float)]
+            if self.negative_blocked_annuli > 0:
+                pts.append(drop_points(drop, self.radii, self.negative_blocked_annuli))
+            blocked_l = blocked_lines(np.concatenate(pts), lines.size, self.half_width,
+                                      self.reach)
+        if exclude_side:
+            blocked_l = blocked_l | (np.sign(wrap_angle(lines - goal)) == np.sign(exclude_side))
+        j_lines = np.where(blocked_l, np.inf, g_lines / np.repeat(t, k))
+        per = j_lines.reshape(num_sectors, k)
+        best_in = per.argmin(axis=1)
+        j = per[np.arange(num_sectors), best_in]
+        blocked = blocked_l.reshape(num_sectors, k).all(axis=1)
+        g_sec = g_lines.reshape(num_sectors, k)
+        g = np.where(blocked, g_sec[:, k // 2], g_sec[np.arange(num_sectors), best_in])
         if blocked.all():
             return Choice(False, -1, float(wrap_angle(previous)), g, t, j, n, blocked)
-        best = int(np.argmin(j))
-        return Choice(True, best, float(d[best]), g, t, j, n, blocked)
-
-    def too_close(self, red, drop):
-        """Sectors whose centre line passes within clearance_radius [m] of a red or drop cell
-        of the innermost clearance_annuli annuli (our rule): a robot 0.54 m wide, whose
-        corners swing out to 0.43 m when it turns, needs more room beside an obstacle than one
-        sector; the cells' nearest edge counts (for a drop, the edge of the green cell before
-        it, where the ground may already fall away)."""
-        num_sectors = red.shape[0]
-        if self.inner_radii is None:
-            return np.zeros(num_sectors, dtype=bool)
-        k = min(self.clearance_annuli, red.shape[1], self.inner_radii.size)
-        radius = np.where(drop[:, :k], self.inner_radii[np.maximum(np.arange(k) - 1, 0)],
-                          np.where(red[:, :k], self.inner_radii[:k], np.inf))
-        nearest = radius.min(axis=1)                       # per obstacle sector [m]
-        if not np.isfinite(nearest).any():
-            return np.zeros(num_sectors, dtype=bool)
-        # Angle off the obstacle cell's edge within which a centre line passes too close.
-        reach = np.arcsin(np.minimum(1.0, self.clearance_radius / nearest))
-        width = TWO_PI / num_sectors
-        idx = np.arange(num_sectors)
-        apart = np.abs(wrap_angle((idx[:, None] - idx[None, :]) * width))   # [i, j]
-        off_edge = np.maximum(apart - 0.5 * width, 0.0)
-        return (off_edge < reach[None, :]).any(axis=1)
+        best = int(np.argmin(j_lines))
+        return Choice(True, best // k, float(lines[best]), g, t, j, n, blocked)

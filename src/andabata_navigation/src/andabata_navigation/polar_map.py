@@ -10,7 +10,7 @@ from fractions import Fraction
 import numpy as np
 
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
-                                        CELL_TRAVERSABLE, POINT_INDEFINITE,
+                                        CELL_TRAVERSABLE, POINT_INDEFINITE, POINT_NONE,
                                         POINT_NONTRAVERSABLE, POINT_TRAVERSABLE)
 
 TWO_PI = 2.0 * np.pi
@@ -39,8 +39,7 @@ class PolarMap:
     traversable_counts: np.ndarray
     nontraversable_counts: np.ndarray
     heights: np.ndarray = None   # mean z of each cell's classified points [m], NaN if none/2D
-    spans: np.ndarray = None     # max - min z of each cell's classified points [m], NaN idem;
-    #                              points > overhang_height above the lowest are left out
+    obstacles: np.ndarray = None  # (N, 2) obstacle points (x, y) relative to the centre [m]
 
     @property
     def num_sectors(self):
@@ -55,11 +54,57 @@ class PolarMap:
         return TWO_PI / self.num_sectors
 
 
+class _Scan:
+    """One scan's points binned around a centre: what both the map and the obstacles need."""
+
+    def __init__(self, builder, points, labels, center):
+        pts = np.asarray(points)
+        lab = np.asarray(labels)
+        if pts.ndim != 2 or pts.shape[1] < 2:
+            raise ValueError('points must be shaped (N, 2 or 3), got %r' % (pts.shape,))
+        if lab.shape != (pts.shape[0],):
+            raise ValueError('labels must be shaped (%d,), got %r' % (pts.shape[0], lab.shape))
+        if not np.all(np.isfinite(center[:2])):
+            raise ValueError('map centre must be finite, got %r' % (center,))
+        self.dx = pts[:, 0] - center[0]
+        self.dy = pts[:, 1] - center[1]
+        self.r2 = self.dx * self.dx + self.dy * self.dy
+        self.cells = builder.cell_index_of(self.dx, self.dy, self.r2)
+        self.labels = lab
+        self.z = pts[:, 2].astype(float) if pts.shape[1] >= 3 else None
+        n_cells = builder.num_sectors * builder.num_annuli
+        # Unmapped points and labels other than TRAVERSABLE/NONTRAVERSABLE/INDEFINITE go to a
+        # dummy cell 0 / label column NONE, dropped afterwards: no boolean indexing, which
+        # costs more than the bincounts themselves.
+        slot = self.cells + 1
+        lab = np.where(lab <= _MAX_LABEL, lab, POINT_NONE).astype(np.int64)
+        classified = lab >= _MIN_LABEL
+        self.hist = np.bincount(slot * _NUM_LABELS + lab, minlength=(n_cells + 1) * _NUM_LABELS
+                                ).reshape(n_cells + 1, _NUM_LABELS)[1:]
+        if self.z is not None:
+            self.zsum = np.bincount(np.where(classified, slot, 0), weights=self.z,
+                                    minlength=n_cells + 1)[1:]
+            self.ground_sum = np.bincount(np.where(lab == POINT_TRAVERSABLE, slot, 0),
+                                          weights=self.z, minlength=n_cells + 1)[1:]
+        else:
+            self.zsum = np.full(n_cells, np.nan)
+            self.ground_sum = np.full(n_cells, np.nan)
+
+
 class PolarMapBuilder:
-    """Builds polar maps from classified points (x, y[, z]) and PointLabel labels."""
+    """Builds polar maps from classified points (x, y[, z]) and PointLabel labels.
+
+    Besides the paper's cells, build() returns the *obstacle points* (our addition): points
+    labelled nontraversable within obstacle_range [m] of the centre that stand between
+    step_height and overhang_height [m] above the ground of their cell (the mean height of the
+    cell's traversable points, else of the nearest such cell toward the robot, else the
+    robot's own ground). Flat ground misclassified nontraversable lies on the ground and is no
+    obstacle; a post, a fence or a bough at 0.4 m is; a canopy the robot drives under is not.
+    Without z (2D points) every nontraversable point in range is an obstacle."""
 
     def __init__(self, radii, num_sectors=32, nontraversable_fraction=0.15,
-                 traversable_fraction=0.85, overhang_height=1.5):
+                 traversable_fraction=0.85, overhang_height=1.5, step_height=0.2,
+                 obstacle_range=0.0):
         radii = np.asarray(radii, dtype=float)
         if radii.ndim != 1 or radii.size < 2 or np.any(np.diff(radii) <= 0) or radii[0] <= 0:
             raise ValueError('radii must be positive and strictly increasing, got %r' % (radii,))
@@ -68,9 +113,15 @@ class PolarMapBuilder:
         if not 0.0 < nontraversable_fraction <= 1.0 or not 0.0 <= traversable_fraction < 1.0:
             raise ValueError('fractions must lie in (0, 1]: %r, %r'
                              % (nontraversable_fraction, traversable_fraction))
-        if not overhang_height > 0.0:
-            raise ValueError('overhang_height must be > 0 m, got %r' % (overhang_height,))
+        if not 0.0 <= step_height < overhang_height:
+            raise ValueError('need 0 <= step_height < overhang_height [m], got %r, %r'
+                             % (step_height, overhang_height))
+        if not 0.0 <= obstacle_range <= radii[-1]:
+            raise ValueError('obstacle_range must lie in [0, %g] m, got %r'
+                             % (radii[-1], obstacle_range))
         self.overhang_height = float(overhang_height)
+        self.step_height = float(step_height)
+        self.obstacle_range = float(obstacle_range)
         self.radii = radii
         self.num_sectors = int(num_sectors)
         self.num_annuli = radii.size - 1
@@ -86,80 +137,84 @@ class PolarMapBuilder:
         pts = np.asarray(points)
         dx = pts[:, 0] - center[0]
         dy = pts[:, 1] - center[1]
-        r2 = dx * dx + dy * dy
+        return self.cell_index_of(dx, dy, dx * dx + dy * dy)
+
+    def cell_index_of(self, dx, dy, r2):
         # Annulus = number of radii at or below r, minus one: ten vectorised comparisons are
-        # much cheaper than searchsorted, and NaN compares False (-> -1, unmapped).
+        # cheaper than searchsorted, and NaN compares False (-> -1, unmapped).
         annulus = np.full(r2.shape, -1, dtype=np.int32)
         for edge in self._radii2:
             annulus += r2 >= edge
-        # arctan2 lies in [-pi, pi]: floor to a signed sector, then fold negatives up by S
-        # (sector 0 starts at east). NaN angles cast to garbage, unmapped by their annulus -1.
-        with np.errstate(invalid='ignore'):
-            sector = np.floor(np.arctan2(dy, dx) * (self.num_sectors / TWO_PI)).astype(np.int32)
-        sector = np.where(sector < 0, sector + self.num_sectors, sector)
-        np.minimum(sector, self.num_sectors - 1, out=sector)  # +pi and rounding to exactly 2 pi
         ok = (annulus >= 0) & (annulus < self.num_annuli)
+        # atan2(-dy, -dx) + pi is the bearing in [0, 2 pi] (sector 0 starts at east); NaN
+        # bearings cast to garbage, unmapped by ok.
+        with np.errstate(invalid='ignore'):
+            sector = (np.arctan2(-dy, -dx) + np.pi) * (self.num_sectors / TWO_PI)
+            sector = sector.astype(np.int32)
+        np.minimum(sector, self.num_sectors - 1, out=sector)  # exactly 2 pi
         return np.where(ok, sector * self.num_annuli + annulus, -1)
 
     def build(self, points, labels, center, fallback=None):
-        """Map of the points around center (x, y) [m]; labels are PointLabel constants.
+        """Map of the points around center (x, y[, z]) [m]; labels are PointLabel constants.
+        center's z (the robot's ground, base_link) is the ground of the inner circle.
 
         fallback: optional (points, labels) of the previous 3D scan. A cell without any point
         of this scan takes its counts from the fallback instead (our rule, not the paper's): a
         rotating scanner on a turning robot leaves angular gaps in a scan, and a gap read as
         "empty" would hide an obstacle that the previous scan saw."""
-        hist, zsum, span = self._histogram(points, labels, center)
+        scan = _Scan(self, points, labels, center)
+        hist, zsum, gsum = scan.hist, scan.zsum, scan.ground_sum
+        old, unseen = None, None
         if fallback is not None:
             unseen = hist.sum(axis=1) == 0
             if unseen.any():
-                old = self._histogram(fallback[0], fallback[1], center)
-                hist[unseen], zsum[unseen], span[unseen] = (a[unseen] for a in old)
+                old = _Scan(self, fallback[0], fallback[1], center)
+                hist[unseen], zsum[unseen], gsum[unseen] = (
+                    old.hist[unseen], old.zsum[unseen], old.ground_sum[unseen])
         trav = hist[:, POINT_TRAVERSABLE]
         nontrav = hist[:, POINT_NONTRAVERSABLE]
         total = trav + nontrav + hist[:, POINT_INDEFINITE]
         shape = (self.num_sectors, self.num_annuli)
         with np.errstate(invalid='ignore', divide='ignore'):
             heights = np.where(total > 0, zsum / total, np.nan)
-        return PolarMap(heights=heights.reshape(shape), spans=span.reshape(shape),
-                        center=(float(center[0]), float(center[1])), radii=self.radii.copy(),
+            ground = np.where(trav > 0, gsum / trav, np.nan).reshape(shape)
+        obstacles = self._obstacles(scan, ground, center)
+        if old is not None and self.obstacle_range > 0.0:
+            in_unseen = old.cells >= 0
+            in_unseen[in_unseen] = unseen[old.cells[in_unseen]]
+            obstacles = np.concatenate([obstacles, self._obstacles(old, ground, center,
+                                                                   in_unseen)])
+        return PolarMap(heights=heights.reshape(shape), obstacles=obstacles,
+                        center=tuple(float(c) for c in center), radii=self.radii.copy(),
                         labels=self.label_cells(total, trav, nontrav).reshape(shape),
                         point_counts=total.reshape(shape),
                         traversable_counts=trav.reshape(shape),
                         nontraversable_counts=nontrav.reshape(shape))
 
-    def _histogram(self, points, labels, center):
-        """(cells, labels) point counts, sum of z and z span (max - min) per cell; NaN z
-        for 2D points, NaN span for empty cells."""
-        pts = np.asarray(points)
-        lab = np.asarray(labels)
-        if pts.ndim != 2 or pts.shape[1] < 2:
-            raise ValueError('points must be shaped (N, 2 or 3), got %r' % (pts.shape,))
-        if lab.shape != (pts.shape[0],):
-            raise ValueError('labels must be shaped (%d,), got %r' % (pts.shape[0], lab.shape))
-        if not np.all(np.isfinite(center[:2])):
-            raise ValueError('map centre must be finite, got %r' % (center,))
-        cells = self.cell_index(pts, center)
-        keep = (cells >= 0) & (lab >= _MIN_LABEL) & (lab <= _MAX_LABEL)  # classified points only
-        n_cells = self.num_sectors * self.num_annuli
-        # One histogram over (cell, label) pairs gives every per-cell count at once.
-        hist = np.bincount(cells[keep] * _NUM_LABELS + lab[keep].astype(np.int64),
-                           minlength=n_cells * _NUM_LABELS).reshape(n_cells, _NUM_LABELS)
-        if pts.shape[1] >= 3:
-            z = pts[keep, 2].astype(float)
-            zsum = np.bincount(cells[keep], weights=z, minlength=n_cells)
-            zmax = np.full(n_cells, -np.inf)
-            zmin = np.full(n_cells, np.inf)
-            np.minimum.at(zmin, cells[keep], z)
-            # Points higher than overhang_height above the cell's lowest one (a canopy the
-            # robot drives under) do not widen the span.
-            low = z <= zmin[cells[keep]] + self.overhang_height
-            np.maximum.at(zmax, cells[keep][low], z[low])
-            with np.errstate(invalid='ignore'):
-                span = np.where(np.isfinite(zmax), zmax - zmin, np.nan)
-        else:
-            zsum = np.full(n_cells, np.nan)
-            span = np.full(n_cells, np.nan)
-        return hist, zsum, span
+    def _obstacles(self, scan, ground, center, only=None):
+        """(N, 2) obstacle points of a binned scan relative to the centre (class docstring)."""
+        if self.obstacle_range <= 0.0:
+            return np.zeros((0, 2))
+        sel = scan.labels == POINT_NONTRAVERSABLE
+        sel &= scan.r2 < self.obstacle_range ** 2
+        if only is not None:
+            sel &= only
+        idx = np.flatnonzero(sel)
+        if scan.z is not None and idx.size:
+            inner = scan.r2[idx] < self._radii2[0]
+            base = float(center[2]) if len(center) > 2 and np.isfinite(center[2]) else np.nan
+            # Cells without a traversable point take the ground of the cell inside them.
+            g = ground.copy()
+            prev = np.full(g.shape[0], base)
+            for a in range(g.shape[1]):
+                g[:, a] = np.where(np.isnan(g[:, a]), prev, g[:, a])
+                prev = g[:, a]
+            cells = scan.cells[idx]
+            under = np.where(inner, base, g.ravel()[np.maximum(cells, 0)])
+            rise = scan.z[idx] - under
+            with np.errstate(invalid='ignore'):   # no ground known (NaN): not an obstacle
+                idx = idx[(rise >= self.step_height) & (rise <= self.overhang_height)]
+        return np.column_stack([scan.dx[idx], scan.dy[idx]])
 
     def label_cells(self, total, trav, nontrav):
         """Paper rules: empty; >= 15 % nontraversable -> red; > 85 % traversable -> green;

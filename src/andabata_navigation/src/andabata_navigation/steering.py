@@ -4,6 +4,9 @@ At each compass update: omega = g * delta toward the chosen direction, v = v_sp,
 saturation of eqs. (5)-(6): when a tread setpoint v_sp -/+ y_icr * omega exceeds v_max, both
 v and omega are divided by e = (|v| + y_icr |omega|) / v_max, which keeps the turning radius.
 
+Recovery modes (ours): TURN turns in place to face the direction (v = 0); REVERSE backs up
+with the rear toward the direction, v = -v_sp max(0, cos delta).
+
 Turning slowdown (ours, `slow_turns`): v = v_sp max(0, cos delta). With the paper's constant v
 a new direction far from the heading makes the robot drive a wide arc, and near an obstacle the
 arc sweeps its corner into it; this way it turns (almost) in place first.
@@ -17,6 +20,8 @@ STOP_STALE_MAP = 'stale_map'
 STOP_IMU_SILENT = 'imu_silent'
 STOP_STALE_GOAL = 'stale_goal'
 DRIVING = 'driving'
+# Modes of MotionDirection (the node maps the message constants onto these).
+MODE_DRIVE, MODE_TURN, MODE_REVERSE = 0, 1, 2
 
 
 def saturate(v, omega, y_icr, v_max):
@@ -55,10 +60,12 @@ class Steering:
         self.mission_speed = 0.0     # [m/s] 0 = params.v_sp
         self.goal_time = None        # [s] when the last goal message was received
         self.imu_time = None         # [s] stamp of the newest IMU message
+        self.mode = MODE_DRIVE       # DRIVE, TURN (in place) or REVERSE (recovery steps)
 
-    def set_direction(self, valid, direction, map_stamp):
+    def set_direction(self, valid, direction, map_stamp, mode=MODE_DRIVE):
         self.direction = float(direction) if valid and math.isfinite(direction) else None
         self.map_stamp = float(map_stamp)
+        self.mode = mode if mode in (MODE_DRIVE, MODE_TURN, MODE_REVERSE) else MODE_DRIVE
 
     def set_goal(self, active, speed, now):
         self.mission_active = bool(active)
@@ -91,9 +98,15 @@ class Steering:
         if reason is not None or not math.isfinite(heading):
             return 0.0, 0.0, reason or STOP_IMU_SILENT
         v = self.mission_speed or self.params.v_sp
-        delta = wrap_angle(self.direction - heading)
+        if self.mode == MODE_REVERSE:   # the rear leads: face away from the direction
+            delta = wrap_angle(self.direction + math.pi - heading)
+            v = -v * max(0.0, math.cos(delta))
+        else:
+            delta = wrap_angle(self.direction - heading)
+            if self.mode == MODE_TURN:
+                v = 0.0
+            elif self.params.slow_turns:
+                v *= max(0.0, math.cos(delta))
         omega = self.params.g * delta
-        if self.params.slow_turns:
-            v *= max(0.0, math.cos(delta))
         v, omega = saturate(v, omega, self.y_icr, self.v_max)
         return v, omega, DRIVING

@@ -3,12 +3,13 @@ import math
 import numpy as np
 import pytest
 
-from andabata_navigation.direction import (DirectionChooser, count_clear, drop_cells,
-                                           sector_centres,
+from andabata_navigation.direction import (DirectionChooser, blocked_lines, count_clear,
+                                           drop_cells, drop_points, sector_centres,
                                            traversability, wrap_angle)
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
                                         CELL_TRAVERSABLE)
 
+HALF_WIDTH = 0.33   # Andabata's footprint (test_footprint checks it against the URDF)
 G, R, E, I = CELL_TRAVERSABLE, CELL_NONTRAVERSABLE, CELL_EMPTY, CELL_INDEFINITE
 S, A = 32, 9
 
@@ -16,8 +17,7 @@ S, A = 32, 9
 @pytest.fixture
 def chooser(nav_config):
     c = nav_config['reactive_navigator']
-    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'],
-                            c['clearance_sectors'])
+    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'])   # the paper's rules
 
 
 def test_gains_come_from_yaml_with_paper_values(nav_config):
@@ -87,37 +87,15 @@ def test_wrap_around_of_the_goal_near_east(chooser):
                                     + 0.15 * math.radians(5.625))
 
 
-def test_all_nontraversable_gives_no_valid_direction(chooser):
+def test_red_cells_alone_block_nothing_the_cost_steers(chooser):
+    # The paper has no admissibility rule: red only stops n(i); obstacle points block.
     c = chooser.choose(np.full((S, A), R), 0.3, 0.0, 0.0)
-    assert not c.valid and c.sector == -1
-    assert np.all(np.isinf(c.j))
+    assert c.valid and not c.blocked.any()
 
 
-def test_red_before_any_green_blocks_but_empty_map_does_not(chooser):
-    labels = np.full((S, A), E)
-    labels[:, 5] = R                  # a ring of obstacles behind empty cells
-    assert not chooser.choose(labels, 0.0, 0.0, 0.0).valid
+def test_empty_map_goes_to_the_goal(chooser):
     c = chooser.choose(np.full((S, A), E), 1.0, 1.0, 1.0)
     assert c.valid and abs(wrap_angle(c.direction - 1.0)) < math.radians(5.7)
-
-
-def test_red_in_the_innermost_annulus_blocks_the_sector(chooser):
-    labels = np.full((S, A), G)
-    labels[8, 0] = R
-    goal = sector_centres(S)[8]
-    c = chooser.choose(labels, goal, goal, goal)
-    # The robot is wider than a sector that close: the neighbours 7 and 9 are blocked too.
-    assert list(np.flatnonzero(c.blocked)) == [7, 8, 9]
-    assert c.sector in (6, 10)
-
-
-def test_clearance_wraps_around_and_can_be_switched_off(nav_config):
-    labels = np.full((S, A), G)
-    labels[0, 0] = R
-    c = DirectionChooser(clearance_sectors=1).choose(labels, 0.0, 0.0, 0.0)
-    assert list(np.flatnonzero(c.blocked)) == [0, 1, 31]
-    c = DirectionChooser(clearance_sectors=0).choose(labels, 0.0, 0.0, 0.0)
-    assert list(np.flatnonzero(c.blocked)) == [0]
 
 
 def test_non_finite_goal_raises(chooser):
@@ -132,15 +110,14 @@ def test_bad_gains_raise():
 
 @pytest.fixture
 def nav_chooser(nav_config):
-    """The chooser with every rule of navigation.yaml, drop-offs included."""
+    """The chooser with every rule of navigation.yaml and Andabata's footprint."""
     from andabata_navigation.polar_map import paper_radii
     c = nav_config['reactive_navigator']
-    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], c['blocked_annuli'],
-                            c['clearance_sectors'], c['negative_annuli'],
+    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'],
+                            HALF_WIDTH + c['footprint_padding'], c['clearance_reach'],
+                            c['lines_per_sector'], c['negative_annuli'],
                             c['negative_blocked_annuli'], c['drop_height'],
-                            c['clearance_radius'], c['clearance_annuli'],
-                            paper_radii(c['tau'], c['num_radii'], c['max_radius']),
-                            c['obstacle_span'])
+                            paper_radii(c['tau'], c['num_radii'], c['max_radius']))
 
 
 def test_drop_is_an_empty_cell_after_green_with_something_seen_beyond():
@@ -205,49 +182,106 @@ def test_bad_drop_parameters_raise():
         DirectionChooser(drop_height=0.0)
 
 
-def clearance_chooser(**kw):
+
+
+def posts(*xy_r):
+    """Surface points of posts (x, y, radius) relative to the robot, every 2 cm."""
+    out = []
+    for x, y, r in xy_r:
+        a = np.linspace(0, 2 * math.pi, max(int(2 * math.pi * r / 0.02), 8), endpoint=False)
+        out.append(np.column_stack([x + r * np.cos(a), y + r * np.sin(a)]))
+    return np.concatenate(out)
+
+
+def test_blocked_lines_is_the_swept_corridor():
+    lines = sector_centres(256)
+    pts = np.array([[2.0, 0.5]])
+    b = blocked_lines(pts, 256, 0.36, 2.5)
+    # brute force: ahead (u > 0) and within the half width of the line
+    u = pts[0, 0] * np.cos(lines) + pts[0, 1] * np.sin(lines)
+    v = -pts[0, 0] * np.sin(lines) + pts[0, 1] * np.cos(lines)
+    assert np.array_equal(b, (u > 0) & (np.abs(v) < 0.36))
+    # beyond the reach it blocks nothing; beside the robot it blocks 90 deg either side
+    assert not blocked_lines(np.array([[3.0, 0.0]]), 256, 0.36, 2.5).any()
+    near = blocked_lines(np.array([[0.0, 0.3]]), 256, 0.36, 2.5)
+    assert near[np.abs(wrap_angle(lines - math.pi / 2)) < math.pi / 2 - 0.02].all()
+    assert not near[np.abs(wrap_angle(lines + math.pi / 2)) < math.pi / 2 - 0.02].any()
+    # wrap-around at east: a point straight east blocks lines either side of 0
+    east = blocked_lines(np.array([[1.0, 0.0]]), 256, 0.36, 2.5)
+    assert east[0] and east[-1]
+
+
+def test_robot_takes_a_gap_015_m_wider_than_its_footprint(nav_chooser):
+    gap = 2 * HALF_WIDTH + 0.15
+    labels = np.full((S, A), G)
+    # a wall of posts 2 m ahead (east) with one gap of 0.81 m between post surfaces, whose
+    # centre is 0.35 m left of the goal line; the goal is straight east
+    r = 0.1
+    wall = [(2.0, 0.35 + gap / 2 + r + k * 0.35, r) for k in range(8)]
+    wall += [(2.0, 0.35 - gap / 2 - r - k * 0.35, r) for k in range(8)]
+    c = nav_chooser.choose(labels, 0.0, 0.0, 0.0, obstacles=posts(*wall))
+    assert c.valid
+    # the chosen line passes the gap with the footprint clear of both posts
+    y_at_wall = 2.0 * math.tan(c.direction)
+    assert abs(y_at_wall - 0.35) < gap / 2 - HALF_WIDTH
+    # a gap narrower than the footprint is not taken: the robot heads round the wall's end
+    narrow = [(2.0, 0.35 + 0.3 + r + k * 0.35, r) for k in range(8)]
+    narrow += [(2.0, 0.35 - 0.3 - r - k * 0.35, r) for k in range(8)]
+    c = nav_chooser.choose(labels, 0.0, 0.0, 0.0, obstacles=posts(*narrow))
+    assert not c.valid or math.cos(c.direction) <= 0 or \
+        abs(2.0 * math.tan(c.direction) - 0.35) > 0.3 + 2 * r
+
+
+def test_robot_drives_along_a_corridor_of_posts(nav_chooser):
+    labels = np.full((S, A), G)
+    walls = [(x, y, 0.1) for x in np.arange(-3.0, 3.0, 0.35) for y in (-1.6, 1.6)]
+    goal = math.radians(20.0)     # the goal lies off the corridor's axis: it drives along it
+    c = nav_chooser.choose(labels, goal, 0.0, 0.0, obstacles=posts(*walls))
+    assert c.valid
+    assert abs(c.direction) < math.radians(25)
+    # the chosen line keeps the footprint off the walls within the reach
+    s = np.linspace(0.0, 2.5, 50)
+    p = posts(*walls)
+    line = np.column_stack([s * math.cos(c.direction), s * math.sin(c.direction)])
+    dist = np.min(np.hypot(p[None, :, 0] - line[:, None, 0], p[None, :, 1] - line[:, None, 1]))
+    assert dist > HALF_WIDTH
+
+
+def test_paper_choice_drives_into_the_post_the_footprint_rule_avoids(nav_chooser, chooser):
+    labels = np.full((S, A), G)
+    obstacle = posts((1.8, 0.25, 0.1))    # a post beside the goal line
+    assert abs(chooser.choose(labels, 0.0, 0.0, 0.0).direction) < 0.1   # paper: straight on
+    c = nav_chooser.choose(labels, 0.0, 0.0, 0.0, obstacles=obstacle)
+    assert c.valid and abs(c.direction) > math.atan2(0.1, 1.8)
+    assert blocked_lines(obstacle, 256, 0.36, 2.5)[[0, -1]].all()
+
+
+def test_exclude_side_and_goal_weight(nav_chooser):
+    labels = np.full((S, A), G)
+    wall = posts(*[(2.0, y, 0.1) for y in np.arange(-2.0, 2.01, 0.3)])
+    c = nav_chooser.choose(labels, 0.0, 0.0, 0.0, obstacles=wall)
+    side = np.sign(wrap_angle(c.direction))
+    other = nav_chooser.choose(labels, 0.0, 0.0, 0.0, obstacles=wall, exclude_side=side)
+    assert other.valid and np.sign(wrap_angle(other.direction)) == -side
+    # a weaker goal term lets the heading and previous direction win
+    weak = nav_chooser.choose(np.full((S, A), G), 1.0, 0.0, 0.0, goal_weight=0.1)
+    strong = nav_chooser.choose(np.full((S, A), G), 1.0, 0.0, 0.0)
+    assert abs(weak.direction) < abs(strong.direction)
+
+
+def test_drop_cells_become_obstacle_points_on_the_green_edge_before(nav_chooser):
     from andabata_navigation.polar_map import paper_radii
-    args = dict(blocked_annuli=0, clearance_sectors=0, clearance_radius=0.45, clearance_annuli=3,
-                radii=paper_radii())
-    args.update(kw)
-    return DirectionChooser(**args)
+    radii = paper_radii()
+    drop = np.zeros((S, A), dtype=bool)
+    drop[0, 2] = True
+    pts = drop_points(drop, radii, 3)
+    assert pts.shape == (5, 2)
+    assert np.allclose(np.hypot(*pts.T), radii[1])   # inner edge of annulus 1
+    assert not drop_points(drop, radii, 2).size       # beyond negative_blocked_annuli
 
 
-def test_clearance_blocks_centre_lines_passing_too_close_to_a_near_obstacle():
-    c = clearance_chooser()
-    blocked = []
-    for annulus in range(4):
-        labels = np.full((S, A), G)
-        labels[8, annulus] = R
-        blocked.append(list(np.flatnonzero(c.choose(labels, 0.0, 0.0, 0.0).blocked)))
-    # r = 0.73 m: centre lines within asin(0.45 / 0.73) = 38 deg of the cell's edge pass too close;
-    # 1.51 m: 17 deg; 2.34 m: 11 deg; annulus 3 is beyond clearance_annuli.
-    assert blocked == [list(range(5, 12)), list(range(6, 11)), [7, 8, 9], []]
-
-
-def test_clearance_ignores_flat_red_and_counts_drops_from_the_green_cell_before():
-    c = clearance_chooser(obstacle_span=0.3)
-    labels = np.full((S, A), G)
-    labels[8, 1] = R
-    spans = np.full((S, A), 0.1)
-    # Misclassified flat ground (span 0.1 m): n stops there, but nothing is blocked.
-    ch = c.choose(labels, 0.0, 0.0, 0.0, spans=spans)
-    assert not ch.blocked.any() and ch.n[8] == 1
-    spans[8, 1] = 0.8                                   # a rock: tall
-    assert list(np.flatnonzero(c.choose(labels, 0.0, 0.0, 0.0, spans=spans).blocked)) == \
-        list(range(6, 11))
-    # A drop at annulus 2 is judged from r_2 = 1.51 m (its green cell before may hold the edge).
-    labels = np.full((S, A), G)
-    labels[8, 2], labels[8, 3] = E, R
-    drop_only = clearance_chooser(negative_annuli=4)
-    assert list(np.flatnonzero(drop_only.choose(labels, 0.0, 0.0, 0.0).blocked)) == \
-        list(range(6, 11))
-
-
-def test_clearance_needs_radii_and_sane_values():
-    with pytest.raises(ValueError, match='radii'):
-        DirectionChooser(clearance_radius=0.45, clearance_annuli=3)
-    with pytest.raises(ValueError, match='clearance_radius'):
-        clearance_chooser(clearance_radius=-1.0)
-    with pytest.raises(ValueError, match='obstacle_span'):
-        clearance_chooser(obstacle_span=-0.1)
+def test_all_blocked_gives_no_valid_direction(nav_chooser):
+    ring = posts(*[(0.6 * math.cos(a), 0.6 * math.sin(a), 0.05)
+                   for a in np.linspace(0, 2 * math.pi, 24, endpoint=False)])
+    c = nav_chooser.choose(np.full((S, A), G), 0.3, 0.0, 0.0, obstacles=ring)
+    assert not c.valid and c.sector == -1 and np.all(np.isinf(c.j))

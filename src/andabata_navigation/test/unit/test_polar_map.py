@@ -16,7 +16,8 @@ def builder(nav_config):
     c = nav_config['reactive_navigator']
     return PolarMapBuilder(paper_radii(c['tau'], c['num_radii'], c['max_radius']),
                            c['num_sectors'], c['nontraversable_fraction'],
-                           c['traversable_fraction'], c['overhang_height'])
+                           c['traversable_fraction'], c['overhang_height'],
+                           c['step_height'], c['clearance_reach'])
 
 
 def polar(center, bearing_deg, rng, z=0.0):
@@ -189,15 +190,44 @@ def test_cell_heights_are_the_mean_z_of_their_points(builder):
     assert np.all(np.isnan(flat.heights))
 
 
-def test_cell_span_leaves_out_an_overhanging_canopy(builder):
-    center = (0.0, 0.0)
-    pts = np.array([polar(center, 5.0, 1.0, 0.0), polar(center, 5.0, 1.1, 0.6),   # rock face
-                    polar(center, 5.0, 1.2, 4.5),                                  # canopy
-                    polar(center, 95.0, 1.0, 4.4), polar(center, 95.0, 1.1, 4.9)])  # canopy only
-    m = builder.build(pts, np.array([POINT_NONTRAVERSABLE] * 5), center)
+def test_obstacle_points_stand_above_their_ground_and_below_the_overhang(builder):
+    center = (1.0, 2.0, 0.1)
+    ground = [polar(center, b, r, 0.1) for b in (5.0, 50.0, 95.0, 185.0)
+              for r in (1.0, 1.2, 1.4, 2.0)]
+    pts = np.array(ground + [
+        polar(center, 5.0, 1.3, 0.12),   # misclassified ground: on the ground, no obstacle
+        polar(center, 5.0, 1.3, 0.9),    # a post: 0.8 m above the ground
+        polar(center, 50.0, 1.3, 0.5),   # a low bough at 0.4 m: an obstacle
+        polar(center, 95.0, 1.3, 3.0),   # canopy 2.9 m up: the robot drives under
+        polar(center, 185.0, 3.0, 0.9),  # beyond clearance_reach (2.5 m)
+        polar(center, 140.0, 0.5, 0.6),  # inside r_1: against the robot's own ground (z 0.1)
+        polar(center, 140.0, 0.5, 0.15)])
+    labels = np.array([POINT_TRAVERSABLE] * len(ground) + [POINT_NONTRAVERSABLE] * 7)
+    m = builder.build(pts, labels, center)
+    assert builder.step_height == pytest.approx(0.2)
     assert builder.overhang_height == pytest.approx(1.5)
-    assert m.spans[0, 0] == pytest.approx(0.6)      # not 4.5: the canopy does not count
-    assert m.spans[8, 0] == pytest.approx(0.5)
-    assert np.isnan(m.spans[16, 0])
-    with pytest.raises(ValueError, match='overhang'):
-        PolarMapBuilder(builder.radii, overhang_height=0.0)
+    expect = np.array([pts[len(ground) + k, :2] for k in (1, 2, 5)]) - center[:2]
+    assert sorted(map(tuple, np.round(m.obstacles, 6))) == sorted(map(tuple, np.round(expect, 6)))
+
+
+def test_obstacles_on_a_slope_take_the_ground_of_the_cell_inside(builder):
+    center = (0.0, 0.0, 0.0)
+    # an upslope: the ground of cell (0, 1) is 0.5 m up, its traversable points say so
+    pts = np.array([polar(center, 5.0, 1.0, 0.1), polar(center, 5.0, 1.8, 0.5),
+                    polar(center, 5.0, 1.9, 0.6),          # red ground on the slope
+                    polar(center, 95.0, 1.0, 0.1),
+                    polar(center, 95.0, 1.9, 0.6)])        # no ground in that cell: 0.1 below
+    labels = np.array([POINT_TRAVERSABLE, POINT_TRAVERSABLE, POINT_NONTRAVERSABLE,
+                       POINT_TRAVERSABLE, POINT_NONTRAVERSABLE])
+    m = builder.build(pts, labels, center)
+    assert np.allclose(m.obstacles, [pts[4, :2]])
+
+
+def test_obstacle_range_and_heights_are_checked(builder):
+    with pytest.raises(ValueError, match='step_height'):
+        PolarMapBuilder(builder.radii, overhang_height=0.5, step_height=0.6)
+    with pytest.raises(ValueError, match='obstacle_range'):
+        PolarMapBuilder(builder.radii, obstacle_range=20.0)
+    off = PolarMapBuilder(builder.radii)
+    m = off.build(np.array([[1.0, 0.0, 1.0]]), np.array([POINT_NONTRAVERSABLE]), (0.0, 0.0, 0))
+    assert m.obstacles.shape == (0, 2)

@@ -107,3 +107,17 @@ def test_slow_turns_scales_v_by_the_cosine_of_the_heading_error(robot, nav_confi
     assert v == 0.0 and w > 0.0
     v, _, _ = driving(robot, params, direction=0.0).on_imu(10.01, 0.0)   # straight on: v_sp
     assert v == pytest.approx(params.v_sp)
+
+
+def test_turn_mode_turns_in_place_and_reverse_backs_up_rear_first(robot, params):
+    s = driving(robot, params, direction=1.0)
+    s.set_direction(True, 1.0, 10.0, st.MODE_TURN)
+    v, w, why = s.on_imu(10.02, 0.0)
+    assert why == st.DRIVING and v == 0.0 and w > 0.0
+    # back up toward the west while heading east: straight back, no turn
+    s.set_direction(True, math.pi, 10.0, st.MODE_REVERSE)
+    v, w, _ = s.on_imu(10.04, 0.0)
+    assert v == pytest.approx(-params.v_sp) and w == pytest.approx(0.0, abs=1e-9)
+    # an unknown mode is driven as DRIVE by the core; the node stops on it (steering_node)
+    s.set_direction(True, 0.0, 10.0, 7)
+    assert s.mode == st.MODE_DRIVE
