@@ -1,14 +1,20 @@
 #!/usr/bin/env python3
-"""Benchmark: short missions in seeded generated worlds, the whole stack in closed loop.
+"""Benchmark: missions in generated worlds of TEST seeds, the whole stack in closed loop.
 
-    .venv/bin/python3 src/andabata_bringup/bench/bench_missions.py --out FILE [--seeds 10]
+    .venv/bin/python3 src/andabata_bringup/bench/bench_missions.py --out FILE [--missions 20]
+    BENCH_MISSIONS=N make bench          # N missions of each kind (default 20)
 
-For each seed N: `generate_world --seed N` writes a natural world, a one-waypoint mission is
-placed `--distance` metres from the world's start in the first free direction, and run_mission
-runs it in synchronous mode as fast as the machine allows. Writes one flat JSON object:
-missions.success_rate, missions.collisions (total), missions.path_length_ratio (mean travelled /
-straight line over successful missions), missions.runs, and sim.rtf_closed_loop (median
-real-time factor of the runs: sim seconds per wall second, whole stack).
+Seeds (README "Seeds"): navigation was tuned on seeds 1-99, perception trains and validates on
+100-249; this bench uses only test seeds from 300 on, which nothing was tuned on. For each kind
+(natural, clutter) it takes seeds 300, 301, ... until --missions worlds were generated (a
+clutter seed the generator refuses as impassable, exit 2, is skipped and counted). Natural: a
+one-waypoint mission `--distance` metres from the world's start in the first free direction;
+clutter: the world's own goal, 10-20 m away through its corridor. run_mission runs each in
+synchronous mode as fast as the machine allows. Writes one flat JSON object:
+missions.success_rate (natural), missions.clutter_success_rate, missions.collisions (total of
+both), missions.clutter_collisions, missions.path_length_ratio (mean travelled / straight line
+over successful natural missions), missions.runs, missions.clutter_runs,
+missions.clutter_refused, and sim.rtf_closed_loop (median real-time factor of all runs).
 """
 import argparse
 import json
@@ -53,35 +59,45 @@ def run(cmd, **kw):
                           universal_newlines=True, **kw)
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument('--out', required=True, help='JSON file to write')
-    parser.add_argument('--seeds', type=int, default=10, help='number of worlds (seeds 1..N)')
-    parser.add_argument('--distance', type=float, default=20.0, help='goal distance [m]')
-    parser.add_argument('--work', default=None, help='folder for worlds and reports')
-    parser.add_argument('--reuse', action='store_true',
-                        help='redraw the reports already in --work instead of running again')
-    args = parser.parse_args(argv)
-    work = args.work or tempfile.mkdtemp(prefix='bench_missions_')
-    os.makedirs(work, exist_ok=True)
-    runs = []
-    for seed in range(1, args.seeds + 1):
-        world_file = os.path.join(work, 'world_%d.yaml' % seed)
-        gen = run(['rosrun', 'andabata_bullet_sim', 'generate_world', '--seed', str(seed),
-                   '--out', world_file])
-        if gen.returncode != 0 or not os.path.isfile(world_file):
-            print('bench_missions: generate_world --seed %d failed:\n%s' % (seed, gen.stdout),
-                  file=sys.stderr)
-            return 1
-        world = load_world_view(world_file)
-        goal = free_goal(world, args.distance)
-        if goal is None:
-            print('bench_missions: seed %d: no free goal, skipped' % seed, file=sys.stderr)
+FIRST_TEST_SEED = 300   # test seeds: 300-399, never used for tuning or training
+LAST_TEST_SEED = 399
+
+
+def mission_for(kind, world_file, distance):
+    """(east, north) goal of the mission in a generated world, or None."""
+    if kind == 'clutter':
+        import yaml
+        with open(world_file) as f:
+            goal = yaml.safe_load(f).get('goal')
+        return None if goal is None else np.array([goal['x'], goal['y']])
+    return free_goal(load_world_view(world_file), distance)
+
+
+def run_kind(kind, count, args, work):
+    """Runs `count` missions of one kind; returns (metrics list, refused seeds)."""
+    runs, refused = [], []
+    seed = FIRST_TEST_SEED
+    while len(runs) < count and seed <= LAST_TEST_SEED:
+        world_file = os.path.join(work, '%s_%d.yaml' % (kind, seed))
+        gen = run(['rosrun', 'andabata_bullet_sim', 'generate_world', '--kind', kind, '--seed',
+                   str(seed), '--out', world_file])
+        if gen.returncode == 2:
+            refused.append(seed)
+            seed += 1
             continue
-        mission_file = os.path.join(work, 'mission_%d.yaml' % seed)
+        if gen.returncode != 0 or not os.path.isfile(world_file):
+            raise RuntimeError('generate_world --kind %s --seed %d failed:\n%s'
+                               % (kind, seed, gen.stdout))
+        goal = mission_for(kind, world_file, args.distance)
+        if goal is None:
+            print('bench_missions: %s seed %d: no free goal, skipped' % (kind, seed),
+                  file=sys.stderr)
+            seed += 1
+            continue
+        mission_file = os.path.join(work, 'mission_%s_%d.yaml' % (kind, seed))
         with open(mission_file, 'w') as f:
             f.write('waypoints:\n  - {east: %.2f, north: %.2f}\n' % tuple(goal))
-        out = os.path.join(work, 'seed_%d' % seed)
+        out = os.path.join(work, '%s_seed_%d' % (kind, seed))
         if args.reuse and os.path.isfile(os.path.join(out, 'mission_log.npz')):
             from andabata_bringup import report
             report.main([out, '--world', world_file])
@@ -90,28 +106,63 @@ def main(argv=None):
             res = run(['rosrun', 'andabata_bringup', 'run_mission', '--no-progress', '--world',
                        world_file, '--mission', mission_file, '--seed', str(seed), '--rtf', '0',
                        '--sync', '--keep-going', '--out', out])
+        seed += 1
         try:
             with open(os.path.join(out, 'metrics.json')) as f:
                 m = json.load(f)
         except OSError:
-            print('bench_missions: seed %d: no metrics\n%s'
-                  % (seed, res.stdout[-2000:] if res else ''), file=sys.stderr)
-            continue
+            # A run without metrics counts as a failure, not as a skipped world.
+            print('bench_missions: %s seed %d: no metrics\n%s'
+                  % (kind, seed - 1, res.stdout[-2000:] if res else ''), file=sys.stderr)
+            m = {'success': False, 'reason': 'no metrics', 'collisions': 0,
+                 'path_length_m': 0.0, 'path_length_ratio': None, 'rtf': None}
+        m['seed'] = seed - 1
         runs.append(m)
-        print('bench_missions: seed %d: %s (%s), %.1f m, ratio %.2f, %d collisions, rtf %.1f'
-              % (seed, 'reached' if m['success'] else 'FAILED', m['reason'], m['path_length_m'],
-                 m['path_length_ratio'] or float('nan'), m['collisions'], m['rtf'] or 0.0),
-              file=sys.stderr)
-    ok = [m for m in runs if m['success']]
-    rtfs = [m['rtf'] for m in runs if m.get('rtf')]
-    result = {
-        'missions.runs': len(runs),
-        'missions.success_rate': len(ok) / len(runs) if runs else 0.0,
-        'missions.collisions': int(sum(m['collisions'] for m in runs)),
-        'missions.path_length_ratio': float(np.mean([m['path_length_ratio'] for m in ok]))
-        if ok else None,
-        'sim.rtf_closed_loop': float(np.median(rtfs)) if rtfs else None,
-    }
+        print('bench_missions: %s seed %d: %s (%s), %.1f m, ratio %.2f, %d collisions, rtf %.1f'
+              % (kind, seed - 1, 'reached' if m['success'] else 'FAILED', m['reason'],
+                 m['path_length_m'], m['path_length_ratio'] or float('nan'), m['collisions'],
+                 m['rtf'] or 0.0), file=sys.stderr)
+    return runs, refused
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--out', required=True, help='JSON file to write')
+    parser.add_argument('--missions', type=int,
+                        default=int(os.environ.get('BENCH_MISSIONS', '20')),
+                        help='missions of each kind (default: $BENCH_MISSIONS or 20)')
+    parser.add_argument('--kinds', default='natural,clutter', help='comma-separated kinds')
+    parser.add_argument('--distance', type=float, default=20.0,
+                        help='goal distance in natural worlds [m]')
+    parser.add_argument('--work', default=None, help='folder for worlds and reports')
+    parser.add_argument('--reuse', action='store_true',
+                        help='redraw the reports already in --work instead of running again')
+    args = parser.parse_args(argv)
+    work = args.work or tempfile.mkdtemp(prefix='bench_missions_')
+    os.makedirs(work, exist_ok=True)
+    result, rtfs = {}, []
+    for kind in args.kinds.split(','):
+        runs, refused = run_kind(kind, args.missions, args, work)
+        ok = [m for m in runs if m['success']]
+        rtfs += [m['rtf'] for m in runs if m.get('rtf')]
+        prefix = 'missions.' if kind == 'natural' else 'missions.%s_' % kind
+        result[prefix + 'runs'] = len(runs)
+        result[prefix + 'success_rate'] = len(ok) / len(runs) if runs else 0.0
+        result[prefix + 'collisions'] = int(sum(m['collisions'] for m in runs))
+        if kind == 'natural':
+            result['missions.path_length_ratio'] = (
+                float(np.mean([m['path_length_ratio'] for m in ok])) if ok else None)
+        else:
+            result[prefix + 'refused'] = len(refused)
+        result[prefix + 'first_seed'] = FIRST_TEST_SEED
+        print('bench_missions: %s: %d/%d reached; failed seeds: %s; refused: %s'
+              % (kind, len(ok), len(runs), ' '.join(str(m['seed']) for m in runs
+                                                   if not m['success']) or 'none',
+                 ' '.join(map(str, refused)) or 'none'), file=sys.stderr)
+    if 'missions.clutter_collisions' in result and 'missions.collisions' in result:
+        result['missions.natural_collisions'] = result['missions.collisions']
+        result['missions.collisions'] += result['missions.clutter_collisions']
+    result['sim.rtf_closed_loop'] = float(np.median(rtfs)) if rtfs else None
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, 'w') as f:
         json.dump(result, f, indent=2, sort_keys=True)

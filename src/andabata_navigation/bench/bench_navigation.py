@@ -160,7 +160,7 @@ def main():
     result = {
         'navigation.map_ms': median_ms(lambda: builder.build(pts, labels, center), args.repeats),
         'navigation.direction_ms': median_ms(lambda: chooser.choose(
-            grid.labels, goal, heading, prev, grid.heights, grid.obstacles), args.repeats),
+            grid.labels, goal, heading, prev, grid.ground, grid.obstacles), args.repeats),
         'navigation.baseline_map_ms': median_ms(
             lambda: baseline_map(pts, labels, center[:2], radii.tolist(), c['num_sectors']),
             max(5, args.repeats // 20)),

@@ -22,8 +22,8 @@ from andabata_msgs.msg import MotionDirection, NavigationGoal, PolarTraversabili
 from andabata_navigation.cfg import NavigatorConfig
 from andabata_navigation.cloud import CloudError, classified_points
 from andabata_navigation.direction import DirectionChooser
-from andabata_navigation.footprint import (FootprintError, check_footprint, footprint_from_urdf,
-                                           half_width)
+from andabata_navigation.footprint import (FootprintError, check_footprint, circumradius,
+                                           footprint_from_urdf, half_width)
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
 from andabata_navigation.recovery import (REVERSE, TURN, Command, RecoveryChain,
@@ -54,6 +54,7 @@ class ReactiveNavigator:
             float(gp('traversable_fraction')), float(gp('overhang_height')),
             float(gp('step_height')), float(gp('clearance_reach')))
         self.lines_per_sector = int(gp('lines_per_sector'))
+        self.close_turn = float(gp('close_turn'))
         self.chooser = self.make_chooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
                                          gp('footprint_padding'), gp('clearance_reach'),
                                          gp('negative_annuli'), gp('negative_blocked_annuli'),
@@ -98,7 +99,8 @@ class ReactiveNavigator:
             raise ValueError('footprint_padding must be >= 0 m, got %r' % (padding,))
         return DirectionChooser(k1, k2, k3, k4, half_width(self.footprint) + padding, reach,
                                 self.lines_per_sector, negative_annuli,
-                                negative_blocked_annuli, drop_height, self.builder.radii)
+                                negative_blocked_annuli, drop_height, self.builder.radii,
+                                circumradius(self.footprint) + padding, self.close_turn)
 
     def on_reconfigure(self, config, _level):
         with self.lock:
@@ -178,18 +180,19 @@ class ReactiveNavigator:
         if goal is None:
             # Without a goal the map is still evaluated (for display) toward the heading, but
             # the direction is not valid: no goal direction, no motion.
-            choice = self.chooser.choose(grid.labels, heading, heading, previous, grid.heights,
+            choice = self.chooser.choose(grid.labels, heading, heading, previous, grid.ground,
                                          grid.obstacles)
             valid, mode, direction, step = False, MotionDirection.DRIVE, choice.direction, ''
         else:
-            choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.heights,
+            choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.ground,
                                          grid.obstacles, cmd.goal_weight, cmd.exclude_side)
             cmd = self.recovery.update(now.to_sec(), pos.x, pos.y, heading, goal,
                                        self.goal.distance, self.goal.waypoint_index,
-                                       choice.valid, choice.direction)
+                                       choice.valid, choice.direction,
+                                       not self.chooser.tight(grid.obstacles))
             if cmd.goal_weight != self.command.goal_weight or \
                     cmd.exclude_side != self.command.exclude_side:
-                choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.heights,
+                choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.ground,
                                              grid.obstacles, cmd.goal_weight, cmd.exclude_side)
             if cmd.step != self.command.step or cmd.unreachable != self.command.unreachable:
                 why = [h[1] for h in self.recovery.history[-3:] if h[1] != 'step']

@@ -15,18 +15,21 @@ Admissibility (ours; the paper has none), from the robot's footprint as in costm
 is blocked when an obstacle point (PolarMapBuilder: nontraversable points standing above their
 ground, plus the near edge of drop-off cells) lies in the corridor the footprint sweeps along
 it, i.e. ahead of the robot (within `reach`) and closer to the line than the footprint's half
-width + padding; a point nearer than that half width blocks every line within 90 deg of it
-(turning toward it would swing the robot into it). A sector is blocked when all its lines are.
+width + padding; a point nearer than that half width blocks every line within 90 deg of it,
+and a point within the circle the footprint sweeps turning in place (circumradius + padding)
+leaves only the lines within `close_turn` of the heading (the robot drives on past it). A sector is blocked when all its lines are.
 Negative obstacles (ours): a *drop* cell is an EMPTY cell in the innermost `negative_annuli`
 annuli that directly follows a green cell of its sector and whose first non-empty cell beyond
 is red or grey (a ditch's far wall; nothing or green ground beyond is a gap or blind spot of
-the scan), or a non-empty cell whose mean point height lies more than `drop_height` below the
-cell before it (the floor of a ditch seen from close by is flat, hence green). A drop stops
+the scan), or a cell whose ground (mean height of its traversable points) lies more than
+`drop_height` below the ground of the cell before it (the floor of a ditch seen from close by
+is flat, hence green). A drop stops
 n(i) like red; a drop within `negative_blocked_annuli` annuli adds the inner edge of the green
 cell before it to the obstacle points.
 When every line is blocked there is no valid direction (the recovery chain takes over). A map
 with no points at all blocks nothing: every sector is admissible with n = 0 and the goal decides.
 """
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -161,10 +164,13 @@ class DirectionChooser:
 
     def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, half_width=0.0, reach=0.0,
                  lines_per_sector=1, negative_annuli=0, negative_blocked_annuli=0,
-                 drop_height=float('inf'), radii=None):
+                 drop_height=float('inf'), radii=None, turn_radius=0.0,
+                 close_turn=math.pi / 4):
         """half_width: footprint half width + padding [m]; reach: how far ahead obstacle
         points block a line [m] (0 = no footprint rule); radii: the map's radii [m] (for
-        drops)."""
+        drops); turn_radius: footprint circumradius + padding [m]: with an obstacle point that
+        close, turning in place would swing a corner into it, so only lines within close_turn
+        [rad] of the heading stay admissible."""
         if k3 <= 0.0 or k4 < 0.0 or k1 < 0.0 or k2 < 0.0:
             raise ValueError('gains must satisfy k1, k2, k4 >= 0 and k3 > 0 (got %r, %r, %r, %r)'
                              % (k1, k2, k3, k4))
@@ -179,6 +185,10 @@ class DirectionChooser:
                              % (half_width, reach))
         if negative_blocked_annuli > 0 and radii is None:
             raise ValueError('negative_blocked_annuli needs the map radii')
+        if not (turn_radius >= 0.0 and 0.0 < close_turn <= math.pi):
+            raise ValueError('turn_radius must be >= 0 m and close_turn in (0, pi] rad, got '
+                             '%r, %r' % (turn_radius, close_turn))
+        self.turn_radius, self.close_turn = float(turn_radius), float(close_turn)
         self.radii = None if radii is None else np.asarray(radii, dtype=float)
         self.half_width, self.reach = float(half_width), float(reach)
         self.lines_per_sector = int(lines_per_sector)
@@ -187,11 +197,19 @@ class DirectionChooser:
         self.negative_blocked_annuli = int(negative_blocked_annuli)
         self.k1, self.k2, self.k3, self.k4 = float(k1), float(k2), float(k3), float(k4)
 
+    def tight(self, obstacles):
+        """Whether an obstacle point lies within turn_radius (no turning in place)."""
+        pts = np.asarray(obstacles, dtype=float).reshape(-1, 2)
+        return bool(self.turn_radius > 0.0 and pts.size and
+                    np.min(pts[:, 0] ** 2 + pts[:, 1] ** 2) < self.turn_radius ** 2)
+
     def choose(self, labels, goal, heading, previous, heights=None, obstacles=None,
                goal_weight=1.0, exclude_side=0):
         """Direction on a map of cell labels (num_sectors, num_annuli); angles in rad.
 
-        heights: optional mean point height per cell [m] for the drop-off rule; obstacles:
+        heights: optional mean height of each cell's ground (traversable points) [m] for the
+        drop-off rule (all points would make a cell holding a trunk and its canopy a cliff
+        top); obstacles:
         optional (N, 2) obstacle points relative to the centre [m] (PolarMap.obstacles);
         goal_weight: factor on |Delta| in G (< 1 widens it: the recovery chain lets the
         robot stray farther from the goal direction); exclude_side: +1 blocks the lines left
@@ -211,8 +229,10 @@ class DirectionChooser:
             pts = [np.zeros((0, 2))] if obstacles is None else [np.asarray(obstacles, float)]
             if self.negative_blocked_annuli > 0:
                 pts.append(drop_points(drop, self.radii, self.negative_blocked_annuli))
-            blocked_l = blocked_lines(np.concatenate(pts), lines.size, self.half_width,
-                                      self.reach)
+            pts = np.concatenate(pts)
+            blocked_l = blocked_lines(pts, lines.size, self.half_width, self.reach)
+            if self.tight(pts):
+                blocked_l |= np.abs(wrap_angle(lines - heading)) > self.close_turn
         if exclude_side:
             blocked_l = blocked_l | (np.sign(wrap_angle(lines - goal)) == np.sign(exclude_side))
         j_lines = np.where(blocked_l, np.inf, g_lines / np.repeat(t, k))

@@ -39,6 +39,7 @@ class PolarMap:
     traversable_counts: np.ndarray
     nontraversable_counts: np.ndarray
     heights: np.ndarray = None   # mean z of each cell's classified points [m], NaN if none/2D
+    ground: np.ndarray = None    # mean z of each cell's traversable points [m], NaN if none/2D
     obstacles: np.ndarray = None  # (N, 2) obstacle points (x, y) relative to the centre [m]
 
     @property
@@ -184,7 +185,7 @@ class PolarMapBuilder:
             in_unseen[in_unseen] = unseen[old.cells[in_unseen]]
             obstacles = np.concatenate([obstacles, self._obstacles(old, ground, center,
                                                                    in_unseen)])
-        return PolarMap(heights=heights.reshape(shape), obstacles=obstacles,
+        return PolarMap(heights=heights.reshape(shape), obstacles=obstacles, ground=ground,
                         center=tuple(float(c) for c in center), radii=self.radii.copy(),
                         labels=self.label_cells(total, trav, nontrav).reshape(shape),
                         point_counts=total.reshape(shape),

@@ -109,17 +109,21 @@ class RecoveryChain:
         self.best = None                # best goal distance since the chain started
         self.waypoint = None
         self.blocked_since = None
-        self.path = deque()             # (t, x, y) at most one per 0.2 m
+        self.path = deque()             # (t, x, y) every 0.2 m: evidence of troubles
+        self.trail = deque(maxlen=500)  # (t, x, y) every 0.2 m: the way it came, for back_up
         self.sides = deque()            # (t, side) of the chosen direction vs the goal
         self.flips = deque()            # times of side swaps
         self.progress_at = None         # (t, distance) of the last progress
         self.history = []               # (t, trouble, step) for the log and the reason
         self._since_start = None        # [s] start of the window the stuck test may look at
+        self.can_turn = True            # nothing within the footprint's turning circle
 
     # --- detection --------------------------------------------------------------------
     def _record(self, t, x, y):
         if not self.path or math.hypot(x - self.path[-1][1], y - self.path[-1][2]) > 0.2:
             self.path.append((t, x, y))
+        if not self.trail or math.hypot(x - self.trail[-1][1], y - self.trail[-1][2]) > 0.2:
+            self.trail.append((t, x, y))
         while len(self.path) > 2000:
             self.path.popleft()
 
@@ -158,10 +162,13 @@ class RecoveryChain:
         return False
 
     # --- the chain ----------------------------------------------------------------------
-    def update(self, t, x, y, heading, goal, distance, waypoint, valid, direction):
+    def update(self, t, x, y, heading, goal, distance, waypoint, valid, direction,
+               can_turn=True):
         """One map at sim time t [s]: position (x, y) [m] and heading [rad] from odom, goal
         direction [rad] and distance [m] (NaN if unknown), waypoint index, and the chooser's
-        result (valid, direction [rad]) under the last command. Returns the Command."""
+        result (valid, direction [rad]) under the last command; can_turn: nothing within the
+        footprint's turning circle (else rescan is skipped). Returns the Command."""
+        self.can_turn = can_turn
         if self.unreachable:
             return Command(unreachable=self.unreachable)
         if self._since_start is None:
@@ -191,6 +198,7 @@ class RecoveryChain:
             if cmd is None:                 # the step ended: watch afresh from here
                 self._since_start = t
                 self.flips.clear()
+                self._forget_path()
         else:
             cmd = None
         trouble = self._trouble(t, x, y, valid)
@@ -200,7 +208,15 @@ class RecoveryChain:
         self.blocked_since = None
         self.flips.clear()
         self._since_start = t
-        return self._next_step(t, x, y, heading, goal, trouble)
+        cmd = self._next_step(t, x, y, heading, goal, trouble)
+        self._forget_path()   # the next trouble needs new evidence (back_up took its target)
+        return cmd
+
+    def _forget_path(self):
+        if self.path:
+            last = self.path[-1]
+            self.path.clear()
+            self.path.append(last)
 
     def _trouble(self, t, x, y, valid):
         if not valid:
@@ -228,6 +244,9 @@ class RecoveryChain:
                                 % (trouble, steps))
             return Command(unreachable=self.unreachable)
         self.step = STEPS[self.step_index]
+        if self.step == 'rescan' and not self.can_turn:
+            self.history.append((t, 'skipped: an obstacle within the turning circle', 'rescan'))
+            return self._next_step(t, x, y, heading, goal, trouble)
         self.step_start = t
         self.path_at_start = len(self.path)
         side = self._tried_side()
@@ -251,7 +270,7 @@ class RecoveryChain:
     def _point_behind(self, x, y):
         """The position on its path back_up_distance behind (the oldest if shorter)."""
         far = None
-        for _, px, py in reversed(self.path):
+        for _, px, py in reversed(self.trail):
             far = (px, py)
             if math.hypot(px - x, py - y) >= self.p.back_up_distance:
                 break

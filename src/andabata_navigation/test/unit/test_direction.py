@@ -285,3 +285,16 @@ def test_all_blocked_gives_no_valid_direction(nav_chooser):
                    for a in np.linspace(0, 2 * math.pi, 24, endpoint=False)])
     c = nav_chooser.choose(np.full((S, A), G), 0.3, 0.0, 0.0, obstacles=ring)
     assert not c.valid and c.sector == -1 and np.all(np.isinf(c.j))
+
+
+def test_obstacle_within_the_turning_circle_forbids_sharp_turns(nav_config):
+    c = nav_config['reactive_navigator']
+    ch = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], 0.36, c['clearance_reach'], 8,
+                          turn_radius=0.5, close_turn=c['close_turn'])
+    trunk = posts((0.28, -0.48, 0.1))     # right front, inside the circle the corners sweep
+    # the goal lies behind: without the rule it would turn in place into the trunk
+    free = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], 0.36, c['clearance_reach'], 8)
+    assert abs(free.choose(np.full((S, A), G), 3.0, 0.0, 0.0, obstacles=trunk).direction) > 1.0
+    chc = ch.choose(np.full((S, A), G), 3.0, 0.0, 0.0, obstacles=trunk)
+    assert chc.valid and abs(chc.direction) <= c['close_turn']
+    assert ch.tight(trunk) and not ch.tight(posts((1.0, 0.0, 0.1)))

@@ -135,3 +135,12 @@ def test_other_side_and_wide_goal_commands(params):
     wides = [c for _, c in cmds if c.step == 'wide_goal']
     assert others and others[0].exclude_side == 1 and others[0].mode == DRIVE
     assert wides and wides[0].goal_weight == pytest.approx(params.wide_goal_weight)
+
+
+def test_rescan_is_skipped_when_turning_in_place_would_hit_something(params):
+    chain = RecoveryChain(params)
+    run(chain, 0.0, 10.0, lambda t: (0.3 * t, 0.0, 0.0), distance=20.0)
+    c = chain.update(11.0, 3.0, 0.0, 0.0, 0.0, 20.0, 0, False, 0.0, can_turn=False)
+    c = chain.update(12.5, 3.0, 0.0, 0.0, 0.0, 20.0, 0, False, 0.0, can_turn=False)
+    assert c.step == 'back_up' and c.mode == REVERSE
+    assert any('skipped' in h[1] for h in chain.history)
