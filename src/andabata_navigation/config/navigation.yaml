@@ -51,6 +51,8 @@ reactive_navigator:
     stuck_distance: 0.5         # [m]
     oscillation_window: 20.0    # [s] this many side swaps of the direction vs the goal within
     oscillation_flips: 6        # [-]     the window -> oscillating
+    oscillation_angle: 0.35     # [rad] ... counting only directions this far off the goal
+    rounds: 2                   # [-] passes through the steps below before unreachable
     loop_radius: 1.0            # [m] back within this of where it was loop_time before -> loop
     loop_time: 40.0             # [s]
     progress_distance: 1.5      # [m] goal distance this far below its best -> progress, chain reset

@@ -4,8 +4,8 @@ A `RecoveryChain` watches the navigator once per map (sim time, odom position, t
 goal) and detects four troubles:
   * blocked: no admissible line for `blocked_time` (the robot would stand still);
   * stuck: it moved less than `stuck_distance` within `stuck_window` while driving;
-  * oscillation: the chosen direction swapped sides of the goal direction `oscillation_flips`
-    times within `oscillation_window` without progress;
+  * oscillation: the chosen direction, more than `oscillation_angle` off the goal direction,
+    swapped sides of it `oscillation_flips` times within `oscillation_window`;
   * loop: it came back within `loop_radius` of where it was at least `loop_time` before
     without progress toward the goal since then.
 Each trouble starts (or advances) the chain of steps, each with its own sim-time budget:
@@ -17,7 +17,8 @@ Each trouble starts (or advances) the chain of steps, each with its own sim-time
     away from the goal direction become acceptable).
 After a step the robot drives normally again; progress (the goal distance `progress_distance`
 below its best since the chain started, or a new waypoint) resets the chain. A trouble after
-the last step exhausts it: `unreachable: <what happened>`, and the mission is aborted.
+the last step of the last of `rounds` passes exhausts it: `unreachable: <what happened>`, and
+the mission is aborted.
 """
 import math
 from collections import deque
@@ -38,6 +39,8 @@ class RecoveryParams:
     stuck_distance: float = 0.5        # [m]
     oscillation_window: float = 20.0   # [s]
     oscillation_flips: int = 6         # [-]
+    oscillation_angle: float = 0.35    # [rad] only directions this far off the goal count
+    rounds: int = 2                    # [-] passes through the steps before unreachable
     loop_radius: float = 1.0           # [m]
     loop_time: float = 40.0            # [s]
     progress_distance: float = 1.5     # [m]
@@ -63,6 +66,11 @@ class RecoveryParams:
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0.0):
                 raise ValueError('recovery %s must be > 0, got %r' % (name, v))
+        if not (isinstance(self.rounds, int) and self.rounds >= 1):
+            raise ValueError('recovery rounds must be an integer >= 1, got %r' % (self.rounds,))
+        if not (math.isfinite(self.oscillation_angle) and 0.0 <= self.oscillation_angle < math.pi):
+            raise ValueError('recovery oscillation_angle must lie in [0, pi) rad, got %r'
+                             % (self.oscillation_angle,))
         if not (isinstance(self.oscillation_flips, int) and self.oscillation_flips >= 2):
             raise ValueError('recovery oscillation_flips must be an integer >= 2, got %r'
                              % (self.oscillation_flips,))
@@ -181,8 +189,9 @@ class RecoveryChain:
             self.path.clear()
             self._since_start = t
         self._record(t, x, y)
-        if valid and self.step is None:
-            side = 1 if _wrap(direction - goal) > 0 else -1
+        off = _wrap(direction - goal)
+        if valid and self.step is None and abs(off) > self.p.oscillation_angle:
+            side = 1 if off > 0 else -1
             if self.sides and self.sides[-1][1] != side:
                 self.flips.append(t)
             self.sides.append((t, side))
@@ -238,12 +247,12 @@ class RecoveryChain:
 
     def _next_step(self, t, x, y, heading, goal, trouble):
         self.step_index += 1
-        if self.step_index >= len(STEPS):
+        if self.step_index >= len(STEPS) * self.p.rounds:
             steps = ', '.join(STEPS)
-            self.unreachable = ('unreachable: %s after the recovery chain (%s) without progress'
-                                % (trouble, steps))
+            self.unreachable = ('unreachable: %s after the recovery chain (%s, %d x) without '
+                                'progress' % (trouble, steps, self.p.rounds))
             return Command(unreachable=self.unreachable)
-        self.step = STEPS[self.step_index]
+        self.step = STEPS[self.step_index % len(STEPS)]
         if self.step == 'rescan' and not self.can_turn:
             self.history.append((t, 'skipped: an obstacle within the turning circle', 'rescan'))
             return self._next_step(t, x, y, heading, goal, trouble)

@@ -54,7 +54,10 @@ def test_blocked_robot_turns_within_the_first_step_and_never_stands_still(params
     assert first <= params.blocked_time + 0.5
     steps = [c.step for _, c in cmds if c.step]
     order = [s for k, s in enumerate(steps) if k == 0 or steps[k - 1] != s]
-    assert order[0] == 'rescan' and order == [s for s in STEPS if s in order]
+    assert order[0] == 'rescan'
+    chain_steps = iter(list(STEPS) * params.rounds)   # in chain order, some may be skipped
+    assert all(any(s == c for c in chain_steps) for s in order)
+    assert order.count('rescan') == params.rounds
     # ... and a robot without progress ends with a clear reason once the chain is spent
     last = cmds[-1][1]
     assert last.unreachable.startswith('unreachable: ') and 'recovery chain' in last.unreachable
@@ -104,6 +107,10 @@ def test_stuck_oscillation_and_loop_are_detected(params):
     chain = RecoveryChain(params)
     run(chain, 0.0, 15.0, lambda t: (0.3 * t, 0.0, 0.0),
         direction=lambda t: 0.5 if int(t) % 2 else -0.5)
+    # small swaps around the goal line (driving straight at it) are no oscillation
+    calm = RecoveryChain(params)
+    run(calm, 0.0, 15.0, lambda t: (0.3 * t, 0.0, 0.0), direction=lambda t: 0.1 if int(t) % 2 else -0.1)
+    assert not calm.history
     assert any('oscillating' in h[1] for h in chain.history)
     # loop: a circle of 10 m circumference driven at 0.3 m/s, no progress
     chain = RecoveryChain(params)
