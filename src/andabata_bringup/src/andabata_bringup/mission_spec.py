@@ -91,6 +91,21 @@ def load_mission(path, datum=None, default_radius=3.0, default_speed=0.3):
     return np.array(points, dtype=float), radius, speed, start
 
 
+def check_waypoints_in_world(waypoints, world, path='mission'):
+    """A waypoint outside the world's extent or inside a solid obstacle (a rock, a trunk, a
+    box ...: world_view's hazards) can never be reached: InputError naming it."""
+    xmin, xmax, ymin, ymax = world.extent
+    from andabata_bringup.world_view import points_in_polygon
+    for k, (east, north) in enumerate(np.asarray(waypoints, dtype=float), start=1):
+        what = '%s: waypoint %d (%.2f, %.2f)' % (path, k, east, north)
+        if not (xmin <= east <= xmax and ymin <= north <= ymax):
+            raise InputError('%s is outside the world (east %g..%g, north %g..%g m)'
+                             % (what, xmin, xmax, ymin, ymax))
+        for o in world.hazards():
+            if o.cls != 'ditch' and points_in_polygon(np.array([[east, north]]), o.polygon)[0]:
+                raise InputError('%s lies inside an obstacle (%s)' % (what, o.cls))
+
+
 def check_rtf(value):
     try:
         rtf = float(value)

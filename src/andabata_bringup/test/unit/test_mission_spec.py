@@ -91,3 +91,15 @@ def test_launch_arguments(tmp_path):
         mission_spec.check_launch_args(['world:=a'], declared, ('world',))
     with pytest.raises(InputError, match='name:=value'):
         mission_spec.check_launch_args(['record'], declared, ())
+
+
+def test_waypoint_outside_the_world_or_inside_an_obstacle_is_refused():
+    from andabata_bringup.world_view import Obstacle, WorldView, circle
+    world = WorldView(extent=(-20.0, 20.0, -15.0, 15.0),
+                      obstacles=[Obstacle('rock', circle(5.0, 0.0, 1.0)),
+                                 Obstacle('puddle', circle(-5.0, 0.0, 1.0))])
+    mission_spec.check_waypoints_in_world(np.array([[0.0, 0.0], [-5.0, 0.0]]), world, 'm.yaml')
+    with pytest.raises(InputError, match=r'waypoint 2 \(25.00, 0.00\) is outside the world'):
+        mission_spec.check_waypoints_in_world(np.array([[0.0, 0.0], [25.0, 0.0]]), world)
+    with pytest.raises(InputError, match=r'm.yaml: waypoint 1 .* inside an obstacle \(rock\)'):
+        mission_spec.check_waypoints_in_world(np.array([[5.2, 0.1]]), world, 'm.yaml')
