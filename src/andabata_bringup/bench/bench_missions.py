@@ -14,7 +14,9 @@ synchronous mode as fast as the machine allows. Writes one flat JSON object:
 missions.success_rate (natural), missions.clutter_success_rate, missions.collisions (total of
 both), missions.clutter_collisions, missions.path_length_ratio (mean travelled / straight line
 over successful natural missions), missions.runs, missions.clutter_runs,
-missions.clutter_refused, and sim.rtf_closed_loop (median real-time factor of all runs).
+missions.clutter_refused, missions.scenarios_passed / missions.scenarios_total (the paper's
+failures as test worlds: canopy, low bough, goal behind tall grass; reached without contact),
+and sim.rtf_closed_loop (median real-time factor of all runs).
 """
 import argparse
 import json
@@ -125,6 +127,34 @@ def run_kind(kind, count, args, work):
     return runs, refused
 
 
+# The paper's failures as test worlds (test/*_mission.test): world, mission; each passes when
+# the goal is reached without contact.
+SCENARIOS = (('overhang.yaml', 'straight_25m.yaml'), ('bough.yaml', 'straight_25m.yaml'),
+             ('tall_grass.yaml', 'behind_grass.yaml'))
+
+
+def run_scenarios(work):
+    """(passed, total) of the scenario missions."""
+    import rospkg
+    test = os.path.join(rospkg.RosPack().get_path('andabata_bringup'), 'test')
+    passed = 0
+    for world, mission in SCENARIOS:
+        out = os.path.join(work, 'scenario_' + world.split('.')[0])
+        run(['rosrun', 'andabata_bringup', 'run_mission', '--no-progress', '--world',
+             os.path.join(test, 'worlds', world), '--mission',
+             os.path.join(test, 'missions', mission), '--rtf', '0', '--sync', '--out', out])
+        try:
+            with open(os.path.join(out, 'metrics.json')) as f:
+                m = json.load(f)
+        except OSError:
+            m = {'success': False, 'reason': 'no metrics', 'collisions': 0}
+        ok = m['success'] and m['collisions'] == 0
+        passed += ok
+        print('bench_missions: scenario %s: %s (%s)' % (world, 'passed' if ok else 'FAILED',
+                                                       m['reason']), file=sys.stderr)
+    return passed, len(SCENARIOS)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--out', required=True, help='JSON file to write')
@@ -135,6 +165,8 @@ def main(argv=None):
     parser.add_argument('--distance', type=float, default=20.0,
                         help='goal distance in natural worlds [m]')
     parser.add_argument('--work', default=None, help='folder for worlds and reports')
+    parser.add_argument('--no-scenarios', action='store_true',
+                        help='leave out the scenario worlds of test/worlds')
     parser.add_argument('--reuse', action='store_true',
                         help='redraw the reports already in --work instead of running again')
     args = parser.parse_args(argv)
@@ -162,6 +194,9 @@ def main(argv=None):
     if 'missions.clutter_collisions' in result and 'missions.collisions' in result:
         result['missions.natural_collisions'] = result['missions.collisions']
         result['missions.collisions'] += result['missions.clutter_collisions']
+    if not args.no_scenarios:
+        result['missions.scenarios_passed'], result['missions.scenarios_total'] = \
+            run_scenarios(work)
     result['sim.rtf_closed_loop'] = float(np.median(rtfs)) if rtfs else None
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, 'w') as f:

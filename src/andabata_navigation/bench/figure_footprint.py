@@ -71,8 +71,9 @@ def main():
                 for a in range(3):
                     if grid.labels[s, a] == 2:
                         th = np.linspace(s, s + 1, 8) * grid.sector_width
-                        xs = np.concatenate([radii[a] * np.cos(th), radii[a + 1] * np.cos(th[::-1])])
-                        ys = np.concatenate([radii[a] * np.sin(th), radii[a + 1] * np.sin(th[::-1])])
+                        ring = np.concatenate([np.full(8, radii[a]), np.full(8, radii[a + 1])])
+                        th = np.concatenate([th, th[::-1]])
+                        xs, ys = ring * np.cos(th), ring * np.sin(th)
                         ax.fill(xs, ys, color='red', alpha=0.3, lw=0)
         lines = sector_centres(grid.num_sectors * k)
         free = ~blocked_lines(grid.obstacles, lines.size, width, c['clearance_reach'])

@@ -16,7 +16,7 @@ SOLID = ('rock', 'tree', 'grass', 'fence', 'barrier', 'box', 'cylinder', 'ditch'
 
 
 class Grid:
-    """Occupancy of a world's extent at `res` [m]; cell (j, i) centred at (x0 + i res, y0 + j res)."""
+    """Occupancy of a world's extent at `res` [m]; cell (j, i) at (x0 + i res, y0 + j res)."""
 
     def __init__(self, extent, res):
         self.res = float(res)

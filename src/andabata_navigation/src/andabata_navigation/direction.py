@@ -17,7 +17,8 @@ ground, plus the near edge of drop-off cells) lies in the corridor the footprint
 it, i.e. ahead of the robot (within `reach`) and closer to the line than the footprint's half
 width + padding; a point nearer than that half width blocks every line within 90 deg of it,
 and a point within the circle the footprint sweeps turning in place (circumradius + padding)
-leaves only the lines within `close_turn` of the heading (the robot drives on past it). A sector is blocked when all its lines are.
+leaves only the lines within `close_turn` of the heading (the robot drives on past it).
+A sector is blocked when all its lines are.
 Negative obstacles (ours): a *drop* cell is an EMPTY cell in the innermost `negative_annuli`
 annuli that directly follows a green cell of its sector and whose first non-empty cell beyond
 is red or grey (a ditch's far wall; nothing or green ground beyond is a gap or blind spot of

@@ -1,6 +1,5 @@
 """The recovery chain: detection of troubles, steps with budgets, unreachable (no ROS)."""
 import math
-import os
 
 import pytest
 
@@ -109,7 +108,8 @@ def test_stuck_oscillation_and_loop_are_detected(params):
         direction=lambda t: 0.5 if int(t) % 2 else -0.5)
     # small swaps around the goal line (driving straight at it) are no oscillation
     calm = RecoveryChain(params)
-    run(calm, 0.0, 15.0, lambda t: (0.3 * t, 0.0, 0.0), direction=lambda t: 0.1 if int(t) % 2 else -0.1)
+    run(calm, 0.0, 15.0, lambda t: (0.3 * t, 0.0, 0.0),
+        direction=lambda t: 0.1 if int(t) % 2 else -0.1)
     assert not calm.history
     assert any('oscillating' in h[1] for h in chain.history)
     # loop: a circle of 10 m circumference driven at 0.3 m/s, no progress
