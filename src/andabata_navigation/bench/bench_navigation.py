@@ -3,7 +3,7 @@
   .venv/bin/python3 src/andabata_navigation/bench/bench_navigation.py --out FILE
 
 Writes one flat JSON object: navigation.map_ms (cells and obstacle points),
-navigation.direction_ms (footprint rule over 256 lines, J = G / T; medians, vectorised core)
+navigation.direction_ms (footprint rule over 512 lines, J = G / T; medians, vectorised core)
 and, measured in the same run, navigation.baseline_map_ms and
 navigation.baseline_direction_ms (straightforward per-point / per-cell Python loops);
 navigation.parse_ms is the PointCloud2 -> numpy conversion the node does first.

@@ -5,7 +5,7 @@
 A wall of posts 2 m ahead with one gap 0.15 m wider than Andabata's footprint (0.66 m, from
 the URDF), the goal straight ahead. Left: the paper's cells and its 32 centre lines; a centre
 line whose corridor (footprint half width + padding) is clear would be the only way through,
-and none is. Right: the 256 candidate lines of the footprint rule; the admissible ones (green)
+and none is. Right: the 512 candidate lines of the footprint rule; the admissible ones (green)
 pass the gap, the chosen one is drawn thick.
 """
 import argparse

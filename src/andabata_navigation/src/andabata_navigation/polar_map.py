@@ -72,13 +72,15 @@ class _Scan:
         self.r2 = self.dx * self.dx + self.dy * self.dy
         self.cells = builder.cell_index_of(self.dx, self.dy, self.r2)
         self.labels = lab
-        self.z = pts[:, 2].astype(float) if pts.shape[1] >= 3 else None
+        self.z = pts[:, 2].astype(float, copy=False) if pts.shape[1] >= 3 else None
         n_cells = builder.num_sectors * builder.num_annuli
         # Unmapped points and labels other than TRAVERSABLE/NONTRAVERSABLE/INDEFINITE go to a
         # dummy cell 0 / label column NONE, dropped afterwards: no boolean indexing, which
         # costs more than the bincounts themselves.
         slot = self.cells + 1
-        lab = np.where(lab <= _MAX_LABEL, lab, POINT_NONE).astype(np.int64)
+        lab = lab.astype(np.int64)
+        if lab.size and (lab.max() > _MAX_LABEL or lab.min() < 0):
+            lab[(lab > _MAX_LABEL) | (lab < 0)] = POINT_NONE
         classified = lab >= _MIN_LABEL
         self.hist = np.bincount(slot * _NUM_LABELS + lab, minlength=(n_cells + 1) * _NUM_LABELS
                                 ).reshape(n_cells + 1, _NUM_LABELS)[1:]
