@@ -29,7 +29,7 @@ reactive_navigator:
   footprint_padding: 0.05       # [m] (live) added to the footprint's half width for the corridor
   clearance_reach: 2.5          # [m] (live) obstacle points closer than this block the lines whose
                                 #     swept corridor (footprint half width + padding) they touch
-  close_turn: 0.785             # [rad] with an obstacle point within the footprint's turning circle
+  close_turn: 0.35              # [rad] with an obstacle point within the footprint's turning circle
                                 #     (circumradius + padding) only lines this close to the heading
   lines_per_sector: 16          # [-] candidate lines per sector (1 = the paper's centre lines)
   step_height: 0.2              # [m] (live) a nontraversable point this high above its cell's ground
