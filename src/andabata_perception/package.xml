@@ -16,8 +16,6 @@
   <depend>pcl_conversions</depend>
   <depend>eigen</depend>
   <build_depend>libnanoflann-dev</build_depend>
-  <depend>libpcl-all-dev</depend>
-  <depend>pcl_conversions</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
