@@ -59,7 +59,8 @@ class AssemblerCheck(unittest.TestCase):
         for cloud in clouds:
             self.assertEqual(cloud.header.frame_id, 'odom')
             points = cloud_to_array(cloud, required=['x', 'y', 'z'])
-            self.assertGreater(points.shape[0], rospy.get_param('~min_points', 10000))  # 40 scans x ~540 returns
+            # >= min_scans (20) 2D scans of 250-540 ground returns (scans lost to TF at start-up)
+            self.assertGreater(points.shape[0], rospy.get_param('~min_points', 5000))
             self.assertLess(np.abs(points['z']).max(), 0.05)
             self.assertTrue(np.isfinite(points['x']).all())
             if rospy.get_param('~expect_labels'):
