@@ -57,6 +57,7 @@ catkin_install_python(PROGRAMS
   nodes/training_driver_node.py
   nodes/training_recorder_node.py
   nodes/traversability_classifier_node.py
+  scripts/no_return_survey.py
   scripts/train_model.py
   test/rostest/assembler_check.py
   test/rostest/no_model_check.py
