@@ -38,4 +38,4 @@ traversability_classifier:
   model: models/traversability_forest.pkl.gz  # relative to the package
   training_data: data/training_data.npz       # refits the model if scikit-learn's version differs
   n_jobs: 1                  # threads for the trees' predictions (2 cost more than they save: sizing table)
-  no_return_wait: 0.5        # s of wall time a classified cloud waits for points/no_return of its stamp (sent before points/levelled, so normally there already), then goes out without
+  no_return_wait: 0.5        # s of wall time a classified cloud waits for points/no_return of its stamp (sent right after points/levelled, so normally there already), then goes out without

@@ -60,9 +60,9 @@ def no_return_points(points):
 class NoReturnMerger(object):
     """Appends the no-return points of the same stamp to each classified cloud.
 
-    The scan assembler publishes points/no_return (possibly empty) just before points/levelled
+    The scan assembler publishes points/no_return (possibly empty) right after points/levelled
     of the same half turn, so the no-return cloud is normally here before the classified cloud
-    it belongs to. A classified cloud is released
+    it belongs to (features take longer than the no-return regions). A classified cloud is released
     - at once with its no-return points when they are here (appended after the classified
       points, whose order stays that of points/features),
     - at once as it is when a no-return cloud of a later stamp has already arrived (its own was

@@ -142,18 +142,25 @@ NoReturnRegions findNoReturnRegions(const HalfTurnAssembly& turn, const NoReturn
   const LaserScanData& layout = turn.layout();
   const double max_rise = -std::sin(params.min_depression);  // direction z must be below this
   const double max_slope = std::tan(params.max_ground_slope);
-  std::vector<Eigen::Vector3d> dirs(cols), origins(cols);
+  std::vector<Eigen::Vector3d> dirs(cols), origins(cols), in_sensor(cols);
+  for (int c = 0; c < cols; ++c)
+  {
+    const double angle = layout.angle_min + c * layout.angle_increment;
+    in_sensor[c] = Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+  }
   GroundLine line(params.fit_length, params.min_fit_points);
   for (int r = 0; r < rows; ++r)
   {
+    // The beam directions of one 2D scan turn by ~0.02 rad from its first to its last beam:
+    // blending the two rotated directions (and normalising) is the slerp to ~1e-4 rad, at a
+    // fraction of its cost (this loop sees every pixel).
     const RowPose& pose = turn.rowPoses()[r];
-    const Eigen::Quaterniond q_first(pose.first.rotation());
-    const Eigen::Quaterniond q_last(pose.last.rotation());
+    const Eigen::Matrix3d r_first = pose.first.linear();
+    const Eigen::Matrix3d r_last = pose.last.linear();
     for (int c = 0; c < cols; ++c)
     {
       const double t = cols > 1 ? double(c) / (cols - 1) : 0.0;
-      const double angle = layout.angle_min + c * layout.angle_increment;
-      dirs[c] = q_first.slerp(t, q_last) * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+      dirs[c] = ((1.0 - t) * (r_first * in_sensor[c]) + t * (r_last * in_sensor[c])).normalized();
       origins[c] = (1.0 - t) * pose.first.translation() + t * pose.last.translation();
     }
     const float* range = image.ptr<float>(r);

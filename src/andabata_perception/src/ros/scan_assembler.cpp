@@ -79,10 +79,8 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (!bad.empty())
     throw std::runtime_error("scan_assembler: no_return/" + bad + " (config/perception.yaml)");
 
-  // points/no_return goes out before points/levelled of the same half turn, so the classifier
-  // has it by the time the features of that cloud reach it.
-  no_return_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/no_return", 2);
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/levelled", 2);
+  no_return_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/no_return", 2);
   image_pub_ = nh_.advertise<sensor_msgs::Image>("points/range_image", 2);
   scan_sub_ = nh_.subscribe("scan", 400, &ScanAssembler::scanCallback, this);
   joint_sub_ = nh_.subscribe("joint_states", 400, &ScanAssembler::jointCallback, this);
@@ -298,6 +296,20 @@ void ScanAssembler::publishTurn(bool partial_turn)
     header.stamp = turn_stamp_;
     header.frame_id = fixed_frame_;
 
+    sensor_msgs::PointCloud2::Ptr msg(new sensor_msgs::PointCloud2);
+    if (turn_.hasLabels())
+      pcl::toROSMsg(turn_.cloud(), *msg);
+    else
+    {
+      pcl::PointCloud<pcl::PointXYZ> xyz;
+      pcl::copyPointCloud(turn_.cloud(), xyz);
+      pcl::toROSMsg(xyz, *msg);
+    }
+    msg->header = header;
+    cloud_pub_.publish(msg);
+
+    // The no-return regions (a few ms) after the cloud, off the feature extractor's critical
+    // path; the classifier waits for them (no_return_wait) when they come after the features.
     const NoReturnRegions regions = findNoReturnRegions(turn_, no_return_);
     pcl::PointCloud<pcl::PointXYZL> no_return;
     no_return.points.reserve(regions.points.size());
@@ -317,18 +329,6 @@ void ScanAssembler::publishTurn(bool partial_turn)
     pcl::toROSMsg(no_return, *no_return_msg);
     no_return_msg->header = header;
     no_return_pub_.publish(no_return_msg);
-
-    sensor_msgs::PointCloud2::Ptr msg(new sensor_msgs::PointCloud2);
-    if (turn_.hasLabels())
-      pcl::toROSMsg(turn_.cloud(), *msg);
-    else
-    {
-      pcl::PointCloud<pcl::PointXYZ> xyz;
-      pcl::copyPointCloud(turn_.cloud(), xyz);
-      pcl::toROSMsg(xyz, *msg);
-    }
-    msg->header = header;
-    cloud_pub_.publish(msg);
 
     if (image_pub_.getNumSubscribers() > 0)
       image_pub_.publish(cv_bridge::CvImage(header, sensor_msgs::image_encodings::TYPE_32FC1,
