@@ -6,9 +6,10 @@ import andabata_msgs.srv as s
 def test_cell_and_point_labels_are_distinct():
     cells = {m.PolarTraversabilityMap.EMPTY, m.PolarTraversabilityMap.TRAVERSABLE,
              m.PolarTraversabilityMap.NONTRAVERSABLE, m.PolarTraversabilityMap.INDEFINITE}
-    points = {m.PointLabel.TRAVERSABLE, m.PointLabel.NONTRAVERSABLE, m.PointLabel.INDEFINITE}
+    points = {m.PointLabel.TRAVERSABLE, m.PointLabel.NONTRAVERSABLE, m.PointLabel.INDEFINITE,
+              m.PointLabel.NO_RETURN}
     assert len(cells) == 4
-    assert len(points) == 3 and m.PointLabel.NONE not in points
+    assert len(points) == 4 and m.PointLabel.NONE not in points
 
 
 def test_map_round_trip_serialisation():
