@@ -29,7 +29,7 @@ public:
   // setInputCloud returns void up to PCL 1.13 and bool (built or not) later.
   using SetInputResult = decltype(std::declval<Base&>().setInputCloud(std::declval<const PointCloudConstPtr&>()));
 
-  explicit NanoflannSearch(bool sorted = false, int leaf_size = 10)
+  explicit NanoflannSearch(bool sorted = false, int leaf_size = 16)
     : Base("NanoflannSearch", sorted), leaf_size_(leaf_size)
   {
   }
@@ -46,6 +46,7 @@ public:
     tree_.reset();
     points_.xyz.clear();
     mapping_.clear();
+    identity_ = true;
     if (cloud)
     {
       auto add = [&](pcl::index_t i) {
@@ -53,6 +54,7 @@ public:
         if (!pcl::isXYZFinite(p))
           return;
         points_.xyz.insert(points_.xyz.end(), { p.x, p.y, p.z });
+        identity_ = identity_ && i == static_cast<pcl::index_t>(mapping_.size());
         mapping_.push_back(i);
       };
       if (indices)
@@ -85,11 +87,11 @@ public:
     if (!tree_)
       return 0;
     const float query[3] = { point.x, point.y, point.z };
-    std::vector<std::pair<std::uint32_t, float>> found;
+    std::vector<std::pair<pcl::index_t, float>> found;
 #if NANOFLANN_VERSION < 0x150
     tree_->radiusSearch(query, radius_sq, found, nanoflann::SearchParams(32, 0.0f, this->sorted_results_));
 #else
-    std::vector<nanoflann::ResultItem<std::uint32_t, float>> items;
+    std::vector<nanoflann::ResultItem<pcl::index_t, float>> items;
     tree_->radiusSearch(query, radius_sq, items, nanoflann::SearchParameters(0.0f, this->sorted_results_));
     for (const auto& item : items)
       found.emplace_back(item.first, item.second);
@@ -115,7 +117,7 @@ private:
       return false;
     }
   };
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Points>, Points, 3, std::uint32_t>;
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Points>, Points, 3, pcl::index_t>;
 
   int search(const PointT& point, int k, float radius_sq, pcl::Indices& k_indices,
              std::vector<float>& k_sqr_distances) const
@@ -125,10 +127,10 @@ private:
     if (!tree_ || k <= 0)
       return 0;
     const float query[3] = { point.x, point.y, point.z };
-    std::vector<std::uint32_t> index(k);
+    k_indices.resize(k);
     k_sqr_distances.resize(k);
-    nanoflann::KNNResultSet<float, std::uint32_t> found(k);
-    found.init(index.data(), k_sqr_distances.data());
+    nanoflann::KNNResultSet<float, pcl::index_t> found(k);
+    found.init(k_indices.data(), k_sqr_distances.data());
     // Seeding the worst distance prunes the walk to the radius (nanoflann only adds points closer).
     k_sqr_distances[k - 1] = radius_sq;
 #if NANOFLANN_VERSION < 0x150
@@ -139,14 +141,16 @@ private:
     const int n = static_cast<int>(found.size());
     k_sqr_distances.resize(n);
     k_indices.resize(n);
-    for (int i = 0; i < n; ++i)
-      k_indices[i] = mapping_[index[i]];
+    if (!identity_)
+      for (auto& i : k_indices)
+        i = mapping_[i];
     return n;
   }
 
   int leaf_size_;
   Points points_;
   pcl::Indices mapping_;
+  bool identity_ = true;  // mapping_[i] == i: no mapping needed
   std::unique_ptr<Tree> tree_;
 };
 

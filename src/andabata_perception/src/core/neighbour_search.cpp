@@ -44,6 +44,12 @@ bool pclHasKdTreeNanoflann()
   return ANDABATA_PCL_KDTREE_NANOFLANN;
 }
 
+namespace
+{
+// Points per leaf of the nanoflann kd-tree: 16 took ~3 % less time than 10 on the fixture.
+constexpr int kLeafSize = 16;
+}  // namespace
+
 NeighbourSearch::NeighbourSearch(SearchBackend backend, double octree_resolution)
   : radius_search_gives_nearest_(backend != SearchBackend::kOctree)
 {
@@ -59,10 +65,10 @@ NeighbourSearch::NeighbourSearch(SearchBackend backend, double octree_resolution
       break;
     case SearchBackend::kNanoflann:
 #if ANDABATA_PCL_KDTREE_NANOFLANN
-      // Leaf size 10 as the package's own adaptor; radiusSearch with max_nn gives the nearest (use_rknn).
-      search_.reset(new pcl::search::KdTreeNanoflann<pcl::PointXYZ>(false, 10));
+      // radiusSearch with max_nn gives the nearest max_nn (use_rknn, its default).
+      search_.reset(new pcl::search::KdTreeNanoflann<pcl::PointXYZ>(false, kLeafSize));
 #else
-      search_.reset(new NanoflannSearch<pcl::PointXYZ>(false, 10));
+      search_.reset(new NanoflannSearch<pcl::PointXYZ>(false, kLeafSize));
 #endif
       break;
   }
