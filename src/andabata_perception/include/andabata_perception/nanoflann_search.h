@@ -44,7 +44,7 @@ public:
     this->input_ = cloud;
     this->indices_ = indices;
     tree_.reset();
-    points_.xyz.clear();
+    points_ = Points();
     mapping_.clear();
     identity_ = true;
     if (cloud)
@@ -62,7 +62,19 @@ public:
       else
         for (pcl::index_t i = 0; i < static_cast<pcl::index_t>(cloud->size()); ++i)
           add(i);
-      if (!points_.xyz.empty())
+      if (identity_ && mapping_.size() == cloud->size())
+      {
+        // Every point indexed: the tree reads the cloud itself, so that the caller's later reads
+        // of the neighbours (the covariance) find them in the cache.
+        points_.xyz.clear();
+        points_.cloud = cloud->points.data();
+        points_.n = cloud->size();
+      }
+      else
+      {
+        points_.n = mapping_.size();
+      }
+      if (points_.n > 0)
         tree_.reset(new Tree(3, points_, nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size_)));  // builds the index
     }
     return static_cast<SetInputResult>(tree_ != nullptr);
@@ -105,12 +117,20 @@ public:
   }
 
 private:
-  // Packed x, y, z of the finite points; mapping_ gives each one's index in the input cloud.
+  // The cloud's own points when all are indexed, else packed x, y, z of the indexed finite
+  // points (mapping_ gives each one's index in the input cloud).
   struct Points
   {
+    const PointT* cloud = nullptr;
     std::vector<float> xyz;
-    size_t kdtree_get_point_count() const { return xyz.size() / 3; }
-    float kdtree_get_pt(size_t i, size_t dim) const { return xyz[3 * i + dim]; }
+    size_t n = 0;
+    size_t kdtree_get_point_count() const { return n; }
+    float kdtree_get_pt(size_t i, size_t dim) const
+    {
+      if (cloud)
+        return dim == 0 ? cloud[i].x : dim == 1 ? cloud[i].y : cloud[i].z;
+      return xyz[3 * i + dim];
+    }
     template <class Box>
     bool kdtree_get_bbox(Box&) const
     {
