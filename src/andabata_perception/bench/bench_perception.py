@@ -3,8 +3,8 @@
 
   .venv/bin/python3 src/andabata_perception/bench/bench_perception.py --out FILE
 
-perception.features_ms          C++ core with the configured search backend (config/perception.yaml,
-                                2 OpenMP threads), median
+perception.features_ms          C++ core with the configured search backend and features
+                                (config/perception.yaml, 2 OpenMP threads), median
 perception.features_ms_<backend>  the same with each search backend (kdtree, octree, nanoflann),
                                 timed in turn in the same run (round robin over the repeats)
 perception.features_default_vs_fastest  features_ms / the fastest backend's (budget <= 1.10)
@@ -66,7 +66,7 @@ def main():
         xyz.tofile(cloud_file)
         res = subprocess.run([args.binary, 'features', cloud_file] + ['%.9g' % c for c in centre] +
                              [str(args.repeats), feat_file, ','.join(backends),
-                              repr(float(extractor['octree_resolution']))],
+                              repr(float(extractor['octree_resolution'])), ','.join(extractor['features'])],
                              check=True, capture_output=True, text=True)
         cpp = json.loads(res.stdout)
         for b in backends:

@@ -1,9 +1,10 @@
 // Benchmark helper of bench/bench_perception.py (not a test). Two modes:
-//   perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32|- [BACKENDS [OCTREE_RES]]]
+//   perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32|- [BACKENDS [OCTREE_RES [FEATURES]]]]
 //     times computeFeatures on a cloud of float32 x, y, z triples (scan centre CX CY CZ) with
 //     each search backend of the comma-separated BACKENDS (default nanoflann), in turn;
 //     OUT gets the first backend's result: per classified point, its input index, the features
 //     and the valid flag (float32). differing_B: points whose result differs from the first's.
+//     FEATURES: comma-separated features to compute (default all; the others stay 0).
 //   perception_core_bench assembler REPEATS
 //     times the per-2D-scan work of the scan_assembler: two TF lookups (tf2::BufferCore, a
 //     moving odom -> base_link -> laser_link chain) and the per-beam projection of 1081 beams.
@@ -65,7 +66,8 @@ int features(int argc, char** argv)
 {
   if (argc < 7)
   {
-    std::cerr << "usage: perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32 [BACKENDS [OCTREE_RES]]]\n";
+    std::cerr << "usage: perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32 [BACKENDS [OCTREE_RES "
+                 "[FEATURES]]]]\n";
     return 2;
   }
   std::ifstream in(argv[2], std::ios::binary | std::ios::ate);
@@ -89,6 +91,20 @@ int features(int argc, char** argv)
   params.threads = 2;
   if (argc > 9)
     params.octree_resolution = std::stod(argv[9]);
+  if (argc > 10)  // the features to compute, as the node does for its configured ones
+  {
+    params.wanted = 0;
+    for (const auto& name : split(argv[10]))
+    {
+      const int id = andabata_perception::featureIndex(name);
+      if (id < 0)
+      {
+        std::cerr << "unknown feature " << name << "\n";
+        return 2;
+      }
+      params.wanted |= 1u << id;
+    }
+  }
   std::vector<andabata_perception::SearchBackend> backends;
   for (const auto& name : names)
   {

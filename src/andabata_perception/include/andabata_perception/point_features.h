@@ -27,6 +27,9 @@ struct FeatureParams
   int threads = 0;             // OpenMP threads, 0 = OpenMP default
   SearchBackend search_backend = SearchBackend::kNanoflann;
   double octree_resolution = 0.1;  // leaf voxel side of the octree backend (m)
+  // Bit f set: compute Feature f. The others may be left 0 (the feature extractor publishes
+  // only the configured features, and the normal alone is cheaper than every eigenvector).
+  unsigned wanted = ~0u;
 };
 
 struct FeatureResult

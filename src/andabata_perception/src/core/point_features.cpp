@@ -34,8 +34,16 @@ namespace
 {
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
-// Features of the points `hood` of `cloud`; hood[0] is the query point.
-void featuresOf(const Cloud& cloud, const pcl::Indices& hood, float centre_z, float* f)
+constexpr unsigned bit(Feature f)
+{
+  return 1u << f;
+}
+// The features that need every eigenvalue or the first eigenvector.
+constexpr unsigned kFullEigen = bit(kScatterness) | bit(kLinearness) | bit(kSurfaceness) | bit(kLineVerticality);
+
+// Features of the points `hood` of `cloud`; hood[0] is the query point. Only the features in
+// `wanted` are certain to be set; the others may stay 0.
+void featuresOf(const Cloud& cloud, const pcl::Indices& hood, float centre_z, unsigned wanted, float* f)
 {
   std::fill(f, f + kNumFeatures, 0.0f);
   // Double precision as before the port to PCL: the covariance of points 0.1 m apart at 12 m
@@ -43,19 +51,31 @@ void featuresOf(const Cloud& cloud, const pcl::Indices& hood, float centre_z, fl
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   Eigen::Vector4d mean = Eigen::Vector4d::Zero();
   pcl::computeMeanAndCovarianceMatrix(cloud, hood, cov, mean);  // divides by N, as the numpy reference
-  Eigen::Matrix3d vectors;
-  Eigen::Vector3d values;
-  pcl::eigen33(cov, vectors, values);  // ascending: l3 <= l2 <= l1
-  const Eigen::Vector3d ev = values.cwiseMax(0.0);
-  const double l1 = ev(2), l2 = ev(1), l3 = ev(0);
-  if (l1 > 1e-12)
+  if (wanted & kFullEigen)
   {
-    f[kScatterness] = static_cast<float>(l3 / l1);
-    f[kLinearness] = static_cast<float>((l1 - l2) / l1);
-    f[kSurfaceness] = static_cast<float>((l2 - l3) / l1);
+    Eigen::Matrix3d vectors;
+    Eigen::Vector3d values;
+    pcl::eigen33(cov, vectors, values);  // ascending: l3 <= l2 <= l1
+    const Eigen::Vector3d ev = values.cwiseMax(0.0);
+    const double l1 = ev(2), l2 = ev(1), l3 = ev(0);
+    if (l1 > 1e-12)
+    {
+      f[kScatterness] = static_cast<float>(l3 / l1);
+      f[kLinearness] = static_cast<float>((l1 - l2) / l1);
+      f[kSurfaceness] = static_cast<float>((l2 - l3) / l1);
+    }
+    f[kNormalVerticality] = static_cast<float>(std::abs(vectors(2, 0)));
+    f[kLineVerticality] = static_cast<float>(std::abs(vectors(2, 2)));
   }
-  f[kNormalVerticality] = static_cast<float>(std::abs(vectors(2, 0)));
-  f[kLineVerticality] = static_cast<float>(std::abs(vectors(2, 2)));
+  else if (wanted & bit(kNormalVerticality))
+  {
+    // Only the normal: PCL's smallest-eigenvector variant, ~10 % of the whole computation
+    // cheaper, and on the fixture bit for bit the normal of the full decomposition.
+    double l3;
+    Eigen::Vector3d normal;
+    pcl::eigen33(cov, l3, normal);
+    f[kNormalVerticality] = static_cast<float>(std::abs(normal.z()));
+  }
   const double z0 = cloud[hood[0]].z;
   double z_min = z0, z_max = z0;
   for (const auto i : hood)
@@ -85,7 +105,7 @@ std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::V
     hood.push_back(static_cast<pcl::index_t>(cloud.size()));
     cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   }
-  featuresOf(cloud, hood, centre_z, f.data());
+  featuresOf(cloud, hood, centre_z, ~0u, f.data());
   return f;
 }
 
@@ -159,7 +179,7 @@ FeatureResult computeFeatures(const Cloud::ConstPtr& cloud, const Eigen::Vector3
       }
       if (static_cast<int>(hood.size()) - 1 < k)
         continue;  // indefinite: fewer than k neighbours within the search radius
-      featuresOf(*cloud, hood, centre.z(), result.points[j].feature);
+      featuresOf(*cloud, hood, centre.z(), params.wanted, result.points[j].feature);
       result.points[j].valid = 1;
     }
   }

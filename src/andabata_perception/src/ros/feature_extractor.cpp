@@ -60,6 +60,9 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
     }
     feature_ids_.push_back(id);
   }
+  params_.wanted = 0;
+  for (const int id : feature_ids_)
+    params_.wanted |= 1u << id;
   if (feature_ids_.empty() || params_.neighbours < 1 || params_.search_radius <= 0.0 || params_.max_range <= 0.0 ||
       params_.threads < 0 || params_.octree_resolution <= 0.0 || tf_wait_ <= 0.0)
   {

@@ -115,6 +115,19 @@ TEST(FixtureFeatures, EqualToThePrePortImplementation)
       EXPECT_NEAR(p.feature[k], ref.feature[k], 1e-5) << featureNames()[k] << " of point " << ref.index;
     EXPECT_EQ(p.x, (*f.cloud)[ref.index].x);
   }
+  // Only the three configured features (the normal without the other eigenvectors): the same.
+  const Feature chosen[] = { kNormalVerticality, kHeightRange, kHeightAboveSensor };
+  params.wanted = 0;
+  for (const auto c : chosen)
+    params.wanted |= 1u << c;
+  const auto three = computeFeatures(f.cloud, f.centre, params);
+  ASSERT_EQ(three.index, r.index);
+  for (size_t j = 0; j < r.index.size(); ++j)
+  {
+    ASSERT_EQ(three.points[j].valid, r.points[j].valid);
+    for (const auto c : chosen)
+      ASSERT_NEAR(three.points[j].feature[c], r.points[j].feature[c], 1e-6) << featureNames()[c] << " of point " << j;
+  }
 }
 
 TEST(FixtureFeatures, EveryBackendFindsTheSameNeighbourhoods)

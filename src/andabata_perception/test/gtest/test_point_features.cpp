@@ -206,3 +206,22 @@ TEST(PointFeatures, EmptyAndNonFiniteInput)
   EXPECT_TRUE(nan_only.index.empty());
   EXPECT_EQ(nan_only.non_finite, 1);
 }
+
+TEST(PointFeatures, OnlyTheWantedFeatures)
+{
+  const auto pts = grid({ 1, 1, 0 }, { 0.05f, 0.01f, 0 }, { 0, 0.05f, 0.02f }, 30, 30, 0.01, 11);
+  FeatureParams p = params();
+  const auto all = computeFeatures(pts, Eigen::Vector3f(0, 0, 0.7f), p);
+  for (const auto only : { kNormalVerticality, kHeightRange, kLinearness })
+  {
+    p.wanted = 1u << only;
+    const auto one = computeFeatures(pts, Eigen::Vector3f(0, 0, 0.7f), p);
+    ASSERT_EQ(one.index, all.index);
+    for (size_t j = 0; j < all.index.size(); ++j)
+    {
+      ASSERT_EQ(one.points[j].valid, all.points[j].valid);
+      EXPECT_NEAR(one.points[j].feature[only], all.points[j].feature[only], 1e-6) << featureNames()[only];
+    }
+  }
+  EXPECT_GT(median(all, kNormalVerticality), 0.9);
+}
