@@ -3,7 +3,6 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -12,14 +11,6 @@
 
 namespace andabata_perception
 {
-
-// Points of a cloud with float32 x, y, z and an optional uint32 `label` field (the scan
-// assembler's output; the feature extractor uses the PCL conversions below).
-struct LabelledPoints
-{
-  std::vector<Eigen::Vector3f> xyz;
-  std::vector<uint32_t> label;  // empty when the cloud has no label field
-};
 
 // Checks that `cloud` holds x, y, z as single FLOAT32 fields and, when present, `label` as a
 // single UINT32, little-endian, with data for width * height points. Returns false and a
@@ -37,8 +28,5 @@ bool fromLevelledCloud(const sensor_msgs::PointCloud2& cloud, pcl::PointCloud<pc
 // point as padding. The header is `header` as it is (PCL's header keeps microseconds only).
 void toFeatureCloud(const pcl::PointCloud<FeaturePoint>& points, const std::vector<int>& feature_ids, bool labelled,
                     const std_msgs::Header& header, sensor_msgs::PointCloud2& cloud);
-
-// Dense, unorganised cloud (height 1) with x, y, z and, when `label` is not empty, `label`.
-void toCloud(const LabelledPoints& points, const std_msgs::Header& header, sensor_msgs::PointCloud2& cloud);
 
 }  // namespace andabata_perception

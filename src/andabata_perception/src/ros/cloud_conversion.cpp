@@ -1,11 +1,9 @@
 #include "andabata_perception/cloud_conversion.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include <pcl_conversions/pcl_conversions.h>
 #include <sensor_msgs/PointField.h>
-#include <sensor_msgs/point_cloud2_iterator.h>
 
 #include "andabata_perception/point_features.h"
 
@@ -94,31 +92,6 @@ void toFeatureCloud(const pcl::PointCloud<FeaturePoint>& points, const std::vect
                               }),
                fields.end());
   cloud.header = header;
-}
-
-void toCloud(const LabelledPoints& points, const std_msgs::Header& header, sensor_msgs::PointCloud2& cloud)
-{
-  cloud.header = header;
-  const bool labelled = !points.label.empty();
-  sensor_msgs::PointCloud2Modifier modifier(cloud);
-  if (labelled)
-    modifier.setPointCloud2Fields(4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
-                                  "z", 1, sensor_msgs::PointField::FLOAT32, "label", 1,
-                                  sensor_msgs::PointField::UINT32);
-  else
-    modifier.setPointCloud2Fields(3, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32,
-                                  "z", 1, sensor_msgs::PointField::FLOAT32);
-  modifier.resize(points.xyz.size());
-  cloud.height = 1;
-  cloud.width = static_cast<uint32_t>(points.xyz.size());
-  cloud.is_dense = true;
-  for (size_t i = 0; i < points.xyz.size(); ++i)
-  {
-    uint8_t* p = cloud.data.data() + i * cloud.point_step;
-    std::memcpy(p, points.xyz[i].data(), 12);
-    if (labelled)
-      std::memcpy(p + 12, &points.label[i], 4);
-  }
 }
 
 }  // namespace andabata_perception
