@@ -14,6 +14,7 @@ odometry_node:
   # the readings; ~ reading noise / gyro noise (0.5 deg, 1 deg vs 0.005 rad/s); 0 = readings only.
   attitude_tau_roll_pitch: 1.7  # [s]
   attitude_tau_yaw: 3.5         # [s]
+  attitude_gate: 0.17           # [rad] a reading this far from the gyro's prediction (10 sigma of the compass) is taken as it is
 
 reactive_navigator:
   num_sectors: 32               # [-] world-aligned sectors of 11.25 deg, edges on E/N/W/S

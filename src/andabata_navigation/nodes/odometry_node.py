@@ -32,7 +32,8 @@ class OdometryNode:
                                     float(rospy.get_param('~encoder_timeout', 0.5)),
                                     float(rospy.get_param('~max_step', 0.5)),
                                     float(rospy.get_param('~attitude_tau_roll_pitch')),
-                                    float(rospy.get_param('~attitude_tau_yaw')))
+                                    float(rospy.get_param('~attitude_tau_yaw')),
+                                    float(rospy.get_param('~attitude_gate')))
         self.odom_frame = rospy.get_param('~odom_frame', 'odom')
         self.base_frame = rospy.get_param('~base_frame', 'base_link')
         self.lock = threading.Lock()  # both callbacks integrate and publish
@@ -58,8 +59,9 @@ class OdometryNode:
         q, w = msg.orientation, msg.angular_velocity
         with self.lock:
             try:
-                poses = self.odo.on_imu(msg.header.stamp.to_sec(), q.x, q.y, q.z, q.w,
-                                        gyro=(w.x, w.y, w.z))
+                # covariance[0] = -1: the IMU has no rate estimate (sensor_msgs/Imu)
+                gyro = None if msg.angular_velocity_covariance[0] == -1 else (w.x, w.y, w.z)
+                poses = self.odo.on_imu(msg.header.stamp.to_sec(), q.x, q.y, q.z, q.w, gyro=gyro)
             except ValueError as err:
                 rospy.logerr_throttle(5.0, 'imu/data dropped: %s' % err)
                 return

@@ -85,3 +85,13 @@ def test_odometry_levels_with_the_filtered_attitude(robot):
         q = quaternion_from_euler(rng.normal(0, 0.0087), rng.normal(0, 0.0087), rng.normal(0, 0.0175))
         rolls += [p.roll for p in odo.on_imu(k * DT, *q, gyro=tuple(rng.normal(0, 0.005, 3)))]
     assert np.std(rolls[100:]) < 0.0087 / 4
+
+
+def test_a_jump_the_gyro_does_not_explain_is_taken_as_it_is():
+    f = AttitudeFilter(1.7, 3.5, gate=0.17)
+    f.update(0.0, 0.0, 0.0, 0.0, gyro=(0.0, 0.0, 0.0))
+    assert f.update(DT, 0.0, 0.0, 0.5, gyro=(0.0, 0.0, 0.0)) == (0.0, 0.0, 0.5)   # 29 deg: reset
+    r, p, y = f.update(2 * DT, 0.0, 0.0, 0.52, gyro=(0.0, 0.0, 0.0))             # 1 deg: filtered
+    assert 0.5 < y < 0.501
+    with pytest.raises(ValueError, match='gate'):
+        AttitudeFilter(1.0, 1.0, gate=0.0)
