@@ -99,7 +99,8 @@ class PolarMapBuilder:
 
     Besides the paper's cells, build() returns the *obstacle points* (our addition): points
     labelled nontraversable within obstacle_range [m] of the centre that stand between
-    step_height and overhang_height [m] above the ground of their cell (the mean height of the
+    step_height and overhang_height [m] above the ground of their cell, or lie more than
+    step_height below it (the walls of a ditch) (the mean height of the
     cell's traversable points, else of the nearest such cell toward the robot, else the
     robot's own ground). Flat ground misclassified nontraversable lies on the ground and is no
     obstacle; a post, a fence or a bough at 0.4 m is; a canopy the robot drives under is not.
@@ -216,7 +217,7 @@ class PolarMapBuilder:
             under = np.where(inner, base, g.ravel()[np.maximum(cells, 0)])
             rise = scan.z[idx] - under
             with np.errstate(invalid='ignore'):   # no ground known (NaN): not an obstacle
-                idx = idx[(rise >= self.step_height) & (rise <= self.overhang_height)]
+                idx = idx[(np.abs(rise) >= self.step_height) & (rise <= self.overhang_height)]
         return np.column_stack([scan.dx[idx], scan.dy[idx]])
 
     def label_cells(self, total, trav, nontrav):

@@ -201,12 +201,13 @@ def test_obstacle_points_stand_above_their_ground_and_below_the_overhang(builder
         polar(center, 95.0, 1.3, 3.0),   # canopy 2.9 m up: the robot drives under
         polar(center, 185.0, 3.0, 0.9),  # beyond clearance_reach (2.5 m)
         polar(center, 140.0, 0.5, 0.6),  # inside r_1: against the robot's own ground (z 0.1)
-        polar(center, 140.0, 0.5, 0.15)])
-    labels = np.array([POINT_TRAVERSABLE] * len(ground) + [POINT_NONTRAVERSABLE] * 7)
+        polar(center, 140.0, 0.5, 0.15),
+        polar(center, 50.0, 1.45, -0.3)])  # the wall of a ditch, 0.4 m below: an obstacle
+    labels = np.array([POINT_TRAVERSABLE] * len(ground) + [POINT_NONTRAVERSABLE] * 8)
     m = builder.build(pts, labels, center)
     assert builder.step_height == pytest.approx(0.2)
     assert builder.overhang_height == pytest.approx(1.5)
-    expect = np.array([pts[len(ground) + k, :2] for k in (1, 2, 5)]) - center[:2]
+    expect = np.array([pts[len(ground) + k, :2] for k in (1, 2, 5, 7)]) - center[:2]
     assert sorted(map(tuple, np.round(m.obstacles, 6))) == sorted(map(tuple, np.round(expect, 6)))
 
 
