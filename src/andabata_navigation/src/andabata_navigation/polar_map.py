@@ -10,11 +10,12 @@ from fractions import Fraction
 import numpy as np
 
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
-                                        CELL_TRAVERSABLE, POINT_INDEFINITE, POINT_NONE,
-                                        POINT_NONTRAVERSABLE, POINT_TRAVERSABLE)
+                                        CELL_TRAVERSABLE, POINT_INDEFINITE, POINT_NO_RETURN,
+                                        POINT_NONE, POINT_NONTRAVERSABLE, POINT_TRAVERSABLE)
 
 TWO_PI = 2.0 * np.pi
-# Point labels that count in a cell: TRAVERSABLE, NONTRAVERSABLE, INDEFINITE (NONE does not).
+# Point labels that count in a cell: TRAVERSABLE, NONTRAVERSABLE, INDEFINITE (NONE does not);
+# NO_RETURN (expected ground that gave no return: water, a drop) counts as NONTRAVERSABLE.
 _MIN_LABEL = min(POINT_TRAVERSABLE, POINT_NONTRAVERSABLE, POINT_INDEFINITE)
 _MAX_LABEL = max(POINT_TRAVERSABLE, POINT_NONTRAVERSABLE, POINT_INDEFINITE)
 _NUM_LABELS = _MAX_LABEL + 1
@@ -79,6 +80,7 @@ class _Scan:
         # costs more than the bincounts themselves.
         slot = self.cells + 1
         lab = lab.astype(np.int64)
+        lab[lab == POINT_NO_RETURN] = POINT_NONTRAVERSABLE
         if lab.size and (lab.max() > _MAX_LABEL or lab.min() < 0):
             lab[(lab > _MAX_LABEL) | (lab < 0)] = POINT_NONE
         classified = lab >= _MIN_LABEL
@@ -104,7 +106,9 @@ class PolarMapBuilder:
     cell's traversable points, else of the nearest such cell toward the robot, else the
     robot's own ground). Flat ground misclassified nontraversable lies on the ground and is no
     obstacle; a post, a fence or a bough at 0.4 m is; a canopy the robot drives under is not.
-    Without z (2D points) every nontraversable point in range is an obstacle."""
+    Without z (2D points) every nontraversable point in range is an obstacle. NO_RETURN points
+    (water, a drop-off: expected ground that gave no return) are obstacles at any height and
+    count as nontraversable in their cell, so such a cell is never green."""
 
     def __init__(self, radii, num_sectors=32, nontraversable_fraction=0.15,
                  traversable_fraction=0.85, overhang_height=1.5, step_height=0.2,
@@ -199,11 +203,12 @@ class PolarMapBuilder:
         """(N, 2) obstacle points of a binned scan relative to the centre (class docstring)."""
         if self.obstacle_range <= 0.0:
             return np.zeros((0, 2))
-        sel = scan.labels == POINT_NONTRAVERSABLE
-        sel &= scan.r2 < self.obstacle_range ** 2
+        in_range = scan.r2 < self.obstacle_range ** 2
         if only is not None:
-            sel &= only
-        idx = np.flatnonzero(sel)
+            in_range &= only
+        idx = np.flatnonzero(in_range & (scan.labels == POINT_NONTRAVERSABLE))
+        # No-return points lie on the expected ground: obstacles whatever their height.
+        no_return = np.flatnonzero(in_range & (scan.labels == POINT_NO_RETURN))
         if scan.z is not None and idx.size:
             inner = scan.r2[idx] < self._radii2[0]
             base = float(center[2]) if len(center) > 2 and np.isfinite(center[2]) else np.nan
@@ -218,6 +223,8 @@ class PolarMapBuilder:
             rise = scan.z[idx] - under
             with np.errstate(invalid='ignore'):   # no ground known (NaN): not an obstacle
                 idx = idx[(np.abs(rise) >= self.step_height) & (rise <= self.overhang_height)]
+        if no_return.size:
+            idx = np.concatenate([idx, no_return])
         return np.column_stack([scan.dx[idx], scan.dy[idx]])
 
     def label_cells(self, total, trav, nontrav):

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
-                                        CELL_TRAVERSABLE, POINT_INDEFINITE, POINT_NONE,
-                                        POINT_NONTRAVERSABLE, POINT_TRAVERSABLE)
+                                        CELL_TRAVERSABLE, POINT_INDEFINITE, POINT_NO_RETURN,
+                                        POINT_NONE, POINT_NONTRAVERSABLE, POINT_TRAVERSABLE)
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
 
 PAPER_RADII = [0.730, 1.510, 2.343, 3.232, 4.183, 5.198, 6.282, 7.441, 8.678, 10.000]
@@ -209,6 +209,24 @@ def test_obstacle_points_stand_above_their_ground_and_below_the_overhang(builder
     assert builder.overhang_height == pytest.approx(1.5)
     expect = np.array([pts[len(ground) + k, :2] for k in (1, 2, 5, 7)]) - center[:2]
     assert sorted(map(tuple, np.round(m.obstacles, 6))) == sorted(map(tuple, np.round(expect, 6)))
+
+
+def test_no_return_points_are_red_and_obstacles_at_ground_level(builder):
+    # A puddle 1.3 m east among ground points: its no-return points lie on the expected ground.
+    center = (0.0, 0.0, 0.0)
+    ground = [polar(center, 5.0, r, 0.0) for r in np.linspace(0.8, 1.45, 9)]
+    puddle = [polar(center, 5.0, 1.3, 0.0), polar(center, 5.0, 1.35, 0.0)]
+    pts = np.array(ground + puddle)
+    labels = np.array([POINT_TRAVERSABLE] * len(ground) + [POINT_NO_RETURN] * len(puddle))
+    m = builder.build(pts, labels, center)
+    sector, annulus = np.unravel_index(builder.cell_index(pts[-1:], center)[0], m.labels.shape)
+    assert m.labels[sector, annulus] == CELL_NONTRAVERSABLE   # 2 of 11 points: >= 15 % red
+    assert m.nontraversable_counts[sector, annulus] == len(puddle)
+    assert np.allclose(sorted(map(tuple, m.obstacles)), sorted(map(tuple, pts[-2:, :2])))
+    # Without them the same cell is green and holds no obstacle.
+    dry = builder.build(pts[:len(ground)], labels[:len(ground)], center)
+    assert dry.labels[sector, annulus] == CELL_TRAVERSABLE
+    assert dry.obstacles.shape == (0, 2)
 
 
 def test_obstacles_on_a_slope_take_the_ground_of_the_cell_inside(builder):
