@@ -50,12 +50,16 @@ class PipelineCheck(unittest.TestCase):
         rospy.sleep(1.0)  # our /rosout subscription reaches the nodes started last
 
     def publish_and_wait(self, pub, cloud, topic, seconds):
+        """What `topic` carries with the stamp of `cloud` within `seconds` of publishing it: the
+        classifier may still send the cloud of an earlier test (it waits for its no-return points)."""
         before = len(self.received[topic])
         pub.publish(cloud)
         deadline = rospy.Time.now() + rospy.Duration(seconds)
-        while rospy.Time.now() < deadline and len(self.received[topic]) == before:
+        while True:
+            out = [m for m in self.received[topic][before:] if m.header.stamp == cloud.header.stamp]
+            if out or rospy.Time.now() > deadline:
+                return out
             rospy.sleep(0.05)
-        return self.received[topic][before:]
 
     def header(self, secs):
         return Header(frame_id='odom', stamp=rospy.Time(secs))
@@ -133,12 +137,11 @@ class PipelineCheck(unittest.TestCase):
 
     def test_4_fixture_is_classified(self):
         cloud = self.levelled_cloud(self.xyz, self.label)
-        before = len(self.received['points/features'])
         out = self.publish_and_wait(self.levelled, array_to_cloud(cloud, self.header(7)), 'points/classified', 30.0)
         self.assertEqual(len(out), 1, 'no classified cloud for the fixture')
         self.assertEqual(out[0].header.frame_id, 'odom')
         # The feature cloud declares the configured features, the label and valid, as before PCL.
-        features = self.received['points/features'][before]
+        features = [m for m in self.received['points/features'] if m.header.stamp == out[0].header.stamp][0]
         self.assertEqual([f.name for f in features.fields][:3], ['x', 'y', 'z'])
         self.assertEqual(sorted(f.name for f in features.fields[3:]),
                          sorted(rospy.get_param('feature_extractor/features') + ['label', 'valid']))
