@@ -5,8 +5,8 @@
     BENCH_MISSIONS=N make bench          # N missions of each kind (default 20)
 
 Seeds (README "Seeds"): navigation was tuned on seeds 1-99, perception trains and validates on
-100-249; this bench uses only test seeds from 300 on, which nothing was tuned on. For each kind
-(natural, clutter) it takes seeds 300, 301, ... until --missions worlds were generated (a
+100-249; this bench uses only test seeds from 301 on, which nothing was tuned on (seed 300 was
+looked at while tuning: README). For each kind (natural, clutter) it takes seeds 301, 302, ... until --missions worlds were generated (a
 clutter seed the generator refuses as impassable, exit 2, is skipped and counted). Natural: a
 one-waypoint mission `--distance` metres from the world's start in the first free direction;
 clutter: the world's own goal, 10-20 m away through its corridor. run_mission runs each in
@@ -61,7 +61,7 @@ def run(cmd, **kw):
                           universal_newlines=True, **kw)
 
 
-FIRST_TEST_SEED = 300   # test seeds: 300-399, never used for tuning or training
+FIRST_TEST_SEED = 301   # test seeds: 301-399, never used for tuning or training (300 was seen)
 LAST_TEST_SEED = 399
 
 
