@@ -11,7 +11,8 @@
      Ground truth used here, and only here: the per-beam labels (the training labels) and
      ground_truth/odom for the driver to notice it is stuck (and for pose:=ground_truth). -->
 <launch>
-  <arg name="world"/>
+  <!-- train_model.py always passes the world; the default is there for roslaunch-check only -->
+  <arg name="world" default="$(find andabata_bullet_sim)/worlds/default.yaml"/>
   <arg name="seed" default="0"/>
   <arg name="output" default=""/>
   <arg name="labels_output" default=""/>
