@@ -12,6 +12,7 @@ from sklearn.metrics import accuracy_score, confusion_matrix, precision_recall_f
 
 from andabata_msgs.msg import PointLabel
 
+from andabata_perception.label_rates import LabelTally
 from andabata_perception.traversability_forest import train_forest
 
 CLASSES = (PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE)
@@ -127,7 +128,6 @@ def band_tallies(recordings, forest, thresholds):
     """{threshold: LabelTally} of a TraversabilityForest on recordings: every valid point labelled
     with each nontraversable threshold, counted per band of horizontal distance from its cloud's
     scan centre, as label_recorder counts at runtime (indefinite points: neither red nor green)."""
-    from andabata_perception.label_rates import LabelTally
     tallies = {t: LabelTally() for t in thresholds}
     for rec in recordings:
         columns = [rec['feature_names'].index(n) for n in forest.feature_names]
