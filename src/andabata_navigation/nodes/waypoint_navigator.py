@@ -86,6 +86,13 @@ class WaypointNavigator:
                 or not math.isfinite(msg.longitude)):
             rospy.logwarn_throttle(10.0, 'gps/fix without a fix (status %d)' % msg.status.status)
             return
+        try:
+            check_geo(msg.latitude, msg.longitude, 'gps/fix')
+        except MissionError as err:
+            # Kept out: the last good fix goes stale, so the robot stops (fix_timeout) and the
+            # mission ends no_gps (gps_timeout) instead of moving on from an impossible place.
+            rospy.logerr_throttle(5.0, '%s: ignored' % err)
+            return
         with self.lock:
             self.fix, self.fix_rx = Geo(msg.latitude, msg.longitude), rospy.Time.now()
 

@@ -108,9 +108,15 @@ class Mission:
     def update(self, fix):
         """New GPS position (Geo): advances past every waypoint within the proximity radius.
 
-        Returns (distance [m], goal direction [rad]) to the current waypoint; NaN when finished."""
+        Returns (distance [m], goal direction [rad]) to the current waypoint; NaN when finished.
+        Raises MissionError for a fix that is no position: a NaN distance fails every `>`
+        test, and would count every waypoint left as reached."""
+        check_geo(fix.latitude, fix.longitude, 'GPS fix')
         while not self.finished:
             self.distance, self.direction = range_and_direction(fix, self.waypoints[self.index])
+            if not math.isfinite(self.distance):
+                raise MissionError('no distance from the fix %r to waypoint %d'
+                                   % (fix, self.index + 1))
             if self.distance > self.radius:
                 return self.distance, self.direction
             self.index += 1

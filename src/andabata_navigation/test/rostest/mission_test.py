@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """waypoint_navigator: bad missions are rejected naming the entry and nothing moves; a good
-mission reaches its waypoints from gps/fix; a lost fix aborts with no_gps."""
+mission reaches its waypoints from gps/fix; a lost or an impossible fix aborts with no_gps."""
 import math
 import os
 import sys
@@ -39,6 +39,7 @@ class Missions(unittest.TestCase):
         rospy.Subscriber('navigation_goal', NavigationGoal, cls.goals.append)
         cls.fix_pub = rospy.Publisher('gps/fix', NavSatFix, queue_size=5)
         cls.position = (0.0, 0.0)   # local metres of the published fix, None = no fix
+        cls.impossible = False      # publish a latitude of 91 deg with status FIX instead
         cls.robot = SimRobot(speed=4.0)
         cls.robot.hooks.append(cls.publish_fix)
         cls.robot.start()
@@ -49,6 +50,8 @@ class Missions(unittest.TestCase):
     def publish_fix(cls, now):
         if cls.position is not None and int(round(now.to_sec() * 100)) % 20 == 0:
             g = local_to_geo(cls.datum, *cls.position)
+            if cls.impossible:
+                g = Geo(91.0, g.longitude)
             cls.fix_pub.publish(NavSatFix(header=rospy.Header(stamp=now),
                                           status=NavSatStatus(status=NavSatStatus.STATUS_FIX),
                                           latitude=g.latitude, longitude=g.longitude))
@@ -116,6 +119,18 @@ class Missions(unittest.TestCase):
         self.assertFalse(any(g.active and g.valid for g in self.goals),
                          'a goal direction without a GPS fix')
         self.__class__.position = (0.0, 0.0)
+
+    def test_4_impossible_fix_reaches_nothing(self):
+        # Fuzzing found it: a latitude of 91 deg with status FIX gave a NaN distance, and the
+        # mission ended all_reached with the robot 39 m from its waypoint.
+        self.__class__.impossible = True
+        del self.goals[:]
+        result = self.run_goal(FollowWaypointsGoal(waypoints=[local(0.0, 10.0),
+                                                              local(10.0, 10.0)]))
+        self.__class__.impossible = False
+        self.assertEqual((result.reason, result.waypoints_reached), ('no_gps', 0))
+        self.assertFalse(any(g.active and g.valid for g in self.goals),
+                         'a goal direction from an impossible fix')
 
 
 if __name__ == '__main__':

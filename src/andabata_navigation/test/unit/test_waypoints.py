@@ -43,6 +43,16 @@ def test_mission_switches_within_the_proximity_radius():
     assert m.finished and math.isnan(m.distance)
 
 
+@pytest.mark.parametrize('lat, lon', [(91.0, -4.4214), (float('nan'), -4.4214),
+                                      (36.7, float('inf')), (36.7, 181.0)])
+def test_impossible_fix_reaches_nothing(lat, lon):
+    # Found by fuzzing: a latitude of 91 deg gave a NaN distance, which passed the proximity
+    # test and finished the mission with the robot 39 m from its waypoint.
+    m = Mission([local_to_geo(DATUM, 0.0, 20.0), local_to_geo(DATUM, 20.0, 20.0)], 3.0)
+    with pytest.raises(MissionError, match='GPS fix'):
+        m.update(Geo(lat, lon))
+    assert m.index == 0 and not m.finished
+
 def test_resolve_rejects_naming_the_entry():
     good = ('local', 0.0, 0.0, 5.0, 5.0)
     with pytest.raises(MissionError, match='empty'):
