@@ -6,11 +6,14 @@ catkin_python_setup()
 catkin_package()
 
 catkin_install_python(PROGRAMS
+  nodes/fault_injector_node.py
   scripts/play_when_ready
   scripts/run_mission
   scripts/world_datum
   test/roundtrip_test.py
   test/mission_outcome_test.py
+  test/fault_mission_test.py
+  test/fault_injector_test.py
   test/playback_test.py
   test/run_mission_robustness_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -30,6 +33,7 @@ if(CATKIN_ENABLE_TESTING)
   # Whole missions through run_mission (each on its own master, synchronous sim, sim time).
   add_rostest(test/run_mission_robustness.test)
   add_rostest(test/playback.test)
+  add_rostest(test/fault_injector.test)
   # Closed-loop outcomes (goal behind a rock, ditch crossing, closed fence), ~1-2 min each.
   # -DANDABATA_MISSION_TESTS=OFF (make MISSION_TESTS=OFF test) leaves them out.
   option(ANDABATA_MISSION_TESTS "register the closed-loop mission rostests" ON)
@@ -40,5 +44,8 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/overhang_mission.test)
     add_rostest(test/bough_mission.test)
     add_rostest(test/tall_grass_mission.test)
+    # Faults (issue 15): missions with a fault schedule through fault_injector.
+    add_rostest(test/fault_sensor_dropouts.test)
+    add_rostest(test/fault_gps_lies.test)
   endif()
 endif()

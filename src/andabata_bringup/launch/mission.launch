@@ -16,6 +16,9 @@
   <arg name="out" default="."/>
   <arg name="record" default="false"/>
   <arg name="client" default="true"/>
+  <!-- a fault schedule (YAML, andabata_bringup/faults.py): the sensor topics then reach the stack
+       through fault_injector, which drops, delays, corrupts them and kills nodes on schedule -->
+  <arg name="faults" default=""/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -28,7 +31,13 @@
     <!-- the last stage to come up (the classifier loads its forest first) and the map itself -->
     <arg name="sync_wait_for" value="points/classified traversability_map"/>
     <arg name="publish_labels" value="$(arg publish_labels)"/>
+    <arg name="sensor_prefix" value="$(eval 'faults/in/' if faults else '')"/>
   </include>
+  <node if="$(eval faults != '')" name="fault_injector" pkg="andabata_bringup"
+        type="fault_injector_node.py" output="screen" required="true">
+    <param name="schedule_file" value="$(arg faults)"/>
+    <rosparam param="topics">[scan, joint_states, imu/data, gps/fix]</rosparam>
+  </node>
   <include file="$(find andabata_bringup)/launch/perception.launch"/>
   <include file="$(find andabata_bringup)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>

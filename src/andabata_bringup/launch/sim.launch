@@ -10,12 +10,19 @@
   <arg name="sync_wait_for" default=""/>
   <arg name="mission" default=""/>
   <arg name="seed" default="0"/>
+  <!-- where the sensor topics go: "" = straight to the stack; "faults/in/" = through the
+       fault injector (mission.launch faults:=FILE) -->
+  <arg name="sensor_prefix" default=""/>
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find andabata_bringup)/urdf/andabata.urdf"/>
 
   <node name="bullet_sim" pkg="andabata_bullet_sim" type="bullet_sim_node.py" output="screen"
         required="true">
+    <remap from="scan" to="$(arg sensor_prefix)scan"/>
+    <remap from="joint_states" to="$(arg sensor_prefix)joint_states"/>
+    <remap from="imu/data" to="$(arg sensor_prefix)imu/data"/>
+    <remap from="gps/fix" to="$(arg sensor_prefix)gps/fix"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="publish_labels" value="$(arg publish_labels)"/>

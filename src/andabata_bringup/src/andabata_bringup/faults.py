@@ -1,0 +1,134 @@
+"""Fault schedule of the fault injector (ROS-free): what to do to which topic or node, when.
+
+A schedule is a list of faults, each a mapping with `action` and a window in sim time [s]
+since the injector started (`start`, `duration`):
+- drop:    the topic's messages are not relayed (a silent driver);
+- delay:   relayed `delay` seconds late (a slow driver or link);
+- corrupt: relayed with `field` (a dotted path, e.g. `latitude`, `orientation.w`, `ranges`)
+           set to `value` (a number, `nan`, `inf` or `-inf`; an array field is filled with it);
+- offset:  relayed with `value` added to `field` (a GPS jump: latitude + 1.8e-4 deg = 20 m);
+- kill:    the node named `node` is killed once at `start` (no duration).
+The faults of one topic apply in the order listed; a drop wins over everything else.
+"""
+import math
+from dataclasses import dataclass
+
+MESSAGE_ACTIONS = ('drop', 'delay', 'corrupt', 'offset')
+ACTIONS = MESSAGE_ACTIONS + ('kill',)
+
+
+class ScheduleError(ValueError):
+    """A schedule that must be refused; the message names the fault (1-based) and field."""
+
+
+@dataclass(frozen=True)
+class Fault:
+    action: str
+    start: float          # [s] sim time since the injector started
+    duration: float = 0.0  # [s]
+    topic: str = ''
+    node: str = ''
+    delay: float = 0.0    # [s] delay only
+    field: str = ''       # corrupt and offset
+    value: float = 0.0    # corrupt and offset
+
+    def active(self, t):
+        return self.start <= t < self.start + self.duration
+
+
+def _number(entry, key, what, minimum=None, special=False):
+    value = entry.get(key)
+    if special and isinstance(value, str) and value.lower() in ('nan', 'inf', '-inf'):
+        return float(value)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ScheduleError('%s: %s must be a finite number, got %r' % (what, key, value))
+    if minimum is not None and value < minimum:
+        raise ScheduleError('%s: %s must be >= %g, got %r' % (what, key, minimum, value))
+    return float(value)
+
+
+def parse_schedule(data):
+    """A loaded schedule (list of mappings) -> list of Fault; raises ScheduleError."""
+    if not isinstance(data, list):
+        raise ScheduleError('a fault schedule is a list of faults, got %r' % (data,))
+    keys = {'drop': {'topic', 'duration'}, 'delay': {'topic', 'duration', 'delay'},
+            'corrupt': {'topic', 'duration', 'field', 'value'},
+            'offset': {'topic', 'duration', 'field', 'value'}, 'kill': {'node'}}
+    faults = []
+    for k, entry in enumerate(data, start=1):
+        what = 'fault %d' % k
+        if not isinstance(entry, dict):
+            raise ScheduleError('%s: expected a mapping, got %r' % (what, entry))
+        action = entry.get('action')
+        if action not in ACTIONS:
+            raise ScheduleError('%s: action %r is not one of %s' % (what, action, ', '.join(ACTIONS)))
+        needed = keys[action] | {'action', 'start'}
+        if set(entry) != needed:
+            raise ScheduleError('%s (%s): needs exactly %s, got %s'
+                                % (what, action, sorted(needed), sorted(entry)))
+        for name in ('topic', 'node', 'field'):
+            if name in entry and (not isinstance(entry[name], str) or not entry[name]):
+                raise ScheduleError('%s: %s must be a non-empty string, got %r'
+                                    % (what, name, entry[name]))
+        fields = {n: entry[n] for n in ('topic', 'node', 'field') if n in entry}
+        fields['start'] = _number(entry, 'start', what, 0.0)
+        if 'duration' in entry:
+            fields['duration'] = _number(entry, 'duration', what, 0.0)
+        if 'delay' in entry:
+            fields['delay'] = _number(entry, 'delay', what, 0.0)
+        if 'value' in entry:
+            fields['value'] = _number(entry, 'value', what, special=(action == 'corrupt'))
+        faults.append(Fault(action=action, **fields))
+    return faults
+
+
+class FaultSchedule:
+    """Which faults apply to a message now, and which kills are due."""
+
+    def __init__(self, faults):
+        self.faults = list(faults)
+        self._killed = set()
+
+    def topics(self):
+        return sorted({f.topic for f in self.faults if f.action in MESSAGE_ACTIONS})
+
+    def for_message(self, topic, t):
+        """The message faults active on `topic` at t [s]; [drop] alone when one drops."""
+        active = [f for f in self.faults
+                  if f.action in MESSAGE_ACTIONS and f.topic == topic and f.active(t)]
+        drops = [f for f in active if f.action == 'drop']
+        return drops[:1] or active
+
+    def due_kills(self, t):
+        """Kills whose time has come and that were not done yet (each is returned once)."""
+        due = [f for k, f in enumerate(self.faults)
+               if f.action == 'kill' and f.start <= t and k not in self._killed]
+        self._killed.update(k for k, f in enumerate(self.faults) if f in due)
+        return due
+
+
+def _resolve(msg, path):
+    """The object holding the last attribute of a dotted path, and that attribute's name."""
+    *parents, name = path.split('.')
+    obj = msg
+    for p in parents:
+        obj = getattr(obj, p)
+    if not hasattr(obj, name):
+        raise AttributeError('%s has no field %r' % (type(msg).__name__, path))
+    return obj, name
+
+
+def apply_fault(msg, fault):
+    """Corrupt or offset one field of msg in place (a genpy message or any object).
+
+    Arrays (list, tuple) are filled with `value`, or `value` is added to every element."""
+    obj, name = _resolve(msg, fault.field)
+    old = getattr(obj, name)
+    if isinstance(old, (list, tuple)):
+        new = [fault.value if fault.action == 'corrupt' else v + fault.value for v in old]
+        setattr(obj, name, type(old)(new))
+    elif isinstance(old, bool) or not isinstance(old, (int, float)):
+        raise AttributeError('%s.%s is not a number or an array of numbers'
+                             % (type(msg).__name__, fault.field))
+    else:
+        setattr(obj, name, fault.value if fault.action == 'corrupt' else old + fault.value)

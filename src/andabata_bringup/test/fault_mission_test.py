@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+"""Closed-loop mission with a fault schedule (issue 15): run_mission with `faults:=FILE`, the
+sensor topics reaching the stack through fault_injector, and the mission bag recorded.
+
+Parameters (private): world, mission, faults, time_limit [s sim], navigation (navigation.yaml,
+for the proximity radius), and
+- expect: reached (all waypoints, no contact, and the robot's true final position within the
+  proximity radius of the last waypoint: a fault must not finish a mission early);
+- stopped: list of [t0, t1] windows of sim time [s] in which the true speed stays under
+  stopped_speed [m/s] (default 0.05): the robot is held while its data is missing.
+"""
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+import rosbag
+import rospy
+import rostest
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mission_runs  # noqa: E402
+
+
+def truth_track(bag_path):
+    """[(t [s], x, y, speed [m/s])] of ground_truth/odom in the mission bag."""
+    track = []
+    with rosbag.Bag(bag_path) as bag:
+        for _, msg, _ in bag.read_messages(topics=['ground_truth/odom', '/ground_truth/odom']):
+            v = msg.twist.twist.linear
+            track.append((msg.header.stamp.to_sec(), msg.pose.pose.position.x,
+                          msg.pose.pose.position.y, math.hypot(v.x, v.y)))
+    return track
+
+
+class FaultMission(unittest.TestCase):
+
+    def test_outcome(self):
+        world, mission = rospy.get_param('~world'), rospy.get_param('~mission')
+        limit = float(rospy.get_param('~time_limit'))
+        out = tempfile.mkdtemp(prefix='andabata_fault_')
+        code, metrics, output = mission_runs.run_mission(
+            ['--world', world, '--mission', mission, '--seed', '1', '--rtf', '0', '--sync',
+             '--record', '--time-limit', str(limit), '--out', out,
+             'faults:=%s' % rospy.get_param('~faults')])
+        where = '\n(report in %s)\n%s' % (out, output[-3000:])
+        self.assertIsNotNone(metrics, 'no metrics.json' + where)
+        self.assertEqual(mission_runs.leftovers(out), [], 'processes left running' + where)
+        self.assertEqual(metrics['collisions'], 0, where)
+        self.assertEqual(rospy.get_param('~expect'), 'reached')
+        self.assertEqual(code, 0, 'mission failed: %s%s' % (metrics['reason'], where))
+        self.assertEqual(metrics['waypoints_reached'], metrics['waypoints_total'], where)
+
+        track = truth_track(os.path.join(out, 'mission.bag'))
+        self.assertGreater(len(track), 100, 'no ground truth in the bag' + where)
+        with open(mission) as f:
+            last = yaml.safe_load(f)['waypoints'][-1]
+        radius = float(rospy.get_param('~navigation/waypoint_navigator/'
+                                                     'proximity_radius'))
+        _, x, y, _ = track[-1]
+        self.assertLessEqual(math.hypot(x - last['east'], y - last['north']), radius + 0.5,
+                             'the mission ended away from its last waypoint' + where)
+        slow = float(rospy.get_param('~stopped_speed', 0.05))
+        for t0, t1 in rospy.get_param('~stopped', []):
+            fast = [(round(t, 2), round(v, 2)) for t, _, _, v in track if t0 <= t <= t1 and v > slow]
+            self.assertEqual(fast, [], 'moving in [%g, %g] s while its data was missing%s'
+                             % (t0, t1, where))
+
+
+if __name__ == '__main__':
+    rospy.init_node('fault_mission_test')
+    rostest.rosrun('andabata_bringup', 'fault_mission', FaultMission)

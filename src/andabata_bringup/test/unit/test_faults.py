@@ -1,0 +1,69 @@
+import math
+from types import SimpleNamespace
+
+import pytest
+
+from andabata_bringup.faults import (Fault, FaultSchedule, ScheduleError, apply_fault,
+                                     parse_schedule)
+
+SCHEDULE = [
+    {'action': 'drop', 'topic': 'scan', 'start': 10.0, 'duration': 2.0},
+    {'action': 'delay', 'topic': 'imu/data', 'start': 5.0, 'duration': 1.0, 'delay': 0.3},
+    {'action': 'corrupt', 'topic': 'gps/fix', 'start': 20.0, 'duration': 5.0,
+     'field': 'latitude', 'value': 91.0},
+    {'action': 'offset', 'topic': 'gps/fix', 'start': 22.0, 'duration': 5.0,
+     'field': 'longitude', 'value': 1e-4},
+    {'action': 'corrupt', 'topic': 'scan', 'start': 11.0, 'duration': 5.0,
+     'field': 'ranges', 'value': 'nan'},
+    {'action': 'kill', 'node': '/classifier', 'start': 30.0},
+]
+
+
+def test_windows_and_order():
+    s = FaultSchedule(parse_schedule(SCHEDULE))
+    assert s.topics() == ['gps/fix', 'imu/data', 'scan']
+    assert s.for_message('scan', 9.99) == []
+    # a drop wins over the corruption active at the same time
+    assert [f.action for f in s.for_message('scan', 11.5)] == ['drop']
+    assert [f.action for f in s.for_message('scan', 12.0)] == ['corrupt']
+    assert [f.action for f in s.for_message('gps/fix', 23.0)] == ['corrupt', 'offset']
+    assert s.for_message('imu/data', 6.0) == []
+
+
+def test_kills_are_due_once():
+    s = FaultSchedule(parse_schedule(SCHEDULE))
+    assert s.due_kills(29.0) == []
+    assert [f.node for f in s.due_kills(30.5)] == ['/classifier']
+    assert s.due_kills(31.0) == []
+
+
+def test_apply_sets_fills_and_offsets():
+    msg = SimpleNamespace(latitude=36.7, longitude=-4.4, ranges=(1.0, 2.0),
+                          orientation=SimpleNamespace(w=1.0), status=SimpleNamespace(status=0))
+    apply_fault(msg, Fault('corrupt', 0.0, 1.0, topic='gps/fix', field='latitude', value=91.0))
+    apply_fault(msg, Fault('offset', 0.0, 1.0, topic='gps/fix', field='longitude', value=0.5))
+    apply_fault(msg, Fault('corrupt', 0.0, 1.0, topic='scan', field='ranges', value=math.inf))
+    apply_fault(msg, Fault('corrupt', 0.0, 1.0, topic='imu', field='orientation.w', value=3.0))
+    assert (msg.latitude, msg.longitude, msg.orientation.w) == (91.0, pytest.approx(-3.9), 3.0)
+    assert msg.ranges == (math.inf, math.inf)
+    with pytest.raises(AttributeError, match='no field'):
+        apply_fault(msg, Fault('corrupt', 0.0, 1.0, topic='x', field='altitude', value=1.0))
+    with pytest.raises(AttributeError, match='not a number'):
+        apply_fault(msg, Fault('corrupt', 0.0, 1.0, topic='x', field='status', value=1.0))
+
+
+@pytest.mark.parametrize('schedule, text', [
+    ({'action': 'drop'}, 'a list of faults'),
+    ([{'action': 'explode', 'start': 1.0}], "fault 1: action 'explode'"),
+    ([{'action': 'drop', 'topic': 'scan', 'start': 1.0}], 'fault 1 (drop): needs exactly'),
+    ([SCHEDULE[0], {'action': 'drop', 'topic': 'scan', 'start': -1.0, 'duration': 1.0}],
+     'fault 2: start must be >= 0'),
+    ([{'action': 'delay', 'topic': 'scan', 'start': 1.0, 'duration': 1.0, 'delay': 'x'}],
+     'fault 1: delay must be a finite number'),
+    ([{'action': 'offset', 'topic': 'gps/fix', 'start': 1.0, 'duration': 1.0,
+       'field': 'latitude', 'value': 'nan'}], 'fault 1: value must be a finite number'),
+    ([{'action': 'kill', 'node': '', 'start': 1.0}], 'fault 1: node must be a non-empty'),
+])
+def test_bad_schedules_are_refused_naming_the_fault(schedule, text):
+    with pytest.raises(ScheduleError, match=text.replace('(', r'\(').replace(')', r'\)')):
+        parse_schedule(schedule)
