@@ -7,7 +7,8 @@ for the proximity radius), and
 - expect: reached (all waypoints, no contact, and the robot's true final position within the
   proximity radius of the last waypoint: a fault must not finish a mission early);
 - stopped: list of [t0, t1] windows of sim time [s] in which the true speed stays under
-  stopped_speed [m/s] (default 0.05): the robot is held while its data is missing.
+  stopped_speed [m/s] (default 0.05): the robot is held while its data is missing (and it was
+  driving in the second before each window).
 """
 import math
 import os
@@ -64,6 +65,9 @@ class FaultMission(unittest.TestCase):
                              'the mission ended away from its last waypoint' + where)
         slow = float(rospy.get_param('~stopped_speed', 0.05))
         for t0, t1 in rospy.get_param('~stopped', []):
+            # driving just before, or the window proves nothing
+            self.assertTrue([v for t, _, _, v in track if t0 - 1.5 <= t <= t0 - 0.5 and v > 0.1],
+                            'not driving before [%g, %g] s%s' % (t0, t1, where))
             fast = [(round(t, 2), round(v, 2)) for t, _, _, v in track if t0 <= t <= t1 and v > slow]
             self.assertEqual(fast, [], 'moving in [%g, %g] s while its data was missing%s'
                              % (t0, t1, where))

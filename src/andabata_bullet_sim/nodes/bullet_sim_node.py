@@ -185,6 +185,10 @@ class BulletSimNode:
 
     def _answer(self, name, t):
         with self.sync:
+            if self.answered[name] is None and t < self.sim.time - self.sync_max_lag:
+                # Given up on (or not yet heard): waited for again only once it keeps up, so that
+                # a node that lags behind (odometry without encoders) is not held for each step.
+                return
             self.answered[name] = max(self.answered[name] or 0.0, t)
             self.sync.notify()
 
@@ -360,7 +364,7 @@ class BulletSimNode:
     def _wait_for_late(self):
         """Synchronous mode, after each step: True when it held the clock for a late node.
 
-        A node silent for sync.timeout (wall) is not waited for again until it answers.
+        A node silent for sync.timeout (wall) is not waited for again until it answers in time.
         """
         if not self._late():
             return False
