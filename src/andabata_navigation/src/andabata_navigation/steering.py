@@ -7,6 +7,9 @@ v and omega are divided by e = (|v| + y_icr |omega|) / v_max, which keeps the tu
 Recovery modes (ours): TURN turns in place to face the direction (v = 0); REVERSE backs up
 with the rear toward the direction, v = -v_sp max(0, cos delta).
 
+Near field (ours, `near_field`): the speed toward the way ahead (behind, reversing) is scaled by
+the factor near_field.NearField gives at each 2D scan; no such factor for scan_timeout stops.
+
 Turning slowdown (ours, `slow_turns`): v = v_sp max(0, cos delta). With the paper's constant v
 a new direction far from the heading makes the robot drive a wide arc, and near an obstacle the
 arc sweeps its corner into it; this way it turns (almost) in place first.
@@ -19,6 +22,7 @@ STOP_NO_DIRECTION = 'no_direction'
 STOP_STALE_MAP = 'stale_map'
 STOP_IMU_SILENT = 'imu_silent'
 STOP_STALE_GOAL = 'stale_goal'
+STOP_STALE_SCAN = 'stale_scan'
 DRIVING = 'driving'
 # Modes of MotionDirection (the node maps the message constants onto these).
 MODE_DRIVE, MODE_TURN, MODE_REVERSE = 0, 1, 2
@@ -44,6 +48,8 @@ class SteeringParams:
     imu_timeout: float = 0.2   # [s]
     goal_timeout: float = 2.0  # [s]
     slow_turns: bool = False   # v scaled by max(0, cos delta)
+    near_field: bool = False   # v scaled by the near-field factors of the newest 2D scan
+    scan_timeout: float = 0.2  # [s] near field: newest factors older than this -> stop
 
 
 class Steering:
@@ -61,6 +67,14 @@ class Steering:
         self.goal_time = None        # [s] when the last goal message was received
         self.imu_time = None         # [s] stamp of the newest IMU message
         self.mode = MODE_DRIVE       # DRIVE, TURN (in place) or REVERSE (recovery steps)
+        self.near_field_stamp = None  # [s] stamp of the scan of the near-field factors
+        self.near_field_limits = (1.0, 1.0)  # [-] factors on v forward, backward
+
+    def set_near_field(self, stamp, forward, backward):
+        """Speed factors in [0, 1] toward the front and the rear from the 2D scan of stamp [s]."""
+        self.near_field_stamp = float(stamp)
+        self.near_field_limits = tuple(min(1.0, max(0.0, float(f))) if math.isfinite(f) else 0.0
+                                       for f in (forward, backward))
 
     def set_direction(self, valid, direction, map_stamp, mode=MODE_DRIVE):
         self.direction = float(direction) if valid and math.isfinite(direction) else None
@@ -85,6 +99,9 @@ class Steering:
             return STOP_STALE_MAP
         if self.direction is None:
             return STOP_NO_DIRECTION
+        if p.near_field and (self.near_field_stamp is None
+                             or now - self.near_field_stamp > p.scan_timeout):
+            return STOP_STALE_SCAN
         return None
 
     def on_imu(self, now, heading, stamp=None):
@@ -107,6 +124,8 @@ class Steering:
                 v = 0.0
             elif self.params.slow_turns:
                 v *= max(0.0, math.cos(delta))
+        if self.params.near_field:
+            v *= self.near_field_limits[0 if v > 0.0 else 1]
         omega = self.params.g * delta
         v, omega = saturate(v, omega, self.y_icr, self.v_max)
         return v, omega, DRIVING

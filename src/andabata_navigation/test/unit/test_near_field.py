@@ -1,0 +1,151 @@
+"""Near-field safety layer: obstacle points of the 2D scans in the footprint's corridor."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+from andabata_navigation import steering as st
+from andabata_navigation.footprint import footprint_from_urdf
+from andabata_navigation.near_field import NearField, NearFieldParams, ScanError, scan_points
+from andabata_navigation.steering import Steering, SteeringParams
+
+URDF = os.path.join(os.path.dirname(__file__), '..', '..', '..', 'andabata_bringup', 'urdf',
+                    'andabata.urdf')
+
+
+@pytest.fixture(scope='module')
+def footprint():
+    with open(URDF) as f:
+        return footprint_from_urdf(f.read())
+
+
+@pytest.fixture
+def params(nav_config):
+    c = nav_config['steering_node']['near_field']
+    return NearFieldParams(c['min_height'], c['max_height'], c['padding'], c['stop_distance'],
+                           c['slow_distance'], c['memory'])
+
+
+def person(x, y, r=0.25, heights=(0.0, 1.75)):
+    """Points on a vertical capsule-like column at (x, y) in base_link, and ground at z = 0."""
+    a = np.linspace(0, 2 * math.pi, 24)
+    z = np.linspace(*heights, 30)
+    pts = [[x + r * math.cos(t), y + r * math.sin(t), h] for t in a for h in z]
+    return np.array(pts)
+
+
+def ground(n=200, reach=6.0, noise=0.03):
+    rng = np.random.default_rng(0)
+    return np.column_stack([rng.uniform(-reach, reach, (n, 2)), rng.normal(0, noise, n)])
+
+
+def test_person_ahead_stops_and_slows_by_distance(footprint, params):
+    nf = NearField(footprint, params)
+    front = nf.front
+    gap = {}
+    for d in (0.3, 1.0, 1.4, 3.0):
+        nf = NearField(footprint, params)
+        nf.add_scan(1.0, np.vstack([person(front + d + 0.25, 0.1), ground()]), (0.0, 0.0, 0.0))
+        gap[d] = nf.limits((0.0, 0.0, 0.0))
+    assert gap[0.3] == (0.0, 1.0)
+    assert 0.0 < gap[1.0][0] < gap[1.4][0] < 1.0
+    assert gap[1.0][0] == pytest.approx((1.0 - params.stop_distance)
+                                        / (params.slow_distance - params.stop_distance), abs=0.02)
+    assert gap[3.0] == (1.0, 1.0)
+
+
+def test_only_the_corridor_counts_and_behind_limits_reversing(footprint, params):
+    nf = NearField(footprint, params)
+    beside = nf.half_width + 0.25 + 0.05  # the person's edge just outside the corridor
+    nf.add_scan(1.0, np.vstack([person(1.0, beside), person(1.0, -beside),
+                                person(-nf.rear - 0.5, 0.0)]), (0.0, 0.0, 0.0))
+    forward, backward = nf.limits((0.0, 0.0, 0.0))
+    assert forward == 1.0
+    assert backward < 0.1
+
+
+def test_ground_grass_tops_and_canopies_do_not_count(footprint, params):
+    nf = NearField(footprint, params)
+    grass = np.column_stack([np.random.default_rng(1).uniform(0.4, 1.5, (300, 2)) * [1, 0.3],
+                             np.random.default_rng(2).uniform(0.0, params.min_height - 0.02, 300)])
+    canopy = person(1.0, 0.0, r=1.0, heights=(params.max_height + 0.1, 3.0))
+    nf.add_scan(1.0, np.vstack([ground(), grass, canopy]), (0.0, 0.0, 0.0))
+    assert nf.limits((0.0, 0.0, 0.0)) == (1.0, 1.0)
+
+
+def test_points_live_in_the_fixed_frame_and_are_forgotten_after_memory(footprint, params):
+    nf = NearField(footprint, params)
+    # seen 2 m ahead of a robot at (5, 5) facing north: (5, 7) in the fixed frame
+    nf.add_scan(10.0, person(2.0, 0.0), (5.0, 5.0, math.pi / 2))
+    assert nf.limits((5.0, 5.0, math.pi / 2))[0] < 1.0
+    assert nf.limits((5.0, 5.0, 0.0)) == (1.0, 1.0)      # turned east: not ahead any more
+    assert nf.limits((5.0, 6.0, math.pi / 2))[0] == 0.0  # drove 1 m toward it
+    nf.add_scan(10.0 + params.memory - 0.01, np.zeros((0, 3)), (5.0, 5.0, math.pi / 2))
+    assert nf.limits((5.0, 5.0, math.pi / 2))[0] < 1.0
+    nf.add_scan(10.0 + params.memory + 0.01, np.zeros((0, 3)), (5.0, 5.0, math.pi / 2))
+    assert nf.limits((5.0, 5.0, math.pi / 2)) == (1.0, 1.0)  # gone: the robot carries on
+
+
+def test_time_going_back_forgets_and_bad_points_are_ignored(footprint, params):
+    nf = NearField(footprint, params)
+    nf.add_scan(10.0, person(1.0, 0.0), (0.0, 0.0, 0.0))
+    nf.add_scan(2.0, np.array([[np.nan, 0.0, 0.5], [np.inf, 0.0, 0.5]]), (0.0, 0.0, 0.0))
+    assert nf.limits((0.0, 0.0, 0.0)) == (1.0, 1.0)
+
+
+@pytest.mark.parametrize('change, words', [
+    ({'min_height': 1.6}, 'min_height'), ({'stop_distance': 2.0}, 'stop_distance'),
+    ({'memory': 0.0}, 'memory'), ({'padding': -0.1}, 'padding')])
+def test_bad_params_are_refused(footprint, change, words):
+    with pytest.raises(ValueError, match=words):
+        NearField(footprint, NearFieldParams(**change))
+
+
+def test_scan_points_and_malformed_scans():
+    p, index = scan_points(0.0, math.pi / 2, [1.0, 2.0, math.inf, math.nan, 0.05, 3.0], 0.1, 15.0)
+    np.testing.assert_allclose(p, [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 3.0, 0.0]],
+                               atol=1e-12)
+    assert index.tolist() == [0, 1, 5]
+    for args, words in [((0.0, 0.0, [1.0], 0.1, 15.0), 'angle_increment'),
+                        ((math.nan, 0.01, [1.0], 0.1, 15.0), 'angle_min'),
+                        ((0.0, 0.01, [], 0.1, 15.0), 'no ranges'),
+                        ((0.0, 0.01, [1.0], 0.1, math.nan), 'range_max')]:
+        with pytest.raises(ScanError, match=words):
+            scan_points(*args)
+
+
+@pytest.fixture
+def steering(robot, nav_config):
+    c = nav_config['steering_node']
+    s = Steering(robot['y_icr'], robot['v_max'],
+                 SteeringParams(c['v_sp'], c['g'], c['map_timeout'], c['imu_timeout'],
+                                c['goal_timeout'], near_field=True,
+                                scan_timeout=c['near_field']['scan_timeout']))
+    s.set_goal(True, 0.0, 10.0)
+    s.set_direction(True, 0.0, 10.0)
+    return s
+
+
+def test_steering_scales_v_and_stops_on_a_stale_or_missing_scan(steering):
+    v, w, why = steering.on_imu(10.02, 0.0)
+    assert (v, why) == (0.0, st.STOP_STALE_SCAN)  # no scan yet
+    steering.set_near_field(10.0, 0.5, 1.0)
+    v, w, why = steering.on_imu(10.02, 0.0)
+    assert why == st.DRIVING and v == pytest.approx(0.5 * steering.params.v_sp)
+    steering.set_near_field(10.0, 0.0, 1.0)
+    v, w, why = steering.on_imu(10.02, 0.2)
+    assert why == st.DRIVING and v == 0.0 and w < 0.0  # turns, does not drive into it
+    steering.set_near_field(10.0, float('nan'), 1.0)
+    assert steering.on_imu(10.02, 0.0)[0] == 0.0
+    steering.set_near_field(10.0, 1.0, 1.0)
+    v, w, why = steering.on_imu(10.0 + steering.params.scan_timeout + 0.01, 0.0)
+    assert (v, w, why) == (0.0, 0.0, st.STOP_STALE_SCAN)
+
+
+def test_reversing_uses_the_rear_factor(steering):
+    steering.set_direction(True, math.pi, 10.0, st.MODE_REVERSE)
+    steering.set_near_field(10.0, 1.0, 0.0)
+    assert steering.on_imu(10.02, 0.0)[0] == 0.0
+    steering.set_near_field(10.0, 0.0, 1.0)
+    assert steering.on_imu(10.02, 0.0)[0] < 0.0
