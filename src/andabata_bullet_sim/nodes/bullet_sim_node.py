@@ -25,7 +25,7 @@ from andabata_bullet_sim.sim_process import SimulatorProcess
 from andabata_bullet_sim.world import WorldError, load_world
 
 CLASS_NAMES = {2: 'rock', 3: 'trunk', 4: 'canopy', 5: 'grass', 6: 'fence', 7: 'barrier',
-               10: 'box', 11: 'cylinder'}
+               10: 'box', 11: 'cylinder', 13: 'walker'}
 
 
 def _stamp(t):

@@ -12,5 +12,6 @@ uint8 DITCH=9      # walls and floor of a ditch
 uint8 BOX=10       # plain box primitive
 uint8 CYLINDER=11  # plain cylinder primitive
 uint8 ROBOT=12     # the robot itself (should never be hit: blind wedge)
+uint8 WALKER=13    # a walking person (moving capsule)
 
 uint8 object_class  # one of the constants above

@@ -13,7 +13,7 @@ import pybullet as pb
 from andabata_msgs.msg import ObjectClass, PointLabel
 
 from andabata_bullet_sim import drive, geodesy, lidar
-from andabata_bullet_sim.world import build_terrain, inside_rect
+from andabata_bullet_sim.world import build_terrain, inside_rect, walker_position
 
 # collision filter groups: rays only see SOLID; grass is physical but seen by the lidar model
 RAY_GROUP, SOLID, GRASS, ROBOT = 1, 2, 4, 8
@@ -25,7 +25,7 @@ CLASS_IDS = {'rock': ObjectClass.ROCK, 'trunk': ObjectClass.TRUNK, 'canopy': Obj
              'grass': ObjectClass.GRASS, 'fence': ObjectClass.FENCE,
              'barrier': ObjectClass.BARRIER, 'puddle': ObjectClass.PUDDLE,
              'ditch': ObjectClass.DITCH, 'box': ObjectClass.BOX,
-             'cylinder': ObjectClass.CYLINDER}
+             'cylinder': ObjectClass.CYLINDER, 'walker': ObjectClass.WALKER}
 WHEELS = ('front_left', 'front_right', 'rear_left', 'rear_right')
 
 
@@ -159,6 +159,7 @@ class SceneBuilder:
         self.spheres = []    # porous spheres: (x, y, z, r, density, class)
         self.puddles = []
         self.ditches = []
+        self.walkers = []   # (body uid, object): moved along their polylines by move_walkers()
         for o in self.world.objects:
             cls = o['class']
             name = o['name']
@@ -242,6 +243,13 @@ class SceneBuilder:
                                                 height=z_hi - z_lo, physicsClientId=c)
                 uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
                 self.body_info[uid] = (ObjectClass.CYLINDER, name)
+            elif cls == 'walker':
+                shape = pb.createCollisionShape(pb.GEOM_CAPSULE, radius=o['radius'],
+                                                height=o['height'] - 2 * o['radius'],
+                                                physicsClientId=c)
+                uid = self._static(shape, (0, 0, 0))
+                self.body_info[uid] = (ObjectClass.WALKER, name)
+                self.walkers.append((uid, o))
             elif cls == 'puddle':
                 self.puddles.append((o['x'], o['y'], o['radius']))
             elif cls == 'ditch':
@@ -263,7 +271,16 @@ class SceneBuilder:
         self.thing_xy = np.concatenate([c for c, _ in parts])
         self.thing_r = np.concatenate([r for _, r in parts])
         self.thing_split = np.cumsum([len(r) for _, r in parts])[:-1]
+        self.move_walkers(0.0)
 
+    def move_walkers(self, t):
+        """Put every walker where it is at sim time t: kinematic (mass 0), so it goes its way
+        whatever it touches and the robot is pushed off it."""
+        for uid, o in self.walkers:
+            x, y = walker_position(o, t)
+            z = float(self.terrain.height_at(x, y)) + o['height'] / 2
+            pb.resetBasePositionAndOrientation(uid, (x, y, z), (0, 0, 0, 1),
+                                               physicsClientId=self.cid)
 
     def _build_tops(self):
         """Upper bounds of what rays can hit, for sky_beams(): the terrain's highest vertex
@@ -285,7 +302,21 @@ class SceneBuilder:
             self.top_y = t.y0 + (j0s + j1s) / 2 * t.res
             self.top_hd = math.hypot(b, b) / 2 * t.res + TOP_MARGIN
         tops = []
+        walking = {}
+        for uid, o in self.walkers:  # a column over the whole of its way
+            pts = np.asarray(o['points'])
+            seg = np.linalg.norm(np.diff(np.vstack([pts, pts[:1]]), axis=0), axis=1)
+            s = np.linspace(0, 1, 2 + int(seg.sum() / 0.2))[:, None]
+            way = np.concatenate([a + s * (b - a) for a, b in zip(pts, np.roll(pts, -1, 0))])
+            lo, hi = pts.min(axis=0), pts.max(axis=0)
+            walking[uid] = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
+                            math.hypot(*(hi - lo)) / 2 + o['radius'] + TOP_MARGIN,
+                            float(np.max(self.terrain.height_at(way[:, 0], way[:, 1])))
+                            + o['height'] + 0.05)
         for uid in self.body_info:
+            if uid in walking:
+                tops.append(walking[uid])
+                continue
             if uid in self.terrain_uids or uid in self.grass_bodies:  # rays pass through grass
                 continue
             lo, hi = pb.getAABB(uid, physicsClientId=self.cid)
@@ -489,6 +520,8 @@ class Simulator(SceneBuilder):
                                   physicsClientId=c)
         if not parked:
             self._tyre_forces()
+        if self.walkers:  # where they are at the end of this step
+            self.move_walkers(self.time + self.dt)
         pb.stepSimulation(physicsClientId=c)
         self._pose = None
 

@@ -64,7 +64,16 @@ def _points(v):
     return [_vec(2, _num)(p) for p in v]
 
 
+def _choice(*options):
+    def check(v):
+        if v not in options:
+            raise ValueError('must be one of %s, got %r' % (', '.join(options), v))
+        return v
+    return check
+
+
 REQ = object()  # marks a required field
+WALKER_MODES = ('back_and_forth', 'loop')
 
 # class -> {field: (checker, default)}
 OBJECT_SCHEMA = {
@@ -84,6 +93,10 @@ OBJECT_SCHEMA = {
             'z': (_num, 0.0), 'yaw': (_num, 0.0)},
     'cylinder': {'x': (_num, REQ), 'y': (_num, REQ), 'radius': (_pos, REQ),
                  'height': (_pos, REQ), 'z': (_num, 0.0)},
+    # a person: a vertical capsule walking its polyline at `speed` from `start_delay` on
+    'walker': {'points': (_points, REQ), 'speed': (_pos, REQ), 'radius': (_pos, 0.25),
+               'height': (_pos, 1.75), 'mode': (_choice(*WALKER_MODES), 'back_and_forth'),
+               'start_delay': (_nonneg, 0.0)},
 }
 
 TERRAIN_SCHEMA = {
@@ -192,6 +205,12 @@ def parse_world(data, path='<world>'):
             if cls == 'tree':
                 if obj['canopy_height'] is None:
                     obj['canopy_height'] = obj['trunk_height']
+            if cls == 'walker':
+                if obj['height'] <= 2 * obj['radius']:
+                    raise ValueError('%s.height: %g m must exceed the diameter 2 * radius = '
+                                     '%g m (a capsule)' % (where, obj['height'], 2 * obj['radius']))
+                if walker_path_length(obj) <= 0.0:
+                    raise ValueError('%s.points: the polyline has zero length' % where)
             if cls == 'rock' and obj['seed'] is None:
                 obj['seed'] = i
             objects.append(obj)
@@ -206,6 +225,39 @@ def parse_world(data, path='<world>'):
     except ValueError as e:
         raise WorldError('%s: %s' % (fname, e))
     return World(path, top['name'], top['extent'], datum, terrain, start, objects, goal)
+
+
+def _walker_vertices(obj):
+    pts = np.asarray(obj['points'], float)
+    return np.vstack([pts, pts[:1]]) if obj['mode'] == 'loop' else pts
+
+
+def walker_path_length(obj):
+    """Length [m] of one pass of a walker: its polyline, closed when it loops."""
+    return float(np.sum(np.linalg.norm(np.diff(_walker_vertices(obj), axis=0), axis=1)))
+
+
+def walker_position(obj, t):
+    """Where a walker is at sim time t [s]: (x, y) [m]. It waits at its first point until
+    start_delay, then walks at speed: a loop goes on from the last point to the first, back and
+    forth turns round at either end."""
+    verts = _walker_vertices(obj)
+    seg = np.linalg.norm(np.diff(verts, axis=0), axis=1)
+    length = float(seg.sum())
+    s = max(0.0, t - obj['start_delay']) * obj['speed']
+    if obj['mode'] == 'loop':
+        s %= length
+    else:
+        s %= 2.0 * length
+        if s > length:
+            s = 2.0 * length - s
+    ends = np.cumsum(seg)
+    k = min(int(np.searchsorted(ends, s)), len(seg) - 1)
+    while seg[k] == 0.0 and k > 0:  # repeated points
+        k -= 1
+    f = (s - (ends[k] - seg[k])) / seg[k] if seg[k] > 0 else 0.0
+    p = verts[k] + min(max(f, 0.0), 1.0) * (verts[k + 1] - verts[k])
+    return float(p[0]), float(p[1])
 
 
 def load_world(path):

@@ -209,7 +209,9 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
                {'class': 'rock', 'x': -3.0, 'y': -2.0, 'size': [1.2, 1.0, 0.8]},
                {'class': 'cylinder', 'x': -2.0, 'y': 3.0, 'radius': 0.3, 'height': 4.0},
                {'class': 'tree', 'x': 1.0, 'y': -4.0, 'trunk_radius': 0.2, 'trunk_height': 3.0,
-                'canopy_radius': 1.5, 'canopy_height': 3.0}]
+                'canopy_radius': 1.5, 'canopy_height': 3.0},
+               # moving: the guesses of the previous scan and the sky test must allow for it
+               {'class': 'walker', 'points': [[4.0, -4.0], [-1.0, 4.0]], 'speed': 1.3}]
     data = {'extent': [20, 20], 'objects': objects}
     if terrain:
         data['terrain'] = terrain
@@ -265,3 +267,4 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
     assert seen['cast'] < 0.7 * seen['beams']  # the sky test dropped beams
     assert seen['passes'] > seen['calls']  # some beams went past their guess: both passes ran
     assert len(seen['bodies']) >= 4  # terrain and objects
+    assert sim.walkers[0][0] in seen['bodies']
