@@ -160,6 +160,7 @@ class SceneBuilder:
         self.puddles = []
         self.ditches = []
         self.walkers = []   # (body uid, object): moved along their polylines by move_walkers()
+        self.walker_tops = {}  # walker uid -> its row of object_tops (from _build_tops())
         for o in self.world.objects:
             cls = o['class']
             name = o['name']
@@ -275,12 +276,17 @@ class SceneBuilder:
 
     def move_walkers(self, t):
         """Put every walker where it is at sim time t: kinematic (mass 0), so it goes its way
-        whatever it touches and the robot is pushed off it."""
+        whatever it touches and the robot is pushed off it. Its column for sky_beams() goes
+        with it."""
         for uid, o in self.walkers:
             x, y = walker_position(o, t)
-            z = float(self.terrain.height_at(x, y)) + o['height'] / 2
-            pb.resetBasePositionAndOrientation(uid, (x, y, z), (0, 0, 0, 1),
+            g = float(self.terrain.height_at(x, y))
+            pb.resetBasePositionAndOrientation(uid, (x, y, g + o['height'] / 2), (0, 0, 0, 1),
                                                physicsClientId=self.cid)
+            row = self.walker_tops.get(uid)
+            if row is not None:
+                self.object_tops[row] = (x, y, math.hypot(o['radius'], o['radius']) + TOP_MARGIN,
+                                         g + o['height'] + TOP_MARGIN)
 
     def _build_tops(self):
         """Upper bounds of what rays can hit, for sky_beams(): the terrain's highest vertex
@@ -302,23 +308,11 @@ class SceneBuilder:
             self.top_y = t.y0 + (j0s + j1s) / 2 * t.res
             self.top_hd = math.hypot(b, b) / 2 * t.res + TOP_MARGIN
         tops = []
-        walking = {}
-        for uid, o in self.walkers:  # a column over the whole of its way
-            pts = np.asarray(o['points'])
-            seg = np.linalg.norm(np.diff(np.vstack([pts, pts[:1]]), axis=0), axis=1)
-            s = np.linspace(0, 1, 2 + int(seg.sum() / 0.2))[:, None]
-            way = np.concatenate([a + s * (b - a) for a, b in zip(pts, np.roll(pts, -1, 0))])
-            lo, hi = pts.min(axis=0), pts.max(axis=0)
-            walking[uid] = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
-                            math.hypot(*(hi - lo)) / 2 + o['radius'] + TOP_MARGIN,
-                            float(np.max(self.terrain.height_at(way[:, 0], way[:, 1])))
-                            + o['height'] + 0.05)
         for uid in self.body_info:
-            if uid in walking:
-                tops.append(walking[uid])
-                continue
             if uid in self.terrain_uids or uid in self.grass_bodies:  # rays pass through grass
                 continue
+            if any(uid == w for w, _ in self.walkers):
+                self.walker_tops[uid] = len(tops)
             lo, hi = pb.getAABB(uid, physicsClientId=self.cid)
             tops.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
                          math.hypot(hi[0] - lo[0], hi[1] - lo[1]) / 2 + TOP_MARGIN,
