@@ -84,6 +84,20 @@ steering_node:
   slow_turns: true              # [-] (live) v = v_sp max(0, cos(heading error)): turn before driving
                                 #     (not in the paper, eq. 11 keeps v = v_sp)
   watchdog_rate: 10.0           # [Hz] checks for a silent IMU (commands follow imu/data)
+  near_field:                   # safety layer at the 40 Hz scan rate (README, "Near field"; ours)
+    enabled: true               # [-] false: the speed follows the maps alone (the paper)
+    footprint: robot_description  # polygon [[x, y], ...] [m] in base_link, or robot_description
+                                #     (the URDF's collision geometry, as reactive_navigator's)
+    padding: 0.05               # [m] added to the footprint's half width for the corridor
+    min_height: 0.2             # [m] obstacle points stand this high above base_link's ground
+    max_height: 1.5             # [m]     plane and no higher (the polar map's obstacle points)
+    stop_distance: 0.5          # [m] an obstacle point this close ahead of the footprint's front
+                                #     (behind its rear, reversing) in the corridor -> v = 0 that way
+    slow_distance: 1.5          # [m] ... closer than this -> v scaled linearly down to 0
+    memory: 3.4                 # [s] points of each 2D scan are kept this long (half turn 3.3 s)
+    scan_timeout: 0.2           # [s] no usable scan this long (8 scans) -> stop
+    fixed_frame: odom           # the points are remembered in this frame
+    base_frame: base_link
 
 waypoint_navigator:
   proximity_radius: 3.0         # [m] switch to the next waypoint within this distance

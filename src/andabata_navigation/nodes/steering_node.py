@@ -4,17 +4,23 @@
 A command at every imu/data message (50 Hz); zero when no mission is active, the newest map is
 older than ~map_timeout, the goal is stale, or the direction is invalid. A watchdog timer sends
 zero when the newest imu/data stamp is ~imu_timeout old (the IMU is silent or its data late).
+With ~near_field/enabled, every 2D `scan` (40 Hz) gives the near-field speed factors
+(andabata_navigation.near_field); none usable for ~near_field/scan_timeout stops the robot.
 """
 import sys
 import threading
 
+import numpy as np
 import rospy
+import tf2_ros
 from dynamic_reconfigure.server import Server
 from geometry_msgs.msg import Twist
-from sensor_msgs.msg import Imu
+from sensor_msgs.msg import Imu, LaserScan
 
 from andabata_msgs.msg import MotionDirection, NavigationGoal
 from andabata_navigation.cfg import SteeringConfig
+from andabata_navigation.footprint import FootprintError, check_footprint, footprint_from_urdf
+from andabata_navigation.near_field import NearField, NearFieldParams, ScanError, scan_points
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.steering import (DRIVING, MODE_DRIVE, MODE_REVERSE, MODE_TURN,
                                           STOP_IMU_SILENT, Steering, SteeringParams)
@@ -23,12 +29,37 @@ MODES = {MotionDirection.DRIVE: MODE_DRIVE, MotionDirection.TURN: MODE_TURN,
          MotionDirection.REVERSE: MODE_REVERSE}
 
 
+def transform_matrix(tf):
+    """4x4 matrix of a geometry_msgs/TransformStamped."""
+    q, t = tf.transform.rotation, tf.transform.translation
+    x, y, z, w = q.x, q.y, q.z, q.w
+    m = np.eye(4)
+    m[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                 [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                 [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    m[:3, 3] = t.x, t.y, t.z
+    return m
+
+
+def read_footprint(value):
+    """A polygon [[x, y], ...] [m] or 'robot_description' (from the URDF)."""
+    try:
+        if value == 'robot_description':
+            return footprint_from_urdf(rospy.get_param('robot_description'))
+        return check_footprint(value)
+    except FootprintError as err:
+        raise ValueError('~near_field/footprint: %s' % err)
+
+
 class SteeringNode:
 
     def __init__(self):
+        nf = rospy.get_param('~near_field')
         params = SteeringParams(*(float(rospy.get_param('~' + k)) for k in
                                   ('v_sp', 'g', 'map_timeout', 'imu_timeout', 'goal_timeout')),
-                                slow_turns=bool(rospy.get_param('~slow_turns')))
+                                slow_turns=bool(rospy.get_param('~slow_turns')),
+                                near_field=bool(nf['enabled']),
+                                scan_timeout=float(nf['scan_timeout']))
         self.steering = Steering(float(rospy.get_param('robot/y_icr')),
                                  float(rospy.get_param('robot/v_max')), params)
         self.lock = threading.Lock()
@@ -39,6 +70,15 @@ class SteeringNode:
         rospy.Subscriber('navigation_goal', NavigationGoal, self.on_goal, queue_size=5)
         # Only the newest heading: a node that fell behind commands from current data.
         rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=1, tcp_nodelay=True)
+        if params.near_field:
+            self.near_field = NearField(read_footprint(nf['footprint']), NearFieldParams(
+                *(float(nf[k]) for k in ('min_height', 'max_height', 'padding', 'stop_distance',
+                                         'slow_distance', 'memory'))))
+            self.fixed_frame, self.base_frame = str(nf['fixed_frame']), str(nf['base_frame'])
+            self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
+            self.tf_listener = tf2_ros.TransformListener(self.tf)
+            self.blocked = False
+            rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1, tcp_nodelay=True)
         rate = float(rospy.get_param('~watchdog_rate', 10.0))
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_watchdog)
 
@@ -65,6 +105,46 @@ class SteeringNode:
     def on_goal(self, msg):
         with self.lock:
             self.steering.set_goal(msg.active and msg.valid, msg.speed, rospy.Time.now().to_sec())
+
+    def on_scan(self, msg):
+        """Near-field factors from one 2D scan; a bad scan or a missing TF gives none, and
+        the steering stops once the last ones are scan_timeout old."""
+        try:
+            pts, index = scan_points(msg.angle_min, msg.angle_increment, msg.ranges, msg.range_min,
+                              msg.range_max)
+        except ScanError as err:
+            rospy.logerr_throttle(5.0, 'steering: near field: bad scan (%s): no factors' % err)
+            return
+        n = len(msg.ranges)
+        first = msg.header.stamp
+        last = first + rospy.Duration((n - 1) * max(msg.time_increment, 0.0))
+        mid = first + (last - first) * 0.5
+        timeout = rospy.Duration(0.1)
+        try:
+            laser = [transform_matrix(self.tf.lookup_transform(
+                self.fixed_frame, msg.header.frame_id, t, timeout)) for t in (first, last)]
+            base = transform_matrix(self.tf.lookup_transform(self.fixed_frame, self.base_frame,
+                                                             mid, timeout))
+        except (tf2_ros.TransformException, rospy.ROSInterruptException) as err:
+            rospy.logerr_throttle(5.0, 'steering: near field: no TF for scan in %r (%s): no '
+                                  'factors' % (msg.header.frame_id, err))
+            return
+        # each beam between the poses of the first and the last beam (as the scan assembler)
+        frac = (index / max(n - 1, 1))[:, None]
+        world = ((1.0 - frac) * (pts @ laser[0][:3, :3].T + laser[0][:3, 3])
+                 + frac * (pts @ laser[1][:3, :3].T + laser[1][:3, 3]))
+        inv = np.linalg.inv(base)
+        in_base = world @ inv[:3, :3].T + inv[:3, 3]
+        pose = (base[0, 3], base[1, 3], np.arctan2(base[1, 0], base[0, 0]))
+        with self.lock:
+            self.near_field.add_scan(mid.to_sec(), in_base, pose)
+            forward, backward = self.near_field.limits(pose)
+            self.steering.set_near_field(first.to_sec(), forward, backward)
+        if (forward < 1.0) != self.blocked:
+            self.blocked = forward < 1.0
+            rospy.loginfo('steering: near field: %s' % (
+                'obstacle %.2f m ahead, speed x %.2f' % (self.near_field.gaps(pose)[0], forward)
+                if self.blocked else 'clear ahead'))
 
     def on_imu(self, msg):
         q = msg.orientation

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """steering_node's watchdogs zero cmd_vel: IMU silent or late, stale map, no mission, no GPS
-direction."""
+direction; and its near field: an obstacle close ahead in the 2D scans stops the drive (not the
+turn), no scan or a malformed one stops the robot, and it drives on once the obstacle is gone."""
 import math
 import os
 import sys
@@ -8,8 +9,10 @@ import unittest
 
 import rospy
 import rostest
+import tf2_ros
 from dynamic_reconfigure.client import Client
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import Twist, TransformStamped
+from sensor_msgs.msg import LaserScan
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from sim_harness import SimRobot, wait_for, wait_sim  # noqa: E402
@@ -26,6 +29,9 @@ class Watchdogs(unittest.TestCase):
         self.goal_pub = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=2)
         self.goal = dict(active=True, valid=True, direction=0.5)
         self.maps_on = True
+        self.scan = 'clear'   # clear | obstacle (0.7 m ahead) | bad (angle_increment 0) | off
+        self.scan_pub = rospy.Publisher('scan', LaserScan, queue_size=2)
+        self.tf_pub = tf2_ros.TransformBroadcaster()
         self.robot = SimRobot(speed=4.0)
         self.robot.hooks.append(self.publish)
         self.robot.start()
@@ -40,6 +46,26 @@ class Watchdogs(unittest.TestCase):
         if self.maps_on and tick % 100 == 0:
             self.dir_pub.publish(MotionDirection(header=rospy.Header(stamp=now), valid=True,
                                                  sector=1, direction=0.3))
+        if tick % 2 == 0:  # the robot stands at the origin; a horizontal scanner 0.5 m up
+            self.tf_pub.sendTransform([self.transform(now, 'odom', 'base_link', 0.0),
+                                       self.transform(now, 'base_link', 'laser_link', 0.5)])
+        if tick % 3 == 0 and self.scan != 'off':
+            n = 360
+            ranges = [math.inf] * n
+            if self.scan == 'obstacle':
+                ranges[n // 2 - 20:n // 2 + 20] = [0.7] * 40   # +-20 deg around straight ahead
+            self.scan_pub.publish(LaserScan(
+                header=rospy.Header(stamp=now - rospy.Duration(0.02), frame_id='laser_link'),
+                angle_min=-math.pi, angle_increment=0.0 if self.scan == 'bad' else 2 * math.pi / n,
+                angle_max=math.pi, range_min=0.1, range_max=15.0, ranges=ranges))
+
+    @staticmethod
+    def transform(now, parent, child, z):
+        t = TransformStamped()
+        t.header.stamp, t.header.frame_id, t.child_frame_id = now, parent, child
+        t.transform.translation.z = z
+        t.transform.rotation.w = 1.0
+        return t
 
     def last_cmd_after(self, seconds):
         """The last cmd_vel received after `seconds` more of sim time."""
@@ -81,6 +107,22 @@ class Watchdogs(unittest.TestCase):
         self.goal.update(active=True, valid=False)      # mission runs but no GPS fix
         self.assertStopped(1.0)
         self.goal['valid'] = True
+        self.assertDriving()
+
+        # Near field: an obstacle 0.7 m ahead (0.37 m from the footprint's front) stops the
+        # drive but not the turn toward the direction; it is remembered for near_field/memory.
+        self.scan = 'obstacle'
+        c = self.last_cmd_after(1.0)
+        self.assertEqual(c.linear.x, 0.0)
+        self.assertGreater(c.angular.z, 0.0)
+        self.scan = 'clear'
+        wait_sim(self.robot, rospy.get_param('/steering_node/near_field/memory') + 0.5)
+        self.assertDriving()
+        self.scan = 'off'                               # no scan: stop
+        self.assertStopped(1.0)
+        self.scan = 'bad'                               # malformed scans: stop
+        self.assertStopped(1.0)
+        self.scan = 'clear'
         self.assertDriving()
 
         # v_sp changes live through dynamic_reconfigure.
