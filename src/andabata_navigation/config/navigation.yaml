@@ -95,6 +95,10 @@ steering_node:
                                 #     (behind its rear, reversing) in the corridor -> v = 0 that way
     slow_distance: 1.5          # [m] ... closer than this -> v scaled linearly down to 0
     memory: 3.4                 # [s] points of each 2D scan are kept this long (half turn 3.3 s)
+    moving_margin: 4.5          # [m] the corridor is this much wider each side for moving points:
+                                #     a walker of up to 1.36 m/s is seen once before reaching it
+    match_radius: 0.5           # [m] a point with no point this close in the scans at least
+    revisit: 2.3                # [s]     this old (the plane's previous pass) is moving
     scan_timeout: 0.2           # [s] no usable scan this long (8 scans) -> stop
     fixed_frame: odom           # the points are remembered in this frame
     base_frame: base_link

@@ -73,7 +73,8 @@ class SteeringNode:
         if params.near_field:
             self.near_field = NearField(read_footprint(nf['footprint']), NearFieldParams(
                 *(float(nf[k]) for k in ('min_height', 'max_height', 'padding', 'stop_distance',
-                                         'slow_distance', 'memory'))))
+                                         'slow_distance', 'memory', 'moving_margin',
+                                         'match_radius', 'revisit'))))
             self.fixed_frame, self.base_frame = str(nf['fixed_frame']), str(nf['base_frame'])
             self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
             self.tf_listener = tf2_ros.TransformListener(self.tf)

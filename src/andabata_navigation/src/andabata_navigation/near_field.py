@@ -10,6 +10,15 @@ corridor the footprint sweeps driving straight on (forward or backward): within 
 of its front (rear) the robot must not move that way, up to `slow_distance` its speed is scaled
 down linearly.
 
+A person walking across the line meets the robot from the side: by the time they are in the
+corridor it is too late to stop, and the plane sees them only once per half turn. So points
+that are new - no point within `match_radius` in the scans of the plane's previous pass over
+their azimuth (older than `revisit`) - count as moving, and for them the corridor is
+`moving_margin` wider on either side: one pass of the plane sees a walker of up to
+moving_margin / 3.3 s before they reach the corridor. Static things (and grass, whose scatter
+has old points all around each new one) keep the narrow corridor, so the robot still drives
+along walls and through gaps.
+
 Obstacle points are those `min_height`..`max_height` above the robot's ground plane (base_link's
 xy plane, which follows a uniform slope, unlike a levelled one): ground returns and the tops of
 grass the robot drives through lie below, a canopy it drives under above (the obstacle-point rule
@@ -53,6 +62,9 @@ class NearFieldParams:
     stop_distance: float = 0.5   # [m] a point this close ahead of the footprint: no motion that way
     slow_distance: float = 1.5   # [m] speed scaled by (gap - stop) / (slow - stop) below this
     memory: float = 3.4          # [s] points are kept this long (a half turn of the scanner: 3.3 s)
+    moving_margin: float = 4.5   # [m] the corridor is this much wider each side for moving points
+    match_radius: float = 0.5    # [m] a point with no older one this close is moving...
+    revisit: float = 2.3         # [s] ...among those at least this old (the plane's previous pass)
 
 
 class NearField:
@@ -70,13 +82,18 @@ class NearField:
         if not p.memory > 0.0 or not p.padding >= 0.0:
             raise ValueError('near field: memory must be > 0 and padding >= 0, got %r, %r'
                              % (p.memory, p.padding))
+        if not (0.0 < p.revisit < p.memory and p.match_radius > 0.0 and p.moving_margin >= 0.0):
+            raise ValueError('near field: need 0 < revisit < memory, match_radius > 0 and '
+                             'moving_margin >= 0, got %r, %r, %r'
+                             % (p.revisit, p.match_radius, p.moving_margin))
         self.front = float(poly[:, 0].max())
         self.rear = float(-poly[:, 0].min())
         self.half_width = float(np.abs(poly[:, 1]).max()) + p.padding
         # points farther than this from base_link cannot be in either corridor
         self.reach = float(np.hypot(max(self.front, self.rear) + p.slow_distance,
-                                    self.half_width))
-        self.scans = []  # [(stamp [s], (M, 2) obstacle points in the fixed frame)], oldest first
+                                    self.half_width + p.moving_margin))
+        # [(stamp [s], (M, 2) obstacle points in the fixed frame, (M,) moving)], oldest first
+        self.scans = []
 
     def add_scan(self, stamp, points, pose):
         """One 2D scan: points (N, 3) [m] in base_link at its time (non-finite rows are ignored),
@@ -92,26 +109,44 @@ class NearField:
         world = np.column_stack([x + c * bx - s * by, y + s * bx + c * by])
         if self.scans and stamp < self.scans[-1][0]:
             self.scans = []
-        self.scans.append((float(stamp), world))
+        self.scans.append((float(stamp), world, self._moving(stamp, world)))
         old = stamp - self.params.memory
         while self.scans[0][0] < old:
             self.scans.pop(0)
 
+    def _moving(self, stamp, world):
+        """Which of the points (M, 2) have no point within match_radius in the scans at least
+        revisit old (all of them before there are any such scans)."""
+        p = self.params
+        ref = [w for s, w, _ in self.scans if s <= stamp - p.revisit]
+        ref = np.concatenate(ref) if ref else np.zeros((0, 2))
+        if not len(world) or not len(ref):
+            return np.ones(len(world), bool)
+        lo, hi = world.min(axis=0) - p.match_radius, world.max(axis=0) + p.match_radius
+        ref = ref[np.all((ref >= lo) & (ref <= hi), axis=1)]
+        if not len(ref):
+            return np.ones(len(world), bool)
+        d2 = ((world[:, None, :] - ref[None, :, :]) ** 2).sum(axis=2)
+        return d2.min(axis=1) > p.match_radius ** 2
+
     def points_in_base(self, pose):
-        """The remembered obstacle points (M, 2) in base_link at pose (x, y, yaw)."""
+        """The remembered obstacle points (M, 2) in base_link at pose (x, y, yaw) and which of
+        them are moving (M,)."""
         if not self.scans:
-            return np.zeros((0, 2))
-        pts = np.concatenate([w for _, w in self.scans])
+            return np.zeros((0, 2)), np.zeros(0, bool)
+        pts = np.concatenate([w for _, w, _ in self.scans])
+        moving = np.concatenate([m for _, _, m in self.scans])
         x, y, yaw = pose
         c, s = np.cos(yaw), np.sin(yaw)
         dx, dy = pts[:, 0] - x, pts[:, 1] - y
-        return np.column_stack([c * dx + s * dy, -s * dx + c * dy])
+        return np.column_stack([c * dx + s * dy, -s * dx + c * dy]), moving
 
     def gaps(self, pose):
         """Free distance [m] ahead of the footprint's front and behind its rear along the
         corridor (inf: nothing there), with base_link at pose."""
-        b = self.points_in_base(pose)
-        inside = np.abs(b[:, 1]) <= self.half_width
+        b, moving = self.points_in_base(pose)
+        inside = np.abs(b[:, 1]) <= self.half_width + np.where(moving, self.params.moving_margin,
+                                                               0.0)
         ahead = b[inside & (b[:, 0] > 0.0), 0]
         behind = -b[inside & (b[:, 0] < 0.0), 0]
         gap_ahead = max(0.0, float(ahead.min()) - self.front) if len(ahead) else np.inf

@@ -20,11 +20,17 @@ def footprint():
         return footprint_from_urdf(f.read())
 
 
+def config_params(nav_config, **change):
+    c = dict(nav_config['steering_node']['near_field'], **change)
+    return NearFieldParams(*(c[k] for k in ('min_height', 'max_height', 'padding', 'stop_distance',
+                                            'slow_distance', 'memory', 'moving_margin',
+                                            'match_radius', 'revisit')))
+
+
 @pytest.fixture
 def params(nav_config):
-    c = nav_config['steering_node']['near_field']
-    return NearFieldParams(c['min_height'], c['max_height'], c['padding'], c['stop_distance'],
-                           c['slow_distance'], c['memory'])
+    """The corridor alone: every point of a single scan is new, i.e. moving."""
+    return config_params(nav_config, moving_margin=0.0)
 
 
 def person(x, y, r=0.25, heights=(0.0, 1.75)):
@@ -94,9 +100,33 @@ def test_time_going_back_forgets_and_bad_points_are_ignored(footprint, params):
     assert nf.limits((0.0, 0.0, 0.0)) == (1.0, 1.0)
 
 
+def test_new_points_count_in_a_wider_corridor_static_ones_and_grass_do_not(footprint,
+                                                                            nav_config):
+    p = config_params(nav_config)
+    nf = NearField(footprint, p)
+    rng = np.random.default_rng(3)
+    post = person(1.0, 1.0, r=0.1)                      # static, 1 m to the left
+    pose = (0.0, 0.0, 0.0)
+    t = 0.0
+    while t < p.revisit + p.memory + 0.5:  # until the first scans (all new) are forgotten
+        grass = np.column_stack([rng.uniform(1.0, 2.5, 60), rng.uniform(-2.5, -1.5, 60),
+                                 rng.uniform(0.0, 1.0, 60)])  # porous: new points every scan
+        nf.add_scan(t, np.vstack([post, grass]), pose)
+        t += 0.5
+    assert nf.limits(pose) == (1.0, 1.0)
+    walker = person(1.2, -3.0)                          # new: 3 m to the right, 1.2 m ahead
+    nf.add_scan(t, walker, pose)
+    forward, backward = nf.limits(pose)
+    assert forward == pytest.approx(nf.scale(1.2 - 0.25 - nf.front), abs=0.02) and forward < 1
+    assert backward == 1.0
+    nf.add_scan(t + p.memory + 0.1, np.zeros((0, 3)), pose)   # gone a half turn later
+    assert nf.limits(pose) == (1.0, 1.0)
+
+
 @pytest.mark.parametrize('change, words', [
     ({'min_height': 1.6}, 'min_height'), ({'stop_distance': 2.0}, 'stop_distance'),
-    ({'memory': 0.0}, 'memory'), ({'padding': -0.1}, 'padding')])
+    ({'memory': 0.0}, 'memory'), ({'padding': -0.1}, 'padding'),
+    ({'revisit': 5.0}, 'revisit'), ({'match_radius': 0.0}, 'match_radius')])
 def test_bad_params_are_refused(footprint, change, words):
     with pytest.raises(ValueError, match=words):
         NearField(footprint, NearFieldParams(**change))
