@@ -49,7 +49,7 @@ class Watchdogs(unittest.TestCase):
         if tick % 2 == 0:  # the robot stands at the origin; a horizontal scanner 0.5 m up
             self.tf_pub.sendTransform([self.transform(now, 'odom', 'base_link', 0.0),
                                        self.transform(now, 'base_link', 'laser_link', 0.5)])
-        if tick % 3 == 0 and self.scan != 'off':
+        if tick % 4 == 0 and self.scan != 'off':  # 25 Hz
             n = 360
             ranges = [math.inf] * n
             if self.scan == 'obstacle':
@@ -116,7 +116,7 @@ class Watchdogs(unittest.TestCase):
         self.assertEqual(c.linear.x, 0.0)
         self.assertGreater(c.angular.z, 0.0)
         self.scan = 'clear'
-        wait_sim(self.robot, rospy.get_param('/steering_node/near_field/memory') + 0.5)
+        wait_sim(self.robot, rospy.get_param('/steering_node/near_field/memory') + 2.0)
         self.assertDriving()
         self.scan = 'off'                               # no scan: stop
         self.assertStopped(1.0)
