@@ -111,8 +111,8 @@ class SteeringNode:
         """Near-field factors from one 2D scan; a bad scan or a missing TF gives none, and
         the steering stops once the last ones are scan_timeout old."""
         try:
-            pts, index = scan_points(msg.angle_min, msg.angle_increment, msg.ranges, msg.range_min,
-                              msg.range_max)
+            pts, index = scan_points(msg.angle_min, msg.angle_increment, msg.ranges,
+                                     msg.range_min, msg.range_max)
         except ScanError as err:
             rospy.logerr_throttle(5.0, 'steering: near field: bad scan (%s): no factors' % err)
             return
