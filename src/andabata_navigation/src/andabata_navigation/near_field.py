@@ -20,9 +20,10 @@ has old points all around each new one) keep the narrow corridor, so the robot s
 along walls and through gaps.
 
 Obstacle points are those `min_height`..`max_height` above the robot's ground plane (base_link's
-xy plane, which follows a uniform slope, unlike a levelled one): ground returns and the tops of
-grass the robot drives through lie below, a canopy it drives under above (the obstacle-point rule
-of the polar map, `step_height` / `overhang_height`).
+xy plane, which follows a uniform slope, unlike a levelled one): ground returns and low growth
+lie below, a canopy the robot drives under above (the obstacle-point rule of the polar map,
+`step_height` / `overhang_height`). Tall grass is an obstacle here as in the simulator, where
+it blocks the robot; its scatter is static by the rule above.
 """
 from dataclasses import dataclass
 
