@@ -44,6 +44,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/overhang_mission.test)
     add_rostest(test/bough_mission.test)
     add_rostest(test/tall_grass_mission.test)
+    add_rostest(test/walker_mission.test)
     # Faults (issue 15): missions with a fault schedule through fault_injector.
     add_rostest(test/fault_sensor_dropouts.test)
     add_rostest(test/fault_gps_lies.test)

@@ -13,7 +13,7 @@ import pybullet as pb
 from andabata_msgs.msg import ObjectClass, PointLabel
 
 from andabata_bullet_sim import drive, geodesy, lidar
-from andabata_bullet_sim.world import build_terrain, inside_rect
+from andabata_bullet_sim.world import build_terrain, inside_rect, walker_position
 
 # collision filter groups: rays only see SOLID; grass is physical but seen by the lidar model
 RAY_GROUP, SOLID, GRASS, ROBOT = 1, 2, 4, 8
@@ -25,7 +25,7 @@ CLASS_IDS = {'rock': ObjectClass.ROCK, 'trunk': ObjectClass.TRUNK, 'canopy': Obj
              'grass': ObjectClass.GRASS, 'fence': ObjectClass.FENCE,
              'barrier': ObjectClass.BARRIER, 'puddle': ObjectClass.PUDDLE,
              'ditch': ObjectClass.DITCH, 'box': ObjectClass.BOX,
-             'cylinder': ObjectClass.CYLINDER}
+             'cylinder': ObjectClass.CYLINDER, 'walker': ObjectClass.WALKER}
 WHEELS = ('front_left', 'front_right', 'rear_left', 'rear_right')
 
 
@@ -159,6 +159,8 @@ class SceneBuilder:
         self.spheres = []    # porous spheres: (x, y, z, r, density, class)
         self.puddles = []
         self.ditches = []
+        self.walkers = []   # (body uid, object): moved along their polylines by move_walkers()
+        self.walker_tops = {}  # walker uid -> its row of object_tops (from _build_tops())
         for o in self.world.objects:
             cls = o['class']
             name = o['name']
@@ -242,6 +244,13 @@ class SceneBuilder:
                                                 height=z_hi - z_lo, physicsClientId=c)
                 uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
                 self.body_info[uid] = (ObjectClass.CYLINDER, name)
+            elif cls == 'walker':
+                shape = pb.createCollisionShape(pb.GEOM_CAPSULE, radius=o['radius'],
+                                                height=o['height'] - 2 * o['radius'],
+                                                physicsClientId=c)
+                uid = self._static(shape, (0, 0, 0))
+                self.body_info[uid] = (ObjectClass.WALKER, name)
+                self.walkers.append((uid, o))
             elif cls == 'puddle':
                 self.puddles.append((o['x'], o['y'], o['radius']))
             elif cls == 'ditch':
@@ -263,7 +272,21 @@ class SceneBuilder:
         self.thing_xy = np.concatenate([c for c, _ in parts])
         self.thing_r = np.concatenate([r for _, r in parts])
         self.thing_split = np.cumsum([len(r) for _, r in parts])[:-1]
+        self.move_walkers(0.0)
 
+    def move_walkers(self, t):
+        """Put every walker where it is at sim time t: kinematic (mass 0), so it goes its way
+        whatever it touches and the robot is pushed off it. Its column for sky_beams() goes
+        with it."""
+        for uid, o in self.walkers:
+            x, y = walker_position(o, t)
+            g = float(self.terrain.height_at(x, y))
+            pb.resetBasePositionAndOrientation(uid, (x, y, g + o['height'] / 2), (0, 0, 0, 1),
+                                               physicsClientId=self.cid)
+            row = self.walker_tops.get(uid)
+            if row is not None:
+                self.object_tops[row] = (x, y, math.hypot(o['radius'], o['radius']) + TOP_MARGIN,
+                                         g + o['height'] + TOP_MARGIN)
 
     def _build_tops(self):
         """Upper bounds of what rays can hit, for sky_beams(): the terrain's highest vertex
@@ -288,6 +311,8 @@ class SceneBuilder:
         for uid in self.body_info:
             if uid in self.terrain_uids or uid in self.grass_bodies:  # rays pass through grass
                 continue
+            if any(uid == w for w, _ in self.walkers):
+                self.walker_tops[uid] = len(tops)
             lo, hi = pb.getAABB(uid, physicsClientId=self.cid)
             tops.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
                          math.hypot(hi[0] - lo[0], hi[1] - lo[1]) / 2 + TOP_MARGIN,
@@ -489,6 +514,8 @@ class Simulator(SceneBuilder):
                                   physicsClientId=c)
         if not parked:
             self._tyre_forces()
+        if self.walkers:  # where they are at the end of this step
+            self.move_walkers(self.time + self.dt)
         pb.stepSimulation(physicsClientId=c)
         self._pose = None
 
