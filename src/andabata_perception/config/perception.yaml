@@ -33,6 +33,8 @@ feature_extractor:
   threads: 2                 # OpenMP threads over the points (the robot's two cores), 0 = OpenMP default
   search_backend: nanoflann  # k-NN search behind pcl::search::Search: kdtree (PCL's FLANN), octree (PCL's), nanoflann (fastest, README)
   octree_resolution: 0.1     # m: side of the octree's leaf voxels (octree backend only; 0.1 was its fastest on the fixture, README)
+  context_radius: 1.0        # m: context_* features: lowest / highest point over the grid cells this far around a point...
+  context_cell: 0.25         # m: ...cells of this side
   # The three features chosen by the ablation (README); the cloud declares them in Feature order.
   features: [normal_verticality, height_range, height_above_sensor]
 

@@ -13,7 +13,8 @@
   <param name="scan_assembler/expect_labels" value="$(arg expect_labels)"/>
   <rosparam if="$(arg all_features)" param="feature_extractor/features">
     [scatterness, linearness, surfaceness, normal_verticality, line_verticality, height_range,
-     height_above_min, relative_height, height_above_sensor]
+     height_above_min, relative_height, height_above_sensor, context_height_above_min,
+     context_height_range]
   </rosparam>
 
   <group if="$(arg nodelets)">

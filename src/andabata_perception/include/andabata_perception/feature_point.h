@@ -25,11 +25,15 @@ enum Feature : int
   kRelativeHeight,      // (z - min z) / (max z - min z), 0 when the range is below 1 mm
   kHeightAboveSensor,   // mean z of the neighbourhood - z of the scan centre (m): tells a canopy
                         // overhead, locally as smooth as the ground, from the ground
+  // Context of the wider surroundings (FeatureParams::context_radius, a horizontal grid), which
+  // five neighbours cannot see: the base of a rock, a ditch floor, a steep slope.
+  kContextHeightAboveMin,  // z - lowest z around (m)
+  kContextHeightRange,     // highest z below the scan centre (or z) - lowest z around (m)
   kNumFeatures
 };
 
 // No PCL_ADD_POINT4D: the feature cloud is never searched, and without the 16-byte alignment
-// a point takes 56 bytes instead of 64 on the wire. The union lets the core index the
+// a point takes 64 bytes instead of 80 on the wire. The union lets the core index the
 // features by Feature while PCL sees one named field per feature.
 struct FeaturePoint
 {
@@ -50,6 +54,8 @@ struct FeaturePoint
       float height_above_min;
       float relative_height;
       float height_above_sensor;
+      float context_height_above_min;
+      float context_height_range;
     };
   };
   std::uint32_t label;  // andabata_msgs/PointLabel of the input point (published only when the input has labels)
@@ -70,5 +76,7 @@ POINT_CLOUD_REGISTER_POINT_STRUCT(andabata_perception::FeaturePoint,
                                   (float, height_above_min, height_above_min)
                                   (float, relative_height, relative_height)
                                   (float, height_above_sensor, height_above_sensor)
+                                  (float, context_height_above_min, context_height_above_min)
+                                  (float, context_height_range, context_height_range)
                                   (std::uint32_t, label, label)
                                   (std::uint8_t, valid, valid))

@@ -27,6 +27,8 @@ struct FeatureParams
   int threads = 0;             // OpenMP threads, 0 = OpenMP default
   SearchBackend search_backend = SearchBackend::kNanoflann;
   double octree_resolution = 0.1;  // leaf voxel side of the octree backend (m)
+  double context_radius = 1.0;     // context features: the square of grid cells this far around (m)...
+  double context_cell = 0.25;      // ...of cells this wide (m)
   // Bit f set: compute Feature f. The others may be left 0 (the feature extractor publishes
   // only the configured features, and the normal alone is cheaper than every eigenvector).
   unsigned wanted = ~0u;
@@ -39,13 +41,14 @@ struct FeatureResult
   int non_finite = 0;                     // input points ignored for non-finite coordinates
 };
 
-// One search index over all finite points (points beyond max_range still serve as neighbours);
-// features for every point within max_range of `centre`. Points with non-finite coordinates
+// One search index over all finite points (points beyond max_range still serve as neighbours,
+// and as context); features for every point within max_range of `centre`. Points with non-finite coordinates
 // are ignored, whatever the cloud's is_dense says.
 FeatureResult computeFeatures(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Eigen::Vector3f& centre,
                               const FeatureParams& params);
 
-// Features of one neighbourhood (the query point first); exposed for the unit tests.
+// Features of one neighbourhood (the query point first; the context features, which need the
+// whole cloud, stay 0); exposed for the unit tests.
 std::array<float, kNumFeatures> neighbourhoodFeatures(const std::vector<Eigen::Vector3f>& neighbourhood,
                                                       float centre_z = 0.0f);
 

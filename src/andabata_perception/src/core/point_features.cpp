@@ -1,6 +1,7 @@
 #include "andabata_perception/point_features.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include <pcl/common/eigen.h>
 #include <pcl/common/point_tests.h>
 #include <pcl/filters/experimental/functor_filter.h>
+#include <opencv2/imgproc.hpp>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -19,7 +21,8 @@ const std::array<std::string, kNumFeatures>& featureNames()
 {
   static const std::array<std::string, kNumFeatures> names = {
     "scatterness", "linearness",  "surfaceness",      "normal_verticality",
-    "line_verticality", "height_range", "height_above_min", "relative_height", "height_above_sensor" };
+    "line_verticality", "height_range", "height_above_min", "relative_height", "height_above_sensor",
+    "context_height_above_min", "context_height_range" };
   return names;
 }
 
@@ -40,6 +43,7 @@ constexpr unsigned bit(Feature f)
 }
 // The features that need every eigenvalue or the first eigenvector.
 constexpr unsigned kFullEigen = bit(kScatterness) | bit(kLinearness) | bit(kSurfaceness) | bit(kLineVerticality);
+constexpr unsigned kContext = bit(kContextHeightAboveMin) | bit(kContextHeightRange);
 
 // Features of the points `hood` of `cloud`; hood[0] is the query point. Only the features in
 // `wanted` are certain to be set; the others may stay 0.
@@ -88,6 +92,52 @@ void featuresOf(const Cloud& cloud, const pcl::Indices& hood, float centre_z, un
   f[kHeightAboveMin] = static_cast<float>(z0 - z_min);
   f[kRelativeHeight] = range > 1e-3 ? static_cast<float>((z0 - z_min) / range) : 0.0f;
   f[kHeightAboveSensor] = static_cast<float>(mean.z() - centre_z);
+}
+
+// The context features of the valid points of `result`. A horizontal grid of context_cell
+// around the scan centre holds per cell the lowest point and the highest point below the scan
+// centre (a canopy the robot passes under is no obstacle); erode / dilate take the lowest and
+// highest over the square of cells within context_radius. Linear in the points, and the grid
+// (~100 x 100 cells) costs well under a millisecond.
+void contextFeatures(const Cloud& cloud, const pcl::Indices& finite, const Eigen::Vector3f& centre,
+                     const FeatureParams& params, FeatureResult& result)
+{
+  const double cell = params.context_cell;
+  const int reach = std::max(1, static_cast<int>(std::lround(params.context_radius / cell)));
+  const double half = params.max_range + params.context_radius;
+  const int size = static_cast<int>(std::ceil(2.0 * half / cell));
+  const double x0 = centre.x() - half, y0 = centre.y() - half;
+  const auto cellOf = [&](const pcl::PointXYZ& p, int& row, int& col) {
+    col = static_cast<int>(std::floor((p.x - x0) / cell));
+    row = static_cast<int>(std::floor((p.y - y0) / cell));
+    return row >= 0 && row < size && col >= 0 && col < size;
+  };
+  cv::Mat low(size, size, CV_32F, cv::Scalar(FLT_MAX)), high(size, size, CV_32F, cv::Scalar(-FLT_MAX));
+  int row, col;
+  for (const auto i : finite)
+  {
+    const pcl::PointXYZ& p = cloud[i];
+    if (!cellOf(p, row, col))
+      continue;
+    float& l = low.at<float>(row, col);
+    l = std::min(l, p.z);
+    if (p.z < centre.z())
+    {
+      float& h = high.at<float>(row, col);
+      h = std::max(h, p.z);
+    }
+  }
+  const cv::Mat square = cv::Mat::ones(2 * reach + 1, 2 * reach + 1, CV_8U);
+  cv::erode(low, low, square);  // the border counts as empty: +FLT_MAX for erode, -FLT_MAX for dilate
+  cv::dilate(high, high, square);
+  for (auto& p : result.points)
+  {
+    if (!p.valid || !cellOf(pcl::PointXYZ(p.x, p.y, p.z), row, col))
+      continue;  // within max_range, a point is always on the grid
+    const float lowest = low.at<float>(row, col);  // <= p.z: the point is in its own cell
+    p.feature[kContextHeightAboveMin] = p.z - lowest;
+    p.feature[kContextHeightRange] = std::max(high.at<float>(row, col), p.z) - lowest;
+  }
 }
 
 }  // namespace
@@ -183,6 +233,8 @@ FeatureResult computeFeatures(const Cloud::ConstPtr& cloud, const Eigen::Vector3
       result.points[j].valid = 1;
     }
   }
+  if (params.wanted & kContext)
+    contextFeatures(*cloud, *finite, centre, params, result);
   return result;
 }
 

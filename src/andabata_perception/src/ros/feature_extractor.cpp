@@ -49,6 +49,8 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
     throw std::invalid_argument("unknown search_backend " + backend);
   }
   params_.octree_resolution = requiredParam<double>(pnh, "octree_resolution");
+  params_.context_radius = requiredParam<double>(pnh, "context_radius");
+  params_.context_cell = requiredParam<double>(pnh, "context_cell");
   const auto names = requiredParam<std::vector<std::string>>(pnh, "features");
   for (const auto& name : names)
   {
@@ -64,10 +66,12 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
   for (const int id : feature_ids_)
     params_.wanted |= 1u << id;
   if (feature_ids_.empty() || params_.neighbours < 1 || params_.search_radius <= 0.0 || params_.max_range <= 0.0 ||
-      params_.threads < 0 || params_.octree_resolution <= 0.0 || tf_wait_ <= 0.0)
+      params_.threads < 0 || params_.octree_resolution <= 0.0 || params_.context_cell <= 0.0 ||
+      params_.context_radius < params_.context_cell || tf_wait_ <= 0.0)
   {
     ROS_FATAL("feature_extractor: features not empty, neighbours >= 1, search_radius > 0, max_range > 0, "
-              "threads >= 0, octree_resolution > 0 and tf_wait > 0 are required");
+              "threads >= 0, octree_resolution > 0, context_cell > 0, context_radius >= context_cell and "
+              "tf_wait > 0 are required");
     throw std::invalid_argument("bad feature_extractor parameters");
   }
   ROS_INFO("feature_extractor: %d nearest neighbours within %.2f m, search backend %s (%s), %d threads",

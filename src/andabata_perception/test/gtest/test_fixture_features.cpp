@@ -40,7 +40,7 @@ const Fixture& fixture()
 struct Reference
 {
   int index;  // input index
-  float feature[kNumFeatures];
+  float feature[kHeightAboveSensor + 1];  // the features of before the port (the context ones came later)
   int valid;
 };
 
@@ -111,7 +111,7 @@ TEST(FixtureFeatures, EqualToThePrePortImplementation)
     ASSERT_TRUE(it != r.index.end() && *it == ref.index) << "point " << ref.index;
     const auto& p = r.points[it - r.index.begin()];
     EXPECT_EQ(p.valid, ref.valid) << "point " << ref.index;
-    for (int k = 0; k < kNumFeatures; ++k)
+    for (int k = 0; k <= kHeightAboveSensor; ++k)
       EXPECT_NEAR(p.feature[k], ref.feature[k], 1e-5) << featureNames()[k] << " of point " << ref.index;
     EXPECT_EQ(p.x, (*f.cloud)[ref.index].x);
   }

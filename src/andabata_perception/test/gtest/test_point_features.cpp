@@ -51,6 +51,23 @@ float median(const FeatureResult& r, Feature f)
   return v[v.size() / 2];
 }
 
+// The classified point nearest to (x, y, z); it must be valid.
+const FeaturePoint& pointAt(const FeatureResult& r, float x, float y, float z)
+{
+  size_t best = 0;
+  float best_d = INFINITY;
+  for (size_t j = 0; j < r.points.size(); ++j)
+  {
+    const auto& p = r.points[j];
+    const float d = (Eigen::Vector3f(p.x, p.y, p.z) - Eigen::Vector3f(x, y, z)).squaredNorm();
+    if (d < best_d)
+      best_d = d, best = j;
+  }
+  EXPECT_LT(best_d, 0.01f) << "no point near " << x << ", " << y << ", " << z;
+  EXPECT_TRUE(r.points[best].valid);
+  return r.points[best];
+}
+
 FeatureParams params()
 {
   FeatureParams p;
@@ -212,7 +229,7 @@ TEST(PointFeatures, OnlyTheWantedFeatures)
   const auto pts = grid({ 1, 1, 0 }, { 0.05f, 0.01f, 0 }, { 0, 0.05f, 0.02f }, 30, 30, 0.01, 11);
   FeatureParams p = params();
   const auto all = computeFeatures(pts, Eigen::Vector3f(0, 0, 0.7f), p);
-  for (const auto only : { kNormalVerticality, kHeightRange, kLinearness })
+  for (const auto only : { kNormalVerticality, kHeightRange, kLinearness, kContextHeightRange })
   {
     p.wanted = 1u << only;
     const auto one = computeFeatures(pts, Eigen::Vector3f(0, 0, 0.7f), p);
@@ -224,4 +241,55 @@ TEST(PointFeatures, OnlyTheWantedFeatures)
     }
   }
   EXPECT_GT(median(all, kNormalVerticality), 0.9);
+}
+
+// Ground 0.5 m in front of a rock 0.6 m high is locally as level as open ground: only the
+// context features tell them apart. A canopy above the scan centre does not count as an obstacle.
+TEST(PointFeatures, ContextSeesTheSurroundings)
+{
+  auto pts = grid({ -6, -6, 0 }, { 0.1f, 0, 0 }, { 0, 0.1f, 0 }, 121, 121, 0.002, 3);
+  const auto face = grid({ 2, -0.3f, 0.05f }, { 0, 0.05f, 0 }, { 0, 0, 0.05f }, 13, 11, 0.002, 4);
+  const auto top = grid({ 2.05f, -0.3f, 0.6f }, { 0.05f, 0, 0 }, { 0, 0.05f, 0 }, 12, 13, 0.002, 5);
+  const auto canopy = grid({ -5, -1, 2.5f }, { 0.1f, 0, 0 }, { 0, 0.1f, 0 }, 21, 21, 0.002, 6);
+  for (const auto* part : { &face, &top, &canopy })
+    pts.insert(pts.end(), part->begin(), part->end());
+  const auto r = computeFeatures(pts, Eigen::Vector3f(0, 0, 0.7f), params());
+
+  const auto& near_rock = pointAt(r, 1.5f, 0, 0);
+  EXPECT_NEAR(near_rock.context_height_range, 0.6, 0.02);
+  EXPECT_NEAR(near_rock.context_height_above_min, 0.0, 0.02);
+  EXPECT_LT(near_rock.height_range, 0.02);  // five neighbours: level ground
+  const auto& open = pointAt(r, -2, 3, 0);
+  EXPECT_LT(open.context_height_range, 0.02);
+  EXPECT_LT(open.context_height_above_min, 0.02);
+  const auto& rock_top = pointAt(r, 2.3f, 0, 0.6f);
+  EXPECT_NEAR(rock_top.context_height_above_min, 0.6, 0.02);
+  EXPECT_NEAR(rock_top.context_height_range, 0.6, 0.02);
+  const auto& under_canopy = pointAt(r, -4, 0, 0);
+  EXPECT_LT(under_canopy.context_height_range, 0.02);
+  const auto& in_canopy = pointAt(r, -4, 0, 2.5f);
+  EXPECT_NEAR(in_canopy.context_height_above_min, 2.5, 0.02);
+  EXPECT_NEAR(in_canopy.context_height_range, 2.5, 0.02);  // its own height counts
+  // 2.5 m from the rock: beyond context_radius (1 m, in cells of 0.25 m).
+  EXPECT_LT(pointAt(r, -0.5f, 0, 0).context_height_range, 0.02);
+  // Indefinite points get no context either.
+  for (const auto& p : r.points)
+    if (!p.valid)
+      EXPECT_EQ(p.context_height_range, 0.0f);
+}
+
+// A 30 degree slope (steeper than the simulator's 20 degree limit) spans more height over the
+// context square than a 5 degree one; five neighbours 0.1 m apart see only a few centimetres.
+TEST(PointFeatures, ContextSeesTheSlope)
+{
+  const auto slope = [](float degrees) {
+    const float t = std::tan(degrees * float(M_PI) / 180.0f);
+    return computeFeatures(grid({ 0, -2, 0 }, { 0.1f, 0, 0.1f * t }, { 0, 0.1f, 0 }, 41, 41, 0.002, 8),
+                           Eigen::Vector3f(0, 0, 3.0f), params());
+  };
+  const auto steep = slope(30.0f), gentle = slope(5.0f);
+  // Centre of the patch: the square of +-1.125 m spans 2.25 m of the slope.
+  EXPECT_NEAR(pointAt(steep, 2, 0, 2 * std::tan(float(M_PI) / 6)).context_height_range, 2.25 * std::tan(M_PI / 6), 0.1);
+  EXPECT_LT(pointAt(gentle, 2, 0, 2 * std::tan(5 * float(M_PI) / 180)).context_height_range, 0.25);
+  EXPECT_LT(median(steep, kHeightRange), 0.2);
 }
