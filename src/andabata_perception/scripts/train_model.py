@@ -19,6 +19,7 @@
 Seeds: training 100-119, validation 200-204, test 300-302 (TRAIN_SEEDS below). Recordings go to
 results/training/."""
 import argparse
+import itertools
 import json
 import os
 import subprocess
@@ -33,7 +34,8 @@ from andabata_perception.traversability_forest import TraversabilityForest, load
 PKG = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WS = os.path.dirname(os.path.dirname(PKG))
 CANDIDATES = ['scatterness', 'linearness', 'surfaceness', 'normal_verticality', 'line_verticality',
-              'height_range', 'height_above_min', 'relative_height', 'height_above_sensor']
+              'height_range', 'height_above_min', 'relative_height', 'height_above_sensor',
+              'context_height_above_min', 'context_height_range']
 # Chosen by the ablation and sizing tables (README); `evaluate` prints them anew.
 FOREST_PARAMS = {'n_estimators': 5, 'max_depth': 14, 'min_samples_leaf': 5, 'random_state': 0}
 FOREST_N_JOBS = 1  # prediction threads, as config/perception.yaml (threads cost more than they save)
@@ -153,6 +155,8 @@ def evaluate(args):
             json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val),
                        'triples': rows, 'singles': singles, 'plane_only': plane_only}, f, indent=1)
     chosen = rows[0]['features'] if args.features is None else args.features.split(',')
+    if args.extend:
+        chosen = extend(train, val, args.extend.split(','), models)
     print('ablation on the validation seeds (top 10 of %d):' % len(rows))
     for r in rows[:10]:
         print('  %-60s %.4f' % (','.join(r['features']), r['accuracy']), flush=True)
@@ -178,14 +182,11 @@ def evaluate(args):
     # highest missed-obstacle share within 4 m is what drives the robot into things, false red
     # within 8 m is what blocks free ground; take the threshold with the fewest missed obstacles
     # whose false red stays within MAX_FALSE_RED.
-    tallies = training.band_tallies(va, forest, THRESHOLDS)
-    threshold_rows = [{'threshold': t, 'false_red_worst_within_8m': tallies[t].false_red(8.0),
-                       'missed_0_4m': tallies[t].missed(4.0)} for t in THRESHOLDS]
+    best, threshold_rows = best_threshold(training.band_tallies(va, forest, THRESHOLDS))
     print('threshold on the validation seeds (false red worst band within 8 m, missed 0-4 m):')
     for r in threshold_rows:
         print('  %.2f  %.4f  %.4f' % (r['threshold'], r['false_red_worst_within_8m'], r['missed_0_4m']))
-    ok = [r for r in threshold_rows if r['false_red_worst_within_8m'] <= MAX_FALSE_RED]
-    threshold = min(ok, key=lambda r: (r['missed_0_4m'], -r['threshold']))['threshold'] if ok else 0.5
+    threshold = best['threshold']
     with open(os.path.join(models, 'threshold.json'), 'w') as f:
         json.dump({'validation_seeds': sorted(val), 'max_false_red': MAX_FALSE_RED, 'chosen': threshold,
                    'rows': threshold_rows}, f, indent=1)
@@ -219,6 +220,41 @@ def evaluate(args):
         json.dump(m, f, indent=1)
     print('test accuracy %.4f on %d points (seeds %s)' % (m['accuracy'], xte.shape[0], sorted(test)))
     figure(forest, test, chosen, os.path.join(models, 'classified_test.png'))
+
+
+def best_threshold(tallies):
+    """The threshold with the fewest missed obstacles within 4 m whose false red (worst band
+    within 8 m) stays within MAX_FALSE_RED (0.5 if none does), and the rows of every threshold."""
+    rows = [{'threshold': t, 'false_red_worst_within_8m': tallies[t].false_red(8.0),
+             'missed_0_4m': tallies[t].missed(4.0)} for t in THRESHOLDS]
+    ok = [r for r in rows if r['false_red_worst_within_8m'] <= MAX_FALSE_RED]
+    return (min(ok, key=lambda r: (r['missed_0_4m'], -r['threshold'])) if ok else rows[0]), rows
+
+
+def extend(train, val, base, models):
+    """Forward selection from `base` on the validation seeds, judged by what the runtime goals
+    measure: the final forest (FOREST_PARAMS, COMMITTED_POINTS training points) with base plus
+    one or two other candidates, each at its best threshold; the set with the fewest missed
+    obstacles within 4 m (false red within MAX_FALSE_RED) wins. Writes models/extension.json."""
+    tr, va = list(train.values()), list(val.values())
+    others = [c for c in CANDIDATES if c not in base]
+    rows = []
+    for extra in [()] + list(itertools.combinations(others, 1)) + list(itertools.combinations(others, 2)):
+        names = list(base) + list(extra)
+        x, y = training.labelled_subset(tr, names, max_points=COMMITTED_POINTS, seed=3)
+        forest = TraversabilityForest.fit(x, y, names, FOREST_PARAMS)
+        best, _ = best_threshold(training.band_tallies(va, forest, THRESHOLDS))
+        rows.append(dict(best, features=names))
+        print('  %-90s threshold %.2f  false red %.4f  missed 0-4 m %.4f'
+              % (','.join(names), best['threshold'], best['false_red_worst_within_8m'], best['missed_0_4m']),
+              flush=True)
+    rows.sort(key=lambda r: (r['false_red_worst_within_8m'] > MAX_FALSE_RED, r['missed_0_4m'], len(r['features'])))
+    with open(os.path.join(models, 'extension.json'), 'w') as f:
+        json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val),
+                   'base': list(base), 'forest': FOREST_PARAMS, 'max_false_red': MAX_FALSE_RED,
+                   'rows': rows}, f, indent=1)
+    print('extension on the validation seeds: chosen %s' % rows[0]['features'])
+    return rows[0]['features']
 
 
 def runtime(args):
@@ -372,6 +408,9 @@ def main():
     p.add_argument('--clouds', type=int, default=8, help='3D scans recorded per world')
     p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
     p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')
+    p.add_argument('--extend', default=None,
+                   help='evaluate: comma-separated base features; add the one or two other candidates that '
+                        'miss the fewest obstacles within 4 m on the validation seeds (models/extension.json)')
     p.add_argument('--force', action='store_true', help='re-record worlds already recorded')
     p.add_argument('--reuse-ablation', action='store_true', help='evaluate: keep models/ablation.json')
     p.add_argument('--skip-sizing', action='store_true', help='evaluate: keep models/sizing.json')
