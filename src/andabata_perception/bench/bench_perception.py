@@ -66,7 +66,8 @@ def main():
         xyz.tofile(cloud_file)
         res = subprocess.run([args.binary, 'features', cloud_file] + ['%.9g' % c for c in centre] +
                              [str(args.repeats), feat_file, ','.join(backends),
-                              repr(float(extractor['octree_resolution'])), ','.join(extractor['features'])],
+                              repr(float(extractor['octree_resolution'])), ','.join(extractor['features']),
+                              repr(float(extractor['context_radius'])), repr(float(extractor['context_cell']))],
                              check=True, capture_output=True, text=True)
         cpp = json.loads(res.stdout)
         for b in backends:

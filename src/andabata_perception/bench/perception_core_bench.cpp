@@ -1,10 +1,12 @@
 // Benchmark helper of bench/bench_perception.py (not a test). Two modes:
-//   perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32|- [BACKENDS [OCTREE_RES [FEATURES]]]]
+//   perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32|- [BACKENDS [OCTREE_RES [FEATURES
+//                                  [CONTEXT_RADIUS CONTEXT_CELL]]]]]
 //     times computeFeatures on a cloud of float32 x, y, z triples (scan centre CX CY CZ) with
 //     each search backend of the comma-separated BACKENDS (default nanoflann), in turn;
 //     OUT gets the first backend's result: per classified point, its input index, the features
 //     and the valid flag (float32). differing_B: points whose result differs from the first's.
 //     FEATURES: comma-separated features to compute (default all; the others stay 0).
+//     CONTEXT_RADIUS, CONTEXT_CELL: of the context features (m; default FeatureParams').
 //   perception_core_bench assembler REPEATS
 //     times the per-2D-scan work of the scan_assembler: two TF lookups (tf2::BufferCore, a
 //     moving odom -> base_link -> laser_link chain) and the per-beam projection of 1081 beams.
@@ -67,7 +69,7 @@ int features(int argc, char** argv)
   if (argc < 7)
   {
     std::cerr << "usage: perception_core_bench features POINTS.f32 CX CY CZ REPEATS [OUT.f32 [BACKENDS [OCTREE_RES "
-                 "[FEATURES]]]]\n";
+                 "[FEATURES [CONTEXT_RADIUS CONTEXT_CELL]]]]]\n";
     return 2;
   }
   std::ifstream in(argv[2], std::ios::binary | std::ios::ate);
@@ -104,6 +106,11 @@ int features(int argc, char** argv)
       }
       params.wanted |= 1u << id;
     }
+  }
+  if (argc > 12)
+  {
+    params.context_radius = std::stod(argv[11]);
+    params.context_cell = std::stod(argv[12]);
   }
   std::vector<andabata_perception::SearchBackend> backends;
   for (const auto& name : names)
