@@ -19,7 +19,6 @@
 Seeds: training 100-119, validation 200-204, test 300-302 (TRAIN_SEEDS below). Recordings go to
 results/training/."""
 import argparse
-import itertools
 import json
 import os
 import subprocess
@@ -231,30 +230,41 @@ def best_threshold(tallies):
     return (min(ok, key=lambda r: (r['missed_0_4m'], -r['threshold'])) if ok else rows[0]), rows
 
 
-def extend(train, val, base, models):
-    """Forward selection from `base` on the validation seeds, judged by what the runtime goals
-    measure: the final forest (FOREST_PARAMS, COMMITTED_POINTS training points) with base plus
-    one or two other candidates, each at its best threshold; the set with the fewest missed
-    obstacles within 4 m (false red within MAX_FALSE_RED) wins. Writes models/extension.json."""
+def extend(train, val, base, models, steps=2):
+    """Greedy forward selection from `base` on the validation seeds, judged by what the runtime
+    goals measure: the final forest (FOREST_PARAMS, COMMITTED_POINTS training points), each at
+    its best threshold; at each of `steps` steps the candidate that leaves the fewest missed
+    obstacles within 4 m (false red within MAX_FALSE_RED) is added, if it improves on the set
+    so far. Writes models/extension.json; returns the chosen features."""
     tr, va = list(train.values()), list(val.values())
-    others = [c for c in CANDIDATES if c not in base]
-    rows = []
-    for extra in [()] + list(itertools.combinations(others, 1)) + list(itertools.combinations(others, 2)):
-        names = list(base) + list(extra)
+
+    def score(names):
         x, y = training.labelled_subset(tr, names, max_points=COMMITTED_POINTS, seed=3)
         forest = TraversabilityForest.fit(x, y, names, FOREST_PARAMS)
         best, _ = best_threshold(training.band_tallies(va, forest, THRESHOLDS))
-        rows.append(dict(best, features=names))
-        print('  %-90s threshold %.2f  false red %.4f  missed 0-4 m %.4f'
+        print('  %-100s threshold %.2f  false red %.4f  missed 0-4 m %.4f'
               % (','.join(names), best['threshold'], best['false_red_worst_within_8m'], best['missed_0_4m']),
               flush=True)
-    rows.sort(key=lambda r: (r['false_red_worst_within_8m'] > MAX_FALSE_RED, r['missed_0_4m'], len(r['features'])))
+        return dict(best, features=names)
+
+    def key(row):
+        return row['false_red_worst_within_8m'] > MAX_FALSE_RED, row['missed_0_4m']
+
+    chosen = score(list(base))
+    rows = [dict(chosen, step=0)]
+    for step in range(1, steps + 1):
+        tried = [dict(score(chosen['features'] + [c]), step=step) for c in CANDIDATES if c not in chosen['features']]
+        rows.extend(tried)
+        best = min(tried, key=key)
+        if key(best) >= key(chosen):
+            break
+        chosen = best
     with open(os.path.join(models, 'extension.json'), 'w') as f:
-        json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val),
-                   'base': list(base), 'forest': FOREST_PARAMS, 'max_false_red': MAX_FALSE_RED,
+        json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val), 'base': list(base),
+                   'forest': FOREST_PARAMS, 'max_false_red': MAX_FALSE_RED, 'chosen': chosen['features'],
                    'rows': rows}, f, indent=1)
-    print('extension on the validation seeds: chosen %s' % rows[0]['features'])
-    return rows[0]['features']
+    print('extension on the validation seeds: chosen %s' % chosen['features'])
+    return chosen['features']
 
 
 def runtime(args):
@@ -409,8 +419,8 @@ def main():
     p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
     p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')
     p.add_argument('--extend', default=None,
-                   help='evaluate: comma-separated base features; add the one or two other candidates that '
-                        'miss the fewest obstacles within 4 m on the validation seeds (models/extension.json)')
+                   help='evaluate: comma-separated base features; add, greedily, up to two other candidates that '
+                        'leave the fewest missed obstacles within 4 m on the validation seeds (models/extension.json)')
     p.add_argument('--force', action='store_true', help='re-record worlds already recorded')
     p.add_argument('--reuse-ablation', action='store_true', help='evaluate: keep models/ablation.json')
     p.add_argument('--skip-sizing', action='store_true', help='evaluate: keep models/sizing.json')
