@@ -35,8 +35,9 @@ feature_extractor:
   octree_resolution: 0.1     # m: side of the octree's leaf voxels (octree backend only; 0.1 was its fastest on the fixture, README)
   context_radius: 1.0        # m: context_* features: lowest / highest point over the grid cells this far around a point...
   context_cell: 0.25         # m: ...cells of this side
-  # The three features chosen by the ablation (README); the cloud declares them in Feature order.
-  features: [normal_verticality, height_range, height_above_sensor]
+  # The three features chosen by the ablation plus context_height_range (issue 12's forward
+  # selection, README); the cloud declares them in Feature order.
+  features: [normal_verticality, height_range, height_above_sensor, context_height_range]
 
 traversability_classifier:
   model: models/traversability_forest.pkl.gz  # relative to the package

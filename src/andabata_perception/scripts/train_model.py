@@ -46,6 +46,9 @@ TEST_SEEDS = '300-302'        # reported numbers only (and bench_labels.py's wor
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.6 MB)
 THRESHOLDS = (0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares tried
 MAX_FALSE_RED = 0.02  # worst band within 8 m on the validation seeds: the runtime goal
+# A feature is added only if it cuts the missed share within 4 m on the validation seeds by this
+# much: the runtime bench's missed share moves by about +-0.01 between runs (README).
+MIN_MISSED_GAIN = 0.01
 
 
 def seeds(text):
@@ -234,8 +237,8 @@ def extend(train, val, base, models, steps=2):
     """Greedy forward selection from `base` on the validation seeds, judged by what the runtime
     goals measure: the final forest (FOREST_PARAMS, COMMITTED_POINTS training points), each at
     its best threshold; at each of `steps` steps the candidate that leaves the fewest missed
-    obstacles within 4 m (false red within MAX_FALSE_RED) is added, if it improves on the set
-    so far. Writes models/extension.json; returns the chosen features."""
+    obstacles within 4 m (false red within MAX_FALSE_RED) is added, if it cuts the missed share
+    of the set so far by MIN_MISSED_GAIN. Writes models/extension.json; returns the chosen features."""
     tr, va = list(train.values()), list(val.values())
 
     def score(names):
@@ -256,12 +259,14 @@ def extend(train, val, base, models, steps=2):
         tried = [dict(score(chosen['features'] + [c]), step=step) for c in CANDIDATES if c not in chosen['features']]
         rows.extend(tried)
         best = min(tried, key=key)
-        if key(best) >= key(chosen):
+        if best['false_red_worst_within_8m'] > MAX_FALSE_RED or \
+                best['missed_0_4m'] > chosen['missed_0_4m'] - MIN_MISSED_GAIN:
             break
         chosen = best
     with open(os.path.join(models, 'extension.json'), 'w') as f:
         json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val), 'base': list(base),
-                   'forest': FOREST_PARAMS, 'max_false_red': MAX_FALSE_RED, 'chosen': chosen['features'],
+                   'forest': FOREST_PARAMS, 'max_false_red': MAX_FALSE_RED, 'min_missed_gain': MIN_MISSED_GAIN,
+                   'chosen': chosen['features'],
                    'rows': rows}, f, indent=1)
     print('extension on the validation seeds: chosen %s' % chosen['features'])
     return chosen['features']
