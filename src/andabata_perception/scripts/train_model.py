@@ -43,7 +43,7 @@ FOREST_N_JOBS = 1  # prediction threads, as config/perception.yaml (threads cost
 TRAIN_SEEDS = '100-119'       # fit the forests
 VALIDATION_SEEDS = '200-204'  # feature choice, forest size, nontraversable threshold
 TEST_SEEDS = '300-302'        # reported numbers only (and bench_labels.py's worlds)
-COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.6 MB)
+COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.9 MB with 4 features)
 THRESHOLDS = (0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares tried
 MAX_FALSE_RED = 0.02  # worst band within 8 m on the validation seeds: the runtime goal
 # A feature is added only if it cuts the missed share within 4 m on the validation seeds by this
