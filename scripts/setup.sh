@@ -33,6 +33,8 @@ debian_packages=(
   python3-sklearn python3-numpy python3-scipy python3-matplotlib python3-geographiclib
   python3-tqdm python3-yaml python3-pil python3-pytest python3-venv python3-dev python3-pip
   python3-catkin-pkg python3-rospkg
+  # andabata_evaluate: missions on Dask, the Optuna study, its table
+  python3-dask python3-distributed python3-optuna python3-pandas
   hostname
 )
 
