@@ -19,7 +19,7 @@ CATKIN = catkin_make -j$(JOBS) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-Wal
 	-DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
 	-DANDABATA_MISSION_TESTS=$(MISSION_TESTS)
 
-.PHONY: setup build test test-missions demo bench model lint clean
+.PHONY: setup build test test-missions demo bench bench-scale model lint clean
 
 setup:
 	scripts/setup.sh
@@ -47,6 +47,13 @@ demo: build
 
 bench: build
 	$(ROS) && source devel/setup.bash && scripts/bench.sh
+
+# andabata_evaluate's scaling: the same missions on 1 and on 2 Dask workers (~10-20 min, so not
+# in make bench; its JSON is merged into results/bench.json by the next make bench).
+bench-scale: build
+	mkdir -p results/bench
+	$(ROS) && source devel/setup.bash && $(PY) src/andabata_evaluate/bench/scale.py \
+		--out results/bench/eval_scale.json --missions $${BENCH_SCALE_MISSIONS:-4}
 
 # Retrains the traversability forest from the simulator (about 30 min): seeded worlds, recorded
 # clouds of the C++ nodes levelled by the runtime odometry, ablation, sizing, metrics

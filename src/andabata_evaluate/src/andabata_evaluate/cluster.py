@@ -5,6 +5,7 @@ dies while running a run (the nanny restarts it) has its run rescheduled once; a
 makes Dask give up on it (KilledWorker) and the run is recorded failed with that reason.
 """
 import os
+import uuid
 
 from andabata_evaluate.runner import execute_run, is_finished, read_row, record_failure
 
@@ -52,8 +53,9 @@ def evaluate(client, runs, out, execute=execute_run, progress=True, **kwargs):
     from tqdm import tqdm
     rows = [read_row(out, r) for r in runs if is_finished(out, r)]
     todo = [r for r in runs if not is_finished(out, r)]
-    futures = {client.submit(execute, r, out, key='run-%s' % r.run_id, pure=False, **kwargs): r
-               for r in todo}
+    # A fresh key each time: a key of an earlier call may still be on its way out.
+    futures = {client.submit(execute, r, out, key='run-%s-%s' % (r.run_id, uuid.uuid4().hex[:8]),
+                             **kwargs): r for r in todo}
     bar = tqdm(total=len(runs), initial=len(rows), unit='run', disable=not progress,
                desc='missions')
     try:
@@ -71,5 +73,5 @@ def evaluate(client, runs, out, execute=execute_run, progress=True, **kwargs):
             bar.update()
     finally:
         bar.close()
-        client.cancel(list(futures))
+        client.cancel([f for f in futures if not f.done()])
     return rows
