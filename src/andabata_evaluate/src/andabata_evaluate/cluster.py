@@ -34,7 +34,7 @@ def connect(scheduler=None, workers=None, timeout=10.0):
             raise SchedulerUnreachable('cannot reach the Dask scheduler at %s within %.0f s: %s'
                                        % (scheduler, timeout, err)) from None
     cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
-                           processes=True, dashboard_address=None, memory_limit=0)
+                           processes=True, dashboard_address=':0', memory_limit=0)
     return Client(cluster)
 
 

@@ -16,7 +16,7 @@ SCRIPT = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__)))), 'scripts', 'andabata_evaluate')
 
 
-@pytest.fixture(scope='module')
+@pytest.fixture()
 def client():
     c = cluster.connect(workers=2)
     yield c
