@@ -37,8 +37,8 @@ def write_overlay(out, params, comment):
 
 
 def runs_for(args, kind, seeds, overlay, launch):
-    ns = argparse.Namespace(kind=kind, seeds=seeds, worlds=args.worlds if kind == args.kind
-                            else [], mission=args.mission, noise_seeds=args.noise_seeds)
+    ns = argparse.Namespace(kind=kind, seeds=seeds, worlds=[], mission=args.mission,
+                            noise_seeds=args.noise_seeds)
     return evaluate.grid_from_args(ns, tuple(args.launch_args) + ('overlay:=%s' % overlay,),
                                    launch)
 
@@ -98,7 +98,8 @@ def main(argv=None):
     try:
         space, baseline, config = check_inputs(args)
         launch = package_file('andabata_evaluate', 'launch', 'tuned_mission.launch')
-        # Builds both grids once so that a bad kind, mission or argument stops here.
+        # Builds both grids once (any existing file as the overlay) so that a bad kind,
+        # mission or launch argument stops here.
         runs_for(args, args.kind, args.seeds, launch, launch)
         runs_for(args, args.test_kind, args.test_seeds, launch, launch)
     except (tuning.SpaceError, grid.GridError) as err:
@@ -125,8 +126,7 @@ def main(argv=None):
 def evaluate_params(client, args, out, params, kind, seeds, folder, launch, title):
     overlay = write_overlay(out, params, 'andabata_tune trial parameters')
     runs = runs_for(args, kind, seeds, overlay, launch)
-    rows = evaluate.run_grid(client, runs, os.path.join(out, folder), args, title)
-    return rows
+    return evaluate.run_grid(client, runs, os.path.join(out, folder), args, title)
 
 
 def study(client, args, out, space, baseline, config, launch):
