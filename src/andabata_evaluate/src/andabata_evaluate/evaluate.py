@@ -15,7 +15,7 @@ import os
 import sys
 
 from andabata_evaluate import cluster, grid, summary
-from andabata_evaluate.runner import execute_run
+from andabata_evaluate.runner import is_finished, read_row
 
 EXIT_OK, EXIT_SOME_FAILED, EXIT_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
 
@@ -42,7 +42,8 @@ def add_grid_arguments(parser):
                              "direction (natural; the rule of bench_missions.py)")
     parser.add_argument('--distance', type=float, default=20.0,
                         help="goal distance of 'auto' missions without a world goal [m]")
-    parser.add_argument('--noise-seeds', default='0', help='sensor-noise seeds (run_mission --seed)')
+    parser.add_argument('--noise-seeds', default='0',
+                        help='sensor-noise seeds (run_mission --seed)')
     parser.add_argument('--time-limit', type=float, default=None,
                         help='sim-time limit of each run [s] (default: run_mission\'s rule)')
     parser.add_argument('--wall-limit', type=float, default=3600.0,
@@ -79,9 +80,7 @@ def run_grid(client, runs, out, args, title):
                                 **run_options(args))
     finally:
         # Interrupted or not: the table of what finished.
-        if not rows:
-            from andabata_evaluate.runner import is_finished, read_row
-            rows = [read_row(out, r) for r in runs if is_finished(out, r)]
+        rows = rows or [read_row(out, r) for r in runs if is_finished(out, r)]
         if rows:
             frame = summary.table(rows)
             summary.write_table(frame, os.path.join(out, 'results.csv'))
