@@ -166,10 +166,14 @@ def study(client, args, out, space, baseline, config, launch):
               'best_params': best_params, 'baseline_params': baseline,
               'tuning': {'kind': args.kind, 'seeds': args.seeds},
               'test': {'kind': args.test_kind, 'seeds': args.test_seeds}}
+    tested = {}
     for name, params in (('baseline', baseline), ('best', best_params)):
-        rows = evaluate_params(client, args, out, params, args.test_kind, args.test_seeds,
-                               os.path.join('test', name), launch,
-                               'andabata_tune test: %s' % name)
+        key = tuning.params_key(params)
+        if key not in tested:   # the best may be the baseline: its test runs once
+            tested[key] = evaluate_params(client, args, out, params, args.test_kind,
+                                          args.test_seeds, os.path.join('test', name), launch,
+                                          'andabata_tune test: %s' % name)
+        rows = tested[key]
         value, details = tuning.score(rows, config['ratio_weight'])
         numbers = summary.stats(summary.table(rows))
         result['test'][name] = dict(details, score=value, **{
