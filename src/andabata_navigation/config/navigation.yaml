@@ -50,6 +50,11 @@ reactive_navigator:
                                 #     cell before it (1.5x: two before) is a drop-off too
   fill_from_previous_scan: true # [-] cells with no point of the current scan take the previous
                                 #     scan's points (angular gaps of a scan while turning)
+  obstacle_memory:              # obstacle points of earlier scans near the robot (README,
+                                #     "Obstacle memory"): the blind wedge below the scanner
+    max_age: 10.0               # [s] sim time; scans older than this are forgotten; 0 = off
+    radius: 1.2                 # [m] remembered points this close to the robot still block
+    resolution: 0.05            # [m] one remembered point per square this wide per scan
   recovery:                     # instead of standing still (README, "Recovery"); sim time
     blocked_time: 1.0           # [s] no admissible line this long -> next recovery step
     stuck_window: 20.0          # [s] moved less than stuck_distance within this -> stuck

@@ -24,6 +24,7 @@ from andabata_navigation.cloud import CloudError, classified_points
 from andabata_navigation.direction import DirectionChooser
 from andabata_navigation.footprint import (FootprintError, check_footprint, circumradius,
                                            footprint_from_urdf, half_width)
+from andabata_navigation.obstacle_memory import ObstacleMemory
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
 from andabata_navigation.recovery import (REVERSE, TURN, Command, RecoveryChain,
@@ -62,6 +63,9 @@ class ReactiveNavigator:
         self.recovery = RecoveryChain(RecoveryParams.from_dict(gp('recovery')))
         self.command = Command()
         self.fill_from_previous = bool(gp('fill_from_previous_scan'))
+        mem = gp('obstacle_memory')
+        self.memory = ObstacleMemory(float(mem['max_age']), float(mem['radius']),
+                                     float(mem['resolution']))
         self.last_scan = None
         self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
         self.goal_timeout = float(gp('goal_timeout'))
@@ -174,6 +178,8 @@ class ReactiveNavigator:
         heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
         grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y, pos.z),
                                   scan.previous)
+        grid.obstacles = self.memory.recall(scan.scan_id, scan.stamp.to_sec(), now.to_sec(),
+                                            (pos.x, pos.y), grid.obstacles)
         goal = self.goal_direction(now)
         previous = heading if self.previous is None else self.previous
         cmd = self.command

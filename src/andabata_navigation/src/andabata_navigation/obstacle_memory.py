@@ -1,0 +1,51 @@
+"""Obstacle points of the previous scans near the robot (ours; the paper maps each scan alone).
+
+The rotating scanner sees nothing below ~0.73 m close to the robot (r < r_1, the blind wedge
+under its head): a thin post that the robot drives up beside was an obstacle point in the scan
+before and is gone from the current one, and the footprint rule then let the robot turn into
+it. The memory keeps the obstacle points of earlier scans in the fixed frame of the clouds
+(`odom`: odometry moves them with the robot) and hands back those within `radius` of the robot
+from scans at most `max_age` seconds old (sim time), besides the current scan's own.
+
+Points are thinned to one per `resolution` square per scan, so the memory stays small.
+"""
+import numpy as np
+
+
+class ObstacleMemory:
+
+    def __init__(self, max_age, radius, resolution=0.05):
+        if not max_age >= 0.0 or not radius >= 0.0 or not resolution > 0.0:
+            raise ValueError('need max_age >= 0 s, radius >= 0 m, resolution > 0 m, got '
+                             '%r, %r, %r' % (max_age, radius, resolution))
+        self.max_age = float(max_age)
+        self.radius = float(radius)
+        self.resolution = float(resolution)
+        self.scans = []   # [(scan_id, stamp [s], (N, 2) points in the fixed frame [m])]
+
+    def clear(self):
+        self.scans = []
+
+    def recall(self, scan_id, stamp, now, center, obstacles):
+        """Obstacle points of the current map plus the remembered ones, relative to center.
+
+        scan_id, stamp [s]: the scan the map is built from; its obstacles (N, 2) relative to
+        center (x, y) [m] are remembered the first time that scan is seen. now [s]: time of
+        the map; scans older than max_age are forgotten. Time going backwards (a restarted
+        simulation) clears the memory."""
+        obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 2)
+        cx, cy = float(center[0]), float(center[1])
+        if self.scans and (now < self.scans[-1][1] or stamp < self.scans[-1][1]):
+            self.clear()
+        self.scans = [s for s in self.scans if now - s[1] <= self.max_age]
+        if self.max_age <= 0.0 or self.radius <= 0.0:
+            return obstacles
+        if not self.scans or self.scans[-1][0] != scan_id:
+            cells = np.unique(np.round((obstacles + (cx, cy)) / self.resolution), axis=0)
+            self.scans.append((scan_id, float(stamp), cells * self.resolution))
+        old = [s[2] for s in self.scans if s[0] != scan_id]
+        if not old:
+            return obstacles
+        old = np.concatenate(old) - (cx, cy)
+        near = old[np.einsum('ij,ij->i', old, old) <= self.radius ** 2]
+        return np.concatenate([obstacles, near]) if near.size else obstacles
