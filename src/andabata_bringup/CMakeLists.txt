@@ -11,6 +11,7 @@ catkin_install_python(PROGRAMS
   scripts/world_datum
   test/roundtrip_test.py
   test/mission_outcome_test.py
+  test/puddle_mission_test.py
   test/playback_test.py
   test/run_mission_robustness_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -40,5 +41,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/overhang_mission.test)
     add_rostest(test/bough_mission.test)
     add_rostest(test/tall_grass_mission.test)
+    add_rostest(test/puddle_mission.test)
   endif()
 endif()
