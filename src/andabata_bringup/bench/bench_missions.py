@@ -15,7 +15,8 @@ missions.success_rate (natural), missions.clutter_success_rate, missions.collisi
 both), missions.clutter_collisions, missions.path_length_ratio (mean travelled / straight line
 over successful natural missions), missions.runs, missions.clutter_runs,
 missions.clutter_refused, missions.scenarios_passed / missions.scenarios_total (the paper's
-failures as test worlds: canopy, low bough, goal behind tall grass; reached without contact),
+failures as test worlds: canopy, low bough, goal behind tall grass, puddle; reached without
+contact; puddle_mission.test also checks that the robot kept off the water),
 and sim.rtf_closed_loop (median real-time factor of all runs).
 """
 import argparse
@@ -130,7 +131,7 @@ def run_kind(kind, count, args, work):
 # The paper's failures as test worlds (test/*_mission.test): world, mission; each passes when
 # the goal is reached without contact.
 SCENARIOS = (('overhang.yaml', 'straight_25m.yaml'), ('bough.yaml', 'straight_25m.yaml'),
-             ('tall_grass.yaml', 'behind_grass.yaml'))
+             ('tall_grass.yaml', 'behind_grass.yaml'), ('puddle.yaml', 'straight_25m.yaml'))
 
 
 def run_scenarios(work):
