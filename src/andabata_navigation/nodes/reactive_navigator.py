@@ -63,9 +63,7 @@ class ReactiveNavigator:
         self.recovery = RecoveryChain(RecoveryParams.from_dict(gp('recovery')))
         self.command = Command()
         self.fill_from_previous = bool(gp('fill_from_previous_scan'))
-        mem = gp('obstacle_memory')
-        self.memory = ObstacleMemory(float(mem['max_age']), float(mem['radius']),
-                                     float(mem['resolution']))
+        self.memory = ObstacleMemory.from_dict(gp('obstacle_memory'))
         self.last_scan = None
         self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
         self.goal_timeout = float(gp('goal_timeout'))

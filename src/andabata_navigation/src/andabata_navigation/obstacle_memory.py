@@ -23,6 +23,16 @@ class ObstacleMemory:
         self.resolution = float(resolution)
         self.scans = []   # [(scan_id, stamp [s], (N, 2) points in the fixed frame [m])]
 
+    @classmethod
+    def from_dict(cls, d):
+        """From the parameter mapping {max_age, radius, resolution}; a missing key is an error."""
+        names = {'max_age', 'radius', 'resolution'}
+        if not isinstance(d, dict) or set(d) != names:
+            have = set(d) if isinstance(d, dict) else set()
+            raise ValueError('obstacle_memory parameters: missing %s, unknown %s'
+                             % (sorted(names - have) or 'none', sorted(have - names) or 'none'))
+        return cls(float(d['max_age']), float(d['radius']), float(d['resolution']))
+
     def clear(self):
         self.scans = []
 

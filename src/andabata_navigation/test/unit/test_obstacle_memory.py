@@ -7,8 +7,7 @@ from andabata_navigation.obstacle_memory import ObstacleMemory
 
 @pytest.fixture
 def memory(nav_config):
-    c = nav_config['reactive_navigator']['obstacle_memory']
-    return ObstacleMemory(c['max_age'], c['radius'], c['resolution'])
+    return ObstacleMemory.from_dict(nav_config['reactive_navigator']['obstacle_memory'])
 
 
 def test_post_that_left_the_scan_beside_the_robot_still_blocks(memory):
@@ -49,7 +48,11 @@ def test_time_going_backwards_clears_and_zero_age_turns_it_off(memory):
     assert off.recall(2, 1.0, 1.0, (0.0, 0.0), np.zeros((0, 2))).shape == (0, 2)
 
 
-def test_bad_parameters_are_refused():
+def test_bad_parameters_are_refused(nav_config):
+    c = dict(nav_config['reactive_navigator']['obstacle_memory'])
+    del c['radius']
+    with pytest.raises(ValueError, match=r"missing \['radius'\]"):
+        ObstacleMemory.from_dict(c)
     with pytest.raises(ValueError, match='max_age'):
         ObstacleMemory(-1.0, 1.0)
     with pytest.raises(ValueError, match='resolution'):
