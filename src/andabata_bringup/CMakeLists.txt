@@ -14,6 +14,7 @@ catkin_install_python(PROGRAMS
   test/mission_outcome_test.py
   test/fault_mission_test.py
   test/fault_injector_test.py
+  test/puddle_mission_test.py
   test/playback_test.py
   test/run_mission_robustness_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -44,6 +45,7 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/overhang_mission.test)
     add_rostest(test/bough_mission.test)
     add_rostest(test/tall_grass_mission.test)
+    add_rostest(test/puddle_mission.test)
     add_rostest(test/walker_mission.test)
     # Faults (issue 15): missions with a fault schedule through fault_injector.
     add_rostest(test/fault_sensor_dropouts.test)
