@@ -22,8 +22,8 @@ from andabata_msgs.msg import MotionDirection, NavigationGoal, PolarTraversabili
 from andabata_navigation.cfg import NavigatorConfig
 from andabata_navigation.cloud import CloudError, classified_points
 from andabata_navigation.direction import DirectionChooser
-from andabata_navigation.footprint import (FootprintError, check_footprint, circumradius,
-                                           footprint_from_urdf, half_width)
+from andabata_navigation.footprint import (FootprintError, circumradius, footprint_param,
+                                           half_width)
 from andabata_navigation.obstacle_memory import ObstacleMemory
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
@@ -48,7 +48,11 @@ class ReactiveNavigator:
 
     def __init__(self):
         gp = lambda k: rospy.get_param('~' + k)  # noqa: E731 - required private parameter
-        self.footprint = self.read_footprint(gp('footprint'))
+        try:
+            self.footprint = footprint_param(gp('footprint'),
+                                             lambda: rospy.get_param('robot_description'))
+        except FootprintError as err:
+            raise ValueError('~footprint: %s' % err)
         self.builder = PolarMapBuilder(
             paper_radii(float(gp('tau')), int(gp('num_radii')), float(gp('max_radius'))),
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
@@ -84,16 +88,6 @@ class ReactiveNavigator:
         rospy.Subscriber('points/classified', PointCloud2, self.on_cloud, queue_size=1,
                          buff_size=2 ** 24)
         self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer)
-
-    @staticmethod
-    def read_footprint(value):
-        """~footprint: a polygon [[x, y], ...] [m] or 'robot_description' (from the URDF)."""
-        try:
-            if value == 'robot_description':
-                return footprint_from_urdf(rospy.get_param('robot_description'))
-            return check_footprint(value)
-        except FootprintError as err:
-            raise ValueError('~footprint: %s' % err)
 
     def make_chooser(self, k1, k2, k3, k4, padding, reach, negative_annuli,
                      negative_blocked_annuli, drop_height):

@@ -19,7 +19,7 @@ from sensor_msgs.msg import Imu, LaserScan
 
 from andabata_msgs.msg import MotionDirection, NavigationGoal
 from andabata_navigation.cfg import SteeringConfig
-from andabata_navigation.footprint import FootprintError, check_footprint, footprint_from_urdf
+from andabata_navigation.footprint import FootprintError, footprint_param
 from andabata_navigation.near_field import NearField, NearFieldParams, ScanError, scan_points
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.steering import (DRIVING, MODE_DRIVE, MODE_REVERSE, MODE_TURN,
@@ -39,16 +39,6 @@ def transform_matrix(tf):
                  [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
     m[:3, 3] = t.x, t.y, t.z
     return m
-
-
-def read_footprint(value):
-    """A polygon [[x, y], ...] [m] or 'robot_description' (from the URDF)."""
-    try:
-        if value == 'robot_description':
-            return footprint_from_urdf(rospy.get_param('robot_description'))
-        return check_footprint(value)
-    except FootprintError as err:
-        raise ValueError('~near_field/footprint: %s' % err)
 
 
 class SteeringNode:
@@ -71,7 +61,12 @@ class SteeringNode:
         # Only the newest heading: a node that fell behind commands from current data.
         rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=1, tcp_nodelay=True)
         if params.near_field:
-            self.near_field = NearField(read_footprint(nf['footprint']), NearFieldParams(
+            try:
+                footprint = footprint_param(nf['footprint'],
+                                            lambda: rospy.get_param('robot_description'))
+            except FootprintError as err:
+                raise ValueError('~near_field/footprint: %s' % err)
+            self.near_field = NearField(footprint, NearFieldParams(
                 *(float(nf[k]) for k in ('min_height', 'max_height', 'padding', 'stop_distance',
                                          'slow_distance', 'memory', 'moving_margin',
                                          'match_radius', 'revisit'))))

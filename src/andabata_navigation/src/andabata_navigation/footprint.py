@@ -115,6 +115,14 @@ def check_footprint(polygon):
     return poly
 
 
+
+def footprint_param(value, robot_description):
+    """A `footprint` parameter: a polygon [[x, y], ...] [m], or 'robot_description' for the
+    URDF's collision geometry; robot_description() gives the URDF text (read only then)."""
+    if value == 'robot_description':
+        return footprint_from_urdf(robot_description())
+    return check_footprint(value)
+
 def half_width(polygon):
     """Largest lateral reach |y| of the footprint [m]: half the corridor it sweeps forward."""
     return float(np.abs(check_footprint(polygon)[:, 1]).max())

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from andabata_navigation.footprint import (FootprintError, check_footprint, circumradius,
-                                           footprint_from_urdf, front_reach, half_width)
+                                           footprint_from_urdf, footprint_param, front_reach,
+                                           half_width)
 
 URDF = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..',
                     'andabata_bringup', 'urdf', 'andabata.urdf')
@@ -47,3 +48,14 @@ def test_costmap_style_polygon_is_checked():
     for bad in ([[0, 0], [1, 1]], [[1, 1], [2, 1], [2, 2]], 'square', [[0.1, float('nan')]] * 3):
         with pytest.raises(FootprintError):
             check_footprint(bad)
+
+
+def test_footprint_param_reads_the_urdf_only_when_asked():
+    square = [[0.3, 0.3], [-0.3, 0.3], [-0.3, -0.3], [0.3, -0.3]]
+    assert footprint_param(square, lambda: pytest.fail('URDF read')).shape == (4, 2)
+    with open(URDF) as f:
+        urdf = f.read()
+    assert np.array_equal(footprint_param('robot_description', lambda: urdf),
+                          footprint_from_urdf(urdf))
+    with pytest.raises(FootprintError):
+        footprint_param('robot_descripton', lambda: urdf)   # a typo is not a polygon
