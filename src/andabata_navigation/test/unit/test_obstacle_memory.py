@@ -7,7 +7,17 @@ from andabata_navigation.obstacle_memory import ObstacleMemory
 
 @pytest.fixture
 def memory(nav_config):
-    return ObstacleMemory.from_dict(nav_config['reactive_navigator']['obstacle_memory'])
+    # The rule as measured (max_age 10 s); navigation.yaml ships it off (max_age 0).
+    return ObstacleMemory.from_dict(dict(nav_config['reactive_navigator']['obstacle_memory'],
+                                         max_age=10.0))
+
+
+def test_max_age_zero_recalls_only_the_current_scan(nav_config):
+    off = ObstacleMemory.from_dict(dict(nav_config['reactive_navigator']['obstacle_memory'],
+                                        max_age=0.0))
+    off.recall(1, 0.0, 0.0, (0.0, 0.0), [[0.5, 0.0]])
+    assert off.recall(2, 3.3, 3.3, (0.0, 0.0), np.zeros((0, 2))).shape == (0, 2)
+    assert off.recall(3, 6.6, 6.6, (0.0, 0.0), [[0.4, 0.0]]).tolist() == [[0.4, 0.0]]
 
 
 def test_post_that_left_the_scan_beside_the_robot_still_blocks(memory):
