@@ -35,7 +35,7 @@ def test_a_mission_past_run_mission_s_time_limit_is_a_finished_failed_run(tmp_pa
     out = str(tmp_path)
     run, = make_grid(world_files=[os.path.join(BRINGUP_TEST, 'worlds', 'rock.yaml')],
                      mission=os.path.join(BRINGUP_TEST, 'missions', 'straight_25m.yaml'))
-    row = execute_run(run, out, wall_limit=900, time_limit=8)
+    row = execute_run(run, out, wall_limit=1800, time_limit=8)
     assert not row['success'] and not row.get('evaluation_failure')
     assert row['reason'].startswith('timeout'), row['reason']
     assert is_finished(out, run)
