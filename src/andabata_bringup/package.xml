@@ -2,14 +2,15 @@
 <package format="3">
   <name>andabata_bringup</name>
   <version>0.1.0</version>
-  <description>Andabata bringup: URDF, launch files, parameters, worlds and missions, the
-    run_mission tool and its report, end-to-end rostests.</description>
+  <description>Andabata bringup: launch files, parameters, missions, the run_mission tool and
+    its report, end-to-end rostests.</description>
   <maintainer email="andabata@example.org">Andabata developers</maintainer>
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <exec_depend>andabata_bullet_sim</exec_depend>
+  <exec_depend>andabata_description</exec_depend>
   <exec_depend>andabata_msgs</exec_depend>
   <exec_depend>andabata_navigation</exec_depend>
   <exec_depend>andabata_perception</exec_depend>

@@ -12,7 +12,7 @@
   <arg name="client" default="true"/>
 
   <param name="/use_sim_time" value="true"/>
-  <param name="robot_description" textfile="$(find andabata_bringup)/urdf/andabata.urdf"/>
+  <param name="robot_description" textfile="$(find andabata_description)/urdf/andabata.urdf"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
 
   <include file="$(find andabata_bringup)/launch/perception.launch"/>

@@ -34,7 +34,7 @@
   </include>
 
   <group if="$(eval pose == 'odometry')">
-    <rosparam command="load" file="$(find andabata_bringup)/config/robot.yaml"/>
+    <rosparam command="load" file="$(find andabata_description)/config/robot.yaml"/>
     <rosparam command="load" file="$(find andabata_navigation)/config/navigation.yaml"/>
     <node pkg="andabata_navigation" type="odometry_node.py" name="odometry_node" output="screen"/>
     <param if="$(eval attitude_tau_roll_pitch != '')" name="odometry_node/attitude_tau_roll_pitch"

@@ -15,7 +15,7 @@
   <arg name="sensor_prefix" default=""/>
 
   <param name="use_sim_time" value="true"/>
-  <param name="robot_description" textfile="$(find andabata_bringup)/urdf/andabata.urdf"/>
+  <param name="robot_description" textfile="$(find andabata_description)/urdf/andabata.urdf"/>
 
   <node name="bullet_sim" pkg="andabata_bullet_sim" type="bullet_sim_node.py" output="screen"
         required="true">

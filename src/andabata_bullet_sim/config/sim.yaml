@@ -1,6 +1,6 @@
 # andabata_bullet_sim: every tunable number of the simulator, in SI units.
-# Drive constants (y_icr, v_max, tread time constant) come from andabata_bringup/config/robot.yaml,
-# geometry and masses from andabata_bringup/urdf/andabata.urdf.
+# Drive constants (y_icr, v_max, tread time constant) come from andabata_description/config/robot.yaml,
+# geometry and masses from andabata_description/urdf/andabata.urdf.
 physics:
   rate: 100                     # [Hz] fixed physics step; every sensor rate but the laser's must divide it
   solver_iterations: 30         # [-] constraint solver iterations per step

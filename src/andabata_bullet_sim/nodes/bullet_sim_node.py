@@ -1,14 +1,12 @@
 #!/usr/bin/env python3
 """ROS wrapper of the Andabata simulator: parameters in, sensor messages and /clock out."""
 import math
-import os
 import signal
 import socket
 import threading
 import time
 import warnings
 
-import rospkg
 import rospy
 import yaml
 from andabata_msgs.msg import PolarTraversabilityMap, ScanLabels
@@ -55,13 +53,10 @@ class _NoDelay(rospy.SubscribeListener):
 
 class BulletSimNode:
     def __init__(self):
-        rp = rospkg.RosPack()
-        sim_dir = rp.get_path('andabata_bullet_sim')
-        bringup = rp.get_path('andabata_bringup')
-        world_path = rospy.get_param('~world', '') or os.path.join(sim_dir, 'worlds', 'default.yaml')
-        urdf = rospy.get_param('~urdf', '') or os.path.join(bringup, 'urdf', 'andabata.urdf')
-        robot_cfg = rospy.get_param('~robot_config', '') or os.path.join(bringup, 'config', 'robot.yaml')
-        sim_cfg = rospy.get_param('~sim_config', '') or os.path.join(sim_dir, 'config', 'sim.yaml')
+        world_path = rospy.get_param('~world', '') or config.DEFAULT_WORLD
+        urdf = rospy.get_param('~urdf', '') or config.DEFAULT_URDF
+        robot_cfg = rospy.get_param('~robot_config', '') or config.DEFAULT_ROBOT_CONFIG
+        sim_cfg = rospy.get_param('~sim_config', '') or config.DEFAULT_SIM_CONFIG
         mission = rospy.get_param('~mission', '')
         self.rtf = float(rospy.get_param('~real_time_factor', 1.0))
         self.labels = bool(rospy.get_param('~publish_labels', False))
@@ -422,7 +417,7 @@ def main():
     signal.signal(signal.SIGTERM, on_signal)
     try:
         node = BulletSimNode()
-    except (WorldError, ValueError, OSError, RuntimeError) as e:
+    except (WorldError, ValueError, OSError, LookupError, RuntimeError) as e:
         rospy.logfatal('bullet_sim: %s', e)
         raise SystemExit(1)
     try:

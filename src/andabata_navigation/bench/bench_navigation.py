@@ -143,7 +143,7 @@ def main():
     builder = PolarMapBuilder(radii, c['num_sectors'], c['nontraversable_fraction'],
                               c['traversable_fraction'], c['overhang_height'],
                               c['step_height'], c['clearance_reach'])
-    with open(os.path.join(HERE, '..', '..', 'andabata_bringup', 'urdf', 'andabata.urdf')) as f:
+    with open(os.path.join(HERE, '..', '..', 'andabata_description', 'urdf', 'andabata.urdf')) as f:
         width = half_width(footprint_from_urdf(f.read())) + c['footprint_padding']
     chooser = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], width, c['clearance_reach'],
                                c['lines_per_sector'], c['negative_annuli'],

@@ -51,7 +51,7 @@ def main():
     args = ap.parse_args()
     with open(os.path.join(HERE, '..', 'config', 'navigation.yaml')) as f:
         c = yaml.safe_load(f)['reactive_navigator']
-    with open(os.path.join(HERE, '..', '..', 'andabata_bringup', 'urdf', 'andabata.urdf')) as f:
+    with open(os.path.join(HERE, '..', '..', 'andabata_description', 'urdf', 'andabata.urdf')) as f:
         half = half_width(footprint_from_urdf(f.read()))
     width = half + c['footprint_padding']
     radii = paper_radii(c['tau'], c['num_radii'], c['max_radius'])

@@ -24,7 +24,7 @@ from andabata_navigation.odometry import WheelImuOdometry  # noqa: E402
 
 
 def load_params():
-    with open(os.path.join(HERE, '..', '..', 'andabata_bringup', 'config', 'robot.yaml')) as f:
+    with open(os.path.join(HERE, '..', '..', 'andabata_description', 'config', 'robot.yaml')) as f:
         robot = yaml.safe_load(f)['robot']
     with open(os.path.join(HERE, '..', 'config', 'navigation.yaml')) as f:
         odo = yaml.safe_load(f)['odometry_node']

@@ -1,6 +1,6 @@
 # Tunable numbers of andabata_navigation (paper sections 4-5; SPEC.md), one section per node:
 # navigation.launch loads this file so that each section becomes that node's private parameters.
-# Drive constants (y_icr, v_max, wheel_radius) are NOT here: andabata_bringup/config/robot.yaml.
+# Drive constants (y_icr, v_max, wheel_radius) are NOT here: andabata_description/config/robot.yaml.
 # Parameters marked (live) can be changed with dynamic_reconfigure (cfg/*.cfg).
 
 odometry_node:

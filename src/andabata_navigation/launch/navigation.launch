@@ -13,10 +13,10 @@
   <arg name="waypoint_navigator" default="true"/>
 
   <rosparam if="$(arg load_robot_params)" command="load"
-            file="$(find andabata_bringup)/config/robot.yaml"/>
+            file="$(find andabata_description)/config/robot.yaml"/>
   <!-- The URDF: reactive_navigator's footprint (footprint: robot_description) -->
   <param if="$(arg load_robot_params)" name="robot_description"
-         textfile="$(find andabata_bringup)/urdf/andabata.urdf"/>
+         textfile="$(find andabata_description)/urdf/andabata.urdf"/>
   <!-- One section per node name: each becomes that node's private parameters. -->
   <rosparam command="load" file="$(arg config)"/>
 

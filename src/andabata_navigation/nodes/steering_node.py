@@ -172,7 +172,7 @@ def main():
         SteeringNode()
     except (KeyError, ValueError) as err:
         rospy.logfatal('steering_node: bad or missing parameter %s (navigation.launch loads '
-                       'andabata_bringup/config/robot.yaml and config/navigation.yaml)' % err)
+                       'andabata_description/config/robot.yaml and config/navigation.yaml)' % err)
         sys.exit(1)
     rospy.spin()
 

@@ -1,17 +1,44 @@
-"""Simulator parameters: read and check the YAML of config/ (no ROS)."""
+"""Simulator parameters: read and check the YAML of config/ (no rospy; rospkg finds the files)."""
 import copy
+import functools
 import math
 import os
 
+import rospkg
 import yaml
 
-PACKAGE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-DEFAULT_SIM_CONFIG = os.path.join(PACKAGE_DIR, 'config', 'sim.yaml')
-WORLDS_DIR = os.path.join(PACKAGE_DIR, 'worlds')
-DEFAULT_WORLD = os.path.join(WORLDS_DIR, 'default.yaml')
-BRINGUP_DIR = os.path.join(os.path.dirname(PACKAGE_DIR), 'andabata_bringup')
-DEFAULT_URDF = os.path.join(BRINGUP_DIR, 'urdf', 'andabata.urdf')
-DEFAULT_ROBOT_CONFIG = os.path.join(BRINGUP_DIR, 'config', 'robot.yaml')
+# Default files, found on first use (PEP 562 module __getattr__) the way roslaunch's $(find)
+# finds them, so they resolve from the source tree (devel/) and from install/share alike.
+DEFAULT_FILES = {
+    'DEFAULT_SIM_CONFIG': ('andabata_bullet_sim', 'config', 'sim.yaml'),
+    'WORLDS_DIR': ('andabata_bullet_sim', 'worlds'),
+    'DEFAULT_WORLD': ('andabata_bullet_sim', 'worlds', 'default.yaml'),
+    'DEFAULT_URDF': ('andabata_description', 'urdf', 'andabata.urdf'),
+    'DEFAULT_ROBOT_CONFIG': ('andabata_description', 'config', 'robot.yaml'),
+}
+
+
+@functools.lru_cache(maxsize=None)
+def package_path(package):
+    """Directory of a catkin package on ROS_PACKAGE_PATH."""
+    try:
+        return rospkg.RosPack().get_path(package)
+    except rospkg.ResourceNotFound:
+        raise LookupError('package %s not found on ROS_PACKAGE_PATH (%r): source devel/setup.bash '
+                          'or install/setup.bash first'
+                          % (package, os.environ.get('ROS_PACKAGE_PATH', '')))
+
+
+def default_file(name):
+    """The path of DEFAULT_FILES[name]."""
+    package, *parts = DEFAULT_FILES[name]
+    return os.path.join(package_path(package), *parts)
+
+
+def __getattr__(name):
+    if name not in DEFAULT_FILES:
+        raise AttributeError('module %s has no attribute %s' % (__name__, name))
+    return default_file(name)
 
 
 def load_yaml(path):
@@ -19,9 +46,10 @@ def load_yaml(path):
         return yaml.safe_load(f)
 
 
-def load_sim_config(path=DEFAULT_SIM_CONFIG, overrides=None):
-    """sim.yaml as a nested dict, with optional {section: {key: value}} overrides."""
-    cfg = copy.deepcopy(load_yaml(path))
+def load_sim_config(path=None, overrides=None):
+    """sim.yaml (default: the package's) as a nested dict, with optional {section: {key: value}}
+    overrides."""
+    cfg = copy.deepcopy(load_yaml(path or default_file('DEFAULT_SIM_CONFIG')))
     for section, values in (overrides or {}).items():
         cfg.setdefault(section, {}).update(values)
     rate = cfg['physics']['rate']
@@ -45,7 +73,9 @@ def load_sim_config(path=DEFAULT_SIM_CONFIG, overrides=None):
     return cfg
 
 
-def load_robot_config(path=DEFAULT_ROBOT_CONFIG):
+def load_robot_config(path=None):
+    """robot.yaml's robot section (default: andabata_description's)."""
+    path = path or default_file('DEFAULT_ROBOT_CONFIG')
     robot = load_yaml(path)['robot']
     for k in ('y_icr', 'v_max', 'tread_time_constant', 'wheel_radius'):
         if not isinstance(robot.get(k), (int, float)) or not math.isfinite(robot[k]):

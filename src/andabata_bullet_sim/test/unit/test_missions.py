@@ -8,7 +8,7 @@ import yaml
 
 from andabata_bullet_sim import config, generator, world
 
-MISSIONS = os.path.join(config.BRINGUP_DIR, 'missions')
+MISSIONS = os.path.join(config.package_path('andabata_bringup'), 'missions')
 
 
 def footprint(o):

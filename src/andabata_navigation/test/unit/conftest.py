@@ -12,8 +12,8 @@ sys.path.insert(0, os.path.join(PKG, 'src'))
 
 @pytest.fixture(scope='session')
 def robot():
-    """Drive constants from andabata_bringup/config/robot.yaml (one fact in one place)."""
-    with open(os.path.join(PKG, '..', 'andabata_bringup', 'config', 'robot.yaml')) as f:
+    """Drive constants from andabata_description/config/robot.yaml (one fact in one place)."""
+    with open(os.path.join(PKG, '..', 'andabata_description', 'config', 'robot.yaml')) as f:
         return yaml.safe_load(f)['robot']
 
 

@@ -8,7 +8,7 @@ from andabata_navigation.footprint import (FootprintError, check_footprint, circ
                                            half_width)
 
 URDF = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..',
-                    'andabata_bringup', 'urdf', 'andabata.urdf')
+                    'andabata_description', 'urdf', 'andabata.urdf')
 
 
 def test_andabata_footprint_is_its_collision_geometry():

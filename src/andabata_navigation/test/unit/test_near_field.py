@@ -10,7 +10,7 @@ from andabata_navigation.footprint import footprint_from_urdf
 from andabata_navigation.near_field import NearField, NearFieldParams, ScanError, scan_points
 from andabata_navigation.steering import Steering, SteeringParams
 
-URDF = os.path.join(os.path.dirname(__file__), '..', '..', '..', 'andabata_bringup', 'urdf',
+URDF = os.path.join(os.path.dirname(__file__), '..', '..', '..', 'andabata_description', 'urdf',
                     'andabata.urdf')
 
 
