@@ -14,7 +14,7 @@
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
   </include>
-  <include file="$(find andabata_navigation)/launch/navigation.launch">
+  <include file="$(find andabata_bringup)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>
   </include>
   <node pkg="andabata_navigation" type="send_mission.py" name="mission_client"

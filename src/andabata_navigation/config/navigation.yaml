@@ -112,7 +112,11 @@ steering_node:
 waypoint_navigator:
   proximity_radius: 3.0         # [m] switch to the next waypoint within this distance
   # datum_latitude, datum_longitude [deg]: origin of local waypoints, set by navigation.launch
-  # from its args (the world file's datum); without them local waypoints are rejected.
+  # from its args (bringup's sim launches: the world file's datum); without them the first good
+  # GPS fix is the datum.
+  odom_frame: odom              # move_base_simple/goal poses are brought to this frame by TF...
+  base_frame: base_link         # ...and taken relative to this one (the offset put at the GPS fix)
+  tf_timeout: 0.5               # [s] wait this long for a goal's transform before refusing it
   gps_timeout: 10.0             # [s] no valid fix this long during a mission -> abort (no_gps)
   fix_timeout: 2.0              # [s] a fix older than this gives no goal direction
   mission_timeout: 1800.0       # [s] a longer mission is aborted (timeout); 0 = none

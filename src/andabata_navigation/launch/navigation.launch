@@ -1,9 +1,7 @@
 <!-- Andabata navigation: odometry, reactive navigator (polar map + direction), steering and the
      waypoint mission server. Bringup's launch files include this one. -->
 <launch>
-  <!-- Origin of local (east/north) waypoints [deg]: the `datum` of the world file, unless
-       datum_latitude/datum_longitude are given. -->
-  <arg name="world" default=""/>
+  <!-- Origin of local (east/north) waypoints [deg]; empty: the first good GPS fix. -->
   <arg name="datum_latitude" default=""/>
   <arg name="datum_longitude" default=""/>
   <!-- Drive constants (robot/*) and robot_description: loaded here unless the including launch already does. -->
@@ -30,6 +28,5 @@
            value="$(arg datum_latitude)"/>
     <param if="$(eval arg('datum_longitude') != '')" name="datum_longitude" type="double"
            value="$(arg datum_longitude)"/>
-    <param name="world_file" value="$(arg world)"/>
   </node>
 </launch>

@@ -7,6 +7,15 @@ at ~rate, with active = a mission runs and valid = a recent GPS fix gives the go
 Results: all_reached | preempted | no_gps | timeout | stuck: <how long> | rejected: <why> |
 unreachable: <why> (from reactive_navigator's motion_direction: its recovery chain is exhausted)
 (a rejected goal is aborted before anything moves).
+
+The datum of local waypoints is ~datum_latitude/~datum_longitude, or else the first good fix.
+Until a first fix has come a mission waits (robot still), saying so.
+
+Goals the navigation stack's way, beside the action: a geometry_msgs/PoseStamped on
+move_base_simple/goal (rviz "2D Nav Goal"; any frame TF brings to odom) or a sensor_msgs/NavSatFix
+on gps_goal becomes a one-waypoint follow_waypoints goal, as move_base does with its simple goal:
+it preempts the running mission. A goal TF cannot place, or without a recent fix, is refused with
+the reason (logged) and changes nothing.
 """
 import math
 import sys
@@ -14,14 +23,18 @@ import threading
 
 import actionlib
 import rospy
-import yaml
+import tf2_ros
+from actionlib_msgs.msg import GoalID
+from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import NavSatFix, NavSatStatus
 
-from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsFeedback,
+from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsActionGoal,
+                               FollowWaypointsFeedback, FollowWaypointsGoal,
                                FollowWaypointsResult, MotionDirection, NavigationGoal, Waypoint)
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
-                                           check_geo, check_radius_and_speed,
-                                           datum_from_world, resolve_waypoints)
+                                           check_geo, check_radius_and_speed, geo_goal,
+                                           goal_from_offset, needs_datum, resolve_waypoints,
+                                           transform_point)
 
 FRAMES = {Waypoint.FRAME_GEOGRAPHIC: 'geo', Waypoint.FRAME_LOCAL: 'local'}
 
@@ -38,6 +51,9 @@ class WaypointNavigator:
         self.no_progress_timeout = float(rospy.get_param('~no_progress_timeout'))
         self.no_progress_distance = float(rospy.get_param('~no_progress_distance'))
         ProgressMonitor(self.no_progress_timeout, self.no_progress_distance)  # checks them
+        self.odom_frame = rospy.get_param('~odom_frame')
+        self.base_frame = rospy.get_param('~base_frame')
+        self.tf_timeout = float(rospy.get_param('~tf_timeout'))
         self.datum = self.read_datum()
         self.lock = threading.Lock()
         self.fix = None          # latest valid fix (Geo)
@@ -50,36 +66,79 @@ class WaypointNavigator:
         rospy.Subscriber('motion_direction', MotionDirection, self.on_direction, queue_size=5)
         self.server = actionlib.SimpleActionServer('follow_waypoints', FollowWaypointsAction,
                                                    execute_cb=self.execute, auto_start=False)
+        self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
+        self.tf_listener = tf2_ros.TransformListener(self.tf)
+        self.goal_count = 0
+        self.goal_pub = rospy.Publisher('follow_waypoints/goal', FollowWaypointsActionGoal,
+                                        queue_size=1)
+        rospy.Subscriber('move_base_simple/goal', PoseStamped, self.on_pose_goal, queue_size=1)
+        rospy.Subscriber('gps_goal', NavSatFix, self.on_geo_goal, queue_size=1)
         self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer)
         self.server.start()
 
     @staticmethod
     def read_datum():
-        """~datum_latitude/~datum_longitude if set, else the datum of ~world_file, else None."""
-        if rospy.has_param('~datum_latitude') and rospy.has_param('~datum_longitude'):
-            datum = Geo(float(rospy.get_param('~datum_latitude')),
-                        float(rospy.get_param('~datum_longitude')))
-            check_geo(datum.latitude, datum.longitude, 'datum')
-            return datum
-        world = rospy.get_param('~world_file', '')
-        if world:
-            try:
-                # The simulator's own loader knows its default datum for worlds without one;
-                # without the simulator (real robot) the file must carry `datum`.
-                from andabata_bullet_sim.world import load_world
-            except ImportError:
-                load_world = None
-            try:
-                if load_world is not None:
-                    d = load_world(world).datum
-                    return datum_from_world({'datum': d})
-                with open(world) as f:
-                    return datum_from_world(yaml.safe_load(f))
-            except (OSError, yaml.YAMLError, ValueError) as err:
-                raise ValueError('~world_file %s: %s' % (world, err))
-        rospy.logwarn('no ~datum_latitude/~datum_longitude nor ~world_file: local waypoints '
-                      'will be rejected')
-        return None
+        """~datum_latitude/~datum_longitude if set (both or neither), else None."""
+        has = [rospy.has_param('~datum_' + k) for k in ('latitude', 'longitude')]
+        if not any(has):
+            rospy.loginfo('no ~datum_latitude/~datum_longitude: the first good GPS fix will be '
+                          'the datum of local waypoints')
+            return None
+        datum = Geo(float(rospy.get_param('~datum_latitude')),
+                    float(rospy.get_param('~datum_longitude')))
+        check_geo(datum.latitude, datum.longitude, 'datum')
+        return datum
+
+    def place_goal(self, msg):
+        """PoseStamped -> Geo: its offset from base_frame in odom_frame, put at the GPS fix."""
+        stamp = msg.header.stamp
+        frame = msg.header.frame_id
+        if not frame:
+            raise MissionError('goal has no frame_id')
+        try:
+            goal_tf = self.tf.lookup_transform(self.odom_frame, frame, stamp,
+                                               rospy.Duration(self.tf_timeout))
+            robot_tf = self.tf.lookup_transform(self.odom_frame, self.base_frame, rospy.Time(0),
+                                                rospy.Duration(self.tf_timeout))
+        except tf2_ros.TransformException as err:
+            raise MissionError('no transform from %r to %r: %s' % (frame, self.odom_frame, err))
+        p = msg.pose.position
+        t, q = goal_tf.transform.translation, goal_tf.transform.rotation
+        gx, gy, _ = transform_point((t.x, t.y, t.z), (q.x, q.y, q.z, q.w), (p.x, p.y, p.z))
+        r = robot_tf.transform.translation
+        with self.lock:
+            fix, fix_rx = self.fix, self.fix_rx
+        if fix is None or (rospy.Time.now() - fix_rx).to_sec() > self.fix_timeout:
+            raise MissionError('no GPS fix in the last %.1f s to place it' % self.fix_timeout)
+        return goal_from_offset(fix, gx - r.x, gy - r.y)
+
+    def on_pose_goal(self, msg):
+        try:
+            self.send_goal(self.place_goal(msg), 'pose goal in %r' % msg.header.frame_id)
+        except MissionError as err:
+            rospy.logerr('move_base_simple/goal refused: %s' % err)
+
+    def on_geo_goal(self, msg):
+        try:
+            goal = geo_goal(msg.status.status >= NavSatStatus.STATUS_FIX, msg.latitude,
+                            msg.longitude)
+        except MissionError as err:
+            rospy.logerr('gps_goal refused: %s' % err)
+            return
+        self.send_goal(goal, 'GPS goal')
+
+    def send_goal(self, geo, what):
+        """A one-waypoint follow_waypoints goal on the action's own goal topic."""
+        now = rospy.Time.now()
+        self.goal_count += 1
+        goal_id = GoalID(stamp=now, id='%s-%d-%.3f' % (rospy.get_name(), self.goal_count,
+                                                       now.to_sec()))
+        waypoint = Waypoint(frame=Waypoint.FRAME_GEOGRAPHIC, latitude=geo.latitude,
+                            longitude=geo.longitude)
+        rospy.loginfo('%s: waypoint at %.7f, %.7f' % (what, geo.latitude, geo.longitude))
+        self.goal_pub.publish(FollowWaypointsActionGoal(
+            header=rospy.Header(stamp=now), goal_id=goal_id,
+            goal=FollowWaypointsGoal(waypoints=[waypoint])))
 
     def on_fix(self, msg):
         if (msg.status.status < NavSatStatus.STATUS_FIX or not math.isfinite(msg.latitude)
@@ -95,6 +154,10 @@ class WaypointNavigator:
             return
         with self.lock:
             self.fix, self.fix_rx = Geo(msg.latitude, msg.longitude), rospy.Time.now()
+            if self.datum is None:
+                self.datum = self.fix
+                rospy.loginfo('datum of local waypoints: the first good fix, %.7f, %.7f'
+                              % (msg.latitude, msg.longitude))
 
     def on_direction(self, msg):
         if msg.recovery.startswith('unreachable'):
@@ -123,6 +186,30 @@ class WaypointNavigator:
         (rospy.loginfo if success else rospy.logwarn)('mission: %s' % reason)
         how(result, reason)
 
+    def wait_first_fix(self, speed):
+        """Before any good fix has come: waits (robot still), saying so. False: preempted or
+        shut down."""
+        rate = rospy.Rate(self.rate)
+        while not rospy.is_shutdown():
+            with self.lock:
+                if self.fix is not None:
+                    return True
+            if self.server.is_preempt_requested():
+                self.finish(self.server.set_preempted, False, 'preempted', 0)
+                return False
+            rospy.logwarn_throttle(10.0, 'mission waits for a first good GPS fix on %s (the '
+                                   'goal direction%s): robot stays still' % (
+                                       rospy.resolve_name('gps/fix'),
+                                       '' if self.datum is not None
+                                       else ', the datum of local waypoints'))
+            self.set_state(active=True, valid=False, waypoint_index=0, speed=speed,
+                           direction=float('nan'), distance=float('nan'))
+            try:
+                rate.sleep()
+            except rospy.ROSInterruptException:
+                return False
+        return False
+
     def execute(self, goal):
         try:
             entries = []
@@ -131,11 +218,19 @@ class WaypointNavigator:
                                 wp.longitude, wp.east, wp.north))
             radius, speed = check_radius_and_speed(goal.proximity_radius, goal.speed,
                                                    self.default_radius, 0.0, self.v_max)
-            mission = Mission(resolve_waypoints(entries, self.datum), radius)
+            with self.lock:
+                datum = self.datum
+            # Checked now, with any datum when the first fix has yet to give it.
+            mission = Mission(resolve_waypoints(entries, datum or Geo(0.0, 0.0)), radius)
         except MissionError as err:
             self.finish(self.server.set_aborted, False, 'rejected: %s' % err, 0)
             return
         rospy.loginfo('mission: %d waypoints, proximity %.1f m' % (len(mission.waypoints), radius))
+        if not self.wait_first_fix(speed):
+            return
+        if datum is None and needs_datum(entries):
+            with self.lock:
+                mission = Mission(resolve_waypoints(entries, self.datum), radius)
         start = rospy.Time.now()
         last_fix_seen = start
         progress = ProgressMonitor(self.no_progress_timeout, self.no_progress_distance)

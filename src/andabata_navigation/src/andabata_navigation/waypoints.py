@@ -165,15 +165,44 @@ def parse_mission_file(data):
     return entries, radius, speed, ignored
 
 
-def datum_from_world(data):
-    """GPS datum of a loaded world file: its `datum: {latitude, longitude}` [deg]."""
-    datum = data.get('datum') if isinstance(data, dict) else None
-    if not isinstance(datum, dict) or not {'latitude', 'longitude'} <= set(datum):
-        raise MissionError('world file has no datum: {latitude, longitude}')
-    geo = Geo(_number(datum['latitude'], 'datum latitude'),
-              _number(datum['longitude'], 'datum longitude'))
-    check_geo(geo.latitude, geo.longitude, 'datum')
-    return geo
+def needs_datum(entries):
+    """True when resolve_waypoints needs a datum for these entries (some are local)."""
+    return any(frame == 'local' for frame, *_ in entries)
+
+
+def transform_point(translation, rotation, point):
+    """A point (x, y, z) moved by a transform: rotation (x, y, z, w) unit quaternion, then
+    translation (x, y, z) (what tf2 does to a geometry_msgs/PointStamped)."""
+    qx, qy, qz, qw = rotation
+    px, py, pz = point
+    # v' = v + 2 w (q x v) + 2 q x (q x v)
+    cx, cy, cz = qy * pz - qz * py, qz * px - qx * pz, qx * py - qy * px
+    dx, dy, dz = qy * cz - qz * cy, qz * cx - qx * cz, qx * cy - qy * cx
+    return (px + 2.0 * (qw * cx + dx) + translation[0],
+            py + 2.0 * (qw * cy + dy) + translation[1],
+            pz + 2.0 * (qw * cz + dz) + translation[2])
+
+
+def goal_from_offset(fix, east, north):
+    """A goal east/north [m] of the robot (e.g. an rviz goal brought to odom, less the robot's
+    odom position) placed at the robot's GPS fix: odom is x east, y north (REP 105), so the
+    offset is the same in both; only the robot's own position comes from GPS."""
+    check_geo(fix.latitude, fix.longitude, 'GPS fix')
+    if not (math.isfinite(east) and math.isfinite(north)):
+        raise MissionError('goal offset must be finite, got %r, %r' % (east, north))
+    if math.hypot(east, north) > MAX_LOCAL_RANGE:
+        raise MissionError('goal %.0f m away (more than %.0f km)'
+                           % (math.hypot(east, north), MAX_LOCAL_RANGE / 1e3))
+    return local_to_geo(fix, east, north)
+
+
+def geo_goal(has_fix, latitude, longitude):
+    """A sensor_msgs/NavSatFix goal (whether its status says fix, latitude, longitude) -> Geo;
+    MissionError for a goal that says it is no fix or names no place on Earth."""
+    if not has_fix:
+        raise MissionError('goal fix has status NO_FIX')
+    check_geo(latitude, longitude, 'goal')
+    return Geo(float(latitude), float(longitude))
 
 
 class ProgressMonitor:

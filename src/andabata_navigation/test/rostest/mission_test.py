@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """waypoint_navigator: bad missions are rejected naming the entry and nothing moves; a good
-mission reaches its waypoints from gps/fix; a lost or an impossible fix aborts with no_gps."""
+mission reaches its waypoints from gps/fix; a lost or an impossible fix aborts with no_gps; goals
+on move_base_simple/goal (any frame TF knows) and gps_goal drive it, goals it cannot place are
+refused with the reason."""
 import math
 import os
 import sys
@@ -9,7 +11,8 @@ import unittest
 import actionlib
 import rospy
 import rostest
-from geometry_msgs.msg import Twist
+from geometry_msgs.msg import PoseStamped, Twist
+from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import NavSatFix, NavSatStatus
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
@@ -38,6 +41,10 @@ class Missions(unittest.TestCase):
         rospy.Subscriber('cmd_vel', Twist, cls.cmds.append)
         rospy.Subscriber('navigation_goal', NavigationGoal, cls.goals.append)
         cls.fix_pub = rospy.Publisher('gps/fix', NavSatFix, queue_size=5)
+        cls.pose_goal_pub = rospy.Publisher('move_base_simple/goal', PoseStamped, queue_size=1)
+        cls.geo_goal_pub = rospy.Publisher('gps_goal', NavSatFix, queue_size=1)
+        cls.log = []
+        rospy.Subscriber('/rosout', Log, lambda m: cls.log.append(m.msg))
         cls.position = (0.0, 0.0)   # local metres of the published fix, None = no fix
         cls.impossible = False      # publish a latitude of 91 deg with status FIX instead
         cls.robot = SimRobot(speed=4.0)
@@ -131,6 +138,49 @@ class Missions(unittest.TestCase):
         self.assertEqual((result.reason, result.waypoints_reached), ('no_gps', 0))
         self.assertFalse(any(g.active and g.valid for g in self.goals),
                          'a goal direction from an impossible fix')
+
+    def steered_to(self, direction, distance):
+        """navigation_goal says active, valid, toward direction [rad] at distance [m]."""
+        def ok():
+            g = self.goals[-1] if self.goals else None
+            return (g is not None and g.active and g.valid
+                    and abs(math.remainder(g.direction - direction, 2 * math.pi)) < 0.02
+                    and abs(g.distance - distance) < 0.05)
+        return wait_for(ok)
+
+    def refused(self, text):
+        return wait_for(lambda: any('refused' in m and text in m for m in self.log))
+
+    def test_5_topic_goals(self):
+        self.__class__.position = (0.0, 0.0)
+        wait_sim(self.robot, 1.0)
+        for frame, (x, y), direction, distance in [('odom', (0.0, 10.0), math.pi / 2, 10.0),
+                                                   ('base_link', (8.0, 0.0), 0.0, 8.0)]:
+            del self.goals[:]
+            goal = PoseStamped()
+            goal.header.frame_id = frame
+            goal.pose.position.x, goal.pose.position.y = x, y
+            goal.pose.orientation.w = 1.0
+            self.pose_goal_pub.publish(goal)
+            self.assertTrue(self.steered_to(direction, distance), '%s goal: %s' % (
+                frame, self.goals[-1] if self.goals else 'no navigation_goal'))
+        # A frame TF cannot resolve: refused by name, the running goal goes on.
+        goal = PoseStamped()
+        goal.header.frame_id = 'no_such_frame'
+        goal.pose.orientation.w = 1.0
+        self.pose_goal_pub.publish(goal)
+        self.assertTrue(self.refused("'no_such_frame'"), self.log[-5:])
+        self.assertTrue(self.steered_to(0.0, 8.0))
+        g = local_to_geo(self.datum, -6.0, 0.0)
+        self.geo_goal_pub.publish(NavSatFix(status=NavSatStatus(status=NavSatStatus.STATUS_FIX),
+                                            latitude=g.latitude, longitude=g.longitude))
+        self.assertTrue(self.steered_to(math.pi, 6.0))
+        self.geo_goal_pub.publish(NavSatFix(
+            status=NavSatStatus(status=NavSatStatus.STATUS_NO_FIX), latitude=g.latitude,
+            longitude=g.longitude))
+        self.assertTrue(self.refused('NO_FIX'), self.log[-5:])
+        self.client.cancel_all_goals()
+        self.assertTrue(wait_for(lambda: self.goals and not self.goals[-1].active))
 
 
 if __name__ == '__main__':

@@ -4,8 +4,8 @@ import pytest
 
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
                                            check_radius_and_speed,
-                                           datum_from_world,
-                                           local_to_geo, parse_mission_file, range_and_direction,
+                                           geo_goal, goal_from_offset, local_to_geo,
+                                           needs_datum, transform_point, parse_mission_file, range_and_direction,
                                            resolve_waypoints)
 
 DATUM = Geo(36.7213, -4.4214)   # any datum; the navigator's comes from a parameter
@@ -100,12 +100,48 @@ def test_parse_mission_file():
         parse_mission_file({'waypoints': [{'east': 1, 'north': 2}], 'speed': 'fast'})
 
 
-def test_datum_from_world():
-    assert datum_from_world({'datum': {'latitude': 36.7, 'longitude': -4.4}}) == Geo(36.7, -4.4)
-    with pytest.raises(MissionError, match='no datum'):
-        datum_from_world({'objects': []})
-    with pytest.raises(MissionError, match='datum: latitude 91'):
-        datum_from_world({'datum': {'latitude': 91.0, 'longitude': 0.0}})
+def test_only_local_waypoints_need_a_datum():
+    assert needs_datum([('geo', 36.7, -4.4, 0, 0), ('local', 0, 0, 5.0, 5.0)])
+    assert not needs_datum([('geo', 36.7, -4.4, 0, 0)])
+
+
+def test_goal_from_offset_is_that_far_and_that_way_from_the_fix():
+    fix = local_to_geo(DATUM, 30.0, -12.0)
+    for east, north in [(10.0, 0.0), (-3.0, 4.0), (0.0, -250.0)]:
+        dist, direction = range_and_direction(fix, goal_from_offset(fix, east, north))
+        assert dist == pytest.approx(math.hypot(east, north), abs=1e-6)
+        assert direction == pytest.approx(math.atan2(north, east), abs=1e-9)
+
+
+@pytest.mark.parametrize('fix, east, north, text', [
+    (Geo(91.0, 0.0), 1.0, 1.0, 'GPS fix'),
+    (DATUM, float('nan'), 1.0, 'finite'),
+    (DATUM, 2e5, 0.0, 'more than 100 km')])
+def test_goal_from_offset_rejects(fix, east, north, text):
+    with pytest.raises(MissionError, match=text):
+        goal_from_offset(fix, east, north)
+
+
+def test_transform_point():
+    s = math.sqrt(0.5)
+    # 90 deg about z: x -> y, then moved by (1, 2, 3)
+    assert transform_point((1.0, 2.0, 3.0), (0.0, 0.0, s, s), (1.0, 0.0, 0.0)) == \
+        pytest.approx((1.0, 3.0, 3.0))
+    # 90 deg about x: y -> z
+    assert transform_point((0.0, 0.0, 0.0), (s, 0.0, 0.0, s), (0.0, 2.0, 0.0)) == \
+        pytest.approx((0.0, 0.0, 2.0))
+    assert transform_point((0.5, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0), (1.0, 2.0, 3.0)) == \
+        pytest.approx((1.5, 2.0, 3.0))
+
+
+def test_geo_goal():
+    assert geo_goal(True, 36.7, -4.4) == Geo(36.7, -4.4)
+    with pytest.raises(MissionError, match='NO_FIX'):
+        geo_goal(False, 36.7, -4.4)
+    with pytest.raises(MissionError, match='goal: latitude 95'):
+        geo_goal(True, 95.0, -4.4)
+    with pytest.raises(MissionError, match='finite'):
+        geo_goal(True, float('nan'), -4.4)
 
 
 def test_progress_monitor_flags_a_mission_that_stops_getting_closer():
