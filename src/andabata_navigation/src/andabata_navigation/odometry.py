@@ -6,7 +6,9 @@ gyro rates by a complementary filter (AttitudeFilter): each inclinometer and com
 noisy on its own (0.5 and 1 deg), and the scan assembler levels every 2D scan with the attitude
 of its 25 ms, so unfiltered noise tilts neighbouring scan lines against each other. The body
 velocity (v, 0, 0) is rotated by the attitude, which makes the dead reckoning 3D: driving up a
-slope raises z.
+slope raises z. The yaw comes from imu/data's orientation or from a magnetometer (imu/mag,
+tilt-compensated with the IMU's roll and pitch: Compass); either heading is magnetic and is
+turned to true north by the magnetic declination.
 """
 import math
 from collections import deque
@@ -121,6 +123,67 @@ class AttitudeFilter:
         return r, p, y
 
 
+def tilt_compensated_yaw(field, roll, pitch, declination=0.0):
+    """Yaw [rad, ccw from east, REP 103] of the body from a magnetometer reading field =
+    (bx, by, bz) in the body frame (any unit; REP 145: tesla) and the body's roll and pitch
+    [rad] (ZYX): the field is levelled (rotated by roll, then pitch, into the frame that only
+    yaw separates from the world), whose horizontal part points to magnetic north; declination
+    [rad, magnetic north east of true north positive] turns that to true north.
+    Raises ValueError for a non-finite reading or one with no horizontal part."""
+    bx, by, bz = field
+    if not all(math.isfinite(v) for v in (bx, by, bz, roll, pitch, declination)):
+        raise ValueError('compass: field %r, roll %r, pitch %r, declination %r not finite'
+                         % (tuple(field), roll, pitch, declination))
+    sr, cr = math.sin(roll), math.cos(roll)
+    sp, cp = math.sin(pitch), math.cos(pitch)
+    hy = cr * by - sr * bz                      # Rx(roll) b ...
+    hx = cp * bx + sp * (sr * by + cr * bz)     # ... then Ry(pitch): levelled x, y
+    if math.hypot(hx, hy) <= 1e-3 * math.sqrt(bx * bx + by * by + bz * bz):
+        raise ValueError('compass: field %r has no horizontal part (vertical or zero)'
+                         % (tuple(field),))
+    # Facing magnetic north the levelled field lies along +x: yaw = pi/2 - declination.
+    return _wrap(math.pi / 2.0 - declination - math.atan2(hy, hx))
+
+
+YAW_SOURCES = ('imu', 'mag')
+
+
+class Compass:
+    """The heading of the odometry: imu/data's yaw, or the newest magnetometer reading
+    tilt-compensated (source 'imu' or 'mag'); both magnetic, turned to true north by the
+    declination [rad]. A reading further than timeout [s] from the IMU update is stale."""
+
+    def __init__(self, source, declination, timeout):
+        if source not in YAW_SOURCES:
+            raise ValueError('yaw_source must be one of %s, got %r' % (YAW_SOURCES, source))
+        if not math.isfinite(declination) or abs(declination) > math.pi:
+            raise ValueError('magnetic_declination must be in [-pi, pi] rad, got %r'
+                             % (declination,))
+        if not (math.isfinite(timeout) and timeout > 0.0):
+            raise ValueError('mag_timeout must be > 0 s, got %r' % (timeout,))
+        self.source = source
+        self.declination, self.timeout = float(declination), float(timeout)
+        self.reading = None  # (stamp [s], (bx, by, bz))
+
+    def on_field(self, stamp, bx, by, bz):
+        if not all(math.isfinite(v) for v in (stamp, bx, by, bz)):
+            raise ValueError('field (%r, %r, %r) at %r is not finite' % (bx, by, bz, stamp))
+        self.reading = (float(stamp), (float(bx), float(by), float(bz)))
+
+    def yaw(self, stamp, roll, pitch, imu_yaw):
+        """True yaw [rad] at stamp [s] for the IMU's attitude (roll, pitch, imu_yaw) [rad];
+        ValueError (mag) when the newest field reading is stale or there is none."""
+        if self.source == 'imu':
+            return _wrap(imu_yaw - self.declination)
+        if self.reading is None:
+            raise ValueError('no imu/mag reading yet')
+        age = stamp - self.reading[0]
+        if abs(age) > self.timeout:
+            raise ValueError('newest imu/mag is %.2f s from imu/data (more than %.2f s)'
+                             % (age, self.timeout))
+        return tilt_compensated_yaw(self.reading[1], roll, pitch, self.declination)
+
+
 @dataclass
 class Pose:
     stamp: float = 0.0   # [s]
@@ -210,12 +273,15 @@ class WheelImuOdometry:
         self.joint_stamp = float(stamp)
         return self._integrate(self.joint_stamp)
 
-    def on_imu(self, stamp, qx, qy, qz, qw, gyro=None):
+    def on_imu(self, stamp, qx, qy, qz, qw, gyro=None, yaw=None):
         """Takes an attitude update (orientation, and the body rates (wx, wy, wz) [rad/s] for
-        the attitude filter); returns the Poses of the updates now complete."""
+        the attitude filter; yaw [rad], when given, replaces the orientation's: the compass's);
+        returns the Poses of the updates now complete."""
         if abs(qx * qx + qy * qy + qz * qz + qw * qw - 1.0) > 0.01:
             raise ValueError('orientation is not a unit quaternion')
         attitude = euler_from_quaternion(qx, qy, qz, qw)
+        if yaw is not None:
+            attitude = attitude[:2] + (yaw,)
         for name, value in zip(('stamp', 'roll', 'pitch', 'yaw'), (stamp,) + attitude):
             if not math.isfinite(value):
                 raise ValueError('IMU %s is %r' % (name, value))
