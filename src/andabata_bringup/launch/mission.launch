@@ -36,7 +36,7 @@
   <node if="$(eval faults != '')" name="fault_injector" pkg="andabata_bringup"
         type="fault_injector_node.py" output="screen" required="true">
     <param name="schedule_file" value="$(arg faults)"/>
-    <rosparam param="topics">[scan, joint_states, imu/data, gps/fix]</rosparam>
+    <rosparam param="topics">[scan, joint_states, imu/data, imu/mag, gps/fix]</rosparam>
   </node>
   <include file="$(find andabata_bringup)/launch/perception.launch"/>
   <include file="$(find andabata_bringup)/launch/navigation.launch">
@@ -50,7 +50,7 @@
   <!-- Sensors (what the real robot's drivers publish) plus ground truth and the stack's outputs;
        /clock and /tf are not recorded: playback makes its own from the bag and the odometry. -->
   <node if="$(arg record)" pkg="rosbag" type="record" name="rosbag_record"
-        args="-O $(arg out)/mission.bag --lz4 scan joint_states imu/data gps/fix
+        args="-O $(arg out)/mission.bag --lz4 scan joint_states imu/data imu/mag gps/fix
               ground_truth/odom ground_truth/collisions ground_truth/scan_labels
               points/classified traversability_map motion_direction"/>
 </launch>

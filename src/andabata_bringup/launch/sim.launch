@@ -22,6 +22,7 @@
     <remap from="scan" to="$(arg sensor_prefix)scan"/>
     <remap from="joint_states" to="$(arg sensor_prefix)joint_states"/>
     <remap from="imu/data" to="$(arg sensor_prefix)imu/data"/>
+    <remap from="imu/mag" to="$(arg sensor_prefix)imu/mag"/>
     <remap from="gps/fix" to="$(arg sensor_prefix)gps/fix"/>
     <param name="world" value="$(arg world)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -16,7 +16,8 @@ from andabata_msgs.srv import SetPose, SetPoseResponse
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import Imu, JointState, LaserScan, NavSatFix, NavSatStatus
+from sensor_msgs.msg import (Imu, JointState, LaserScan, MagneticField, NavSatFix,
+                             NavSatStatus)
 from std_srvs.srv import SetBool, SetBoolResponse
 from visualization_msgs.msg import Marker
 
@@ -132,6 +133,7 @@ class BulletSimNode:
         self.pub_scan = publisher('scan', LaserScan, 50)
         self.pub_js = publisher('joint_states', JointState, 50)
         self.pub_imu = publisher('imu/data', Imu, 50)
+        self.pub_mag = publisher('imu/mag', MagneticField, 50)
         self.pub_gps = publisher('gps/fix', NavSatFix, 10)
         self.pub_gt = publisher('ground_truth/odom', Odometry, 50)
         self.pub_col = publisher('ground_truth/collisions', Marker, 50)
@@ -231,6 +233,13 @@ class BulletSimNode:
                                                   ic['accel_noise_std'] ** 2, 0, 0, 0,
                                                   ic['accel_noise_std'] ** 2]
             self.pub_imu.publish(msg)
+            mag = MagneticField()
+            mag.header = msg.header
+            f = mag.magnetic_field
+            f.x, f.y, f.z = d['magnetic_field']
+            var = self.sim.cfg['magnetometer']['noise_std'] ** 2
+            mag.magnetic_field_covariance = [var, 0, 0, 0, var, 0, 0, 0, var]
+            self.pub_mag.publish(mag)
         if 'gps' in out:
             lat, lon, alt, var = out['gps']
             msg = NavSatFix(latitude=lat, longitude=lon, altitude=alt)

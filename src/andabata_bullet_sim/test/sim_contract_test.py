@@ -10,16 +10,17 @@ from andabata_msgs.msg import ScanLabels
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import Imu, JointState, LaserScan, NavSatFix
+from sensor_msgs.msg import Imu, JointState, LaserScan, MagneticField, NavSatFix
 
 
 class SimContract(unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
-        cls.msgs = {k: [] for k in ('scan', 'joint_states', 'imu', 'gps', 'gt', 'labels')}
+        cls.msgs = {k: [] for k in ('scan', 'joint_states', 'imu', 'mag', 'gps', 'gt', 'labels')}
         topics = [('scan', LaserScan, 'scan'), ('joint_states', JointState, 'joint_states'),
-                  ('imu/data', Imu, 'imu'), ('gps/fix', NavSatFix, 'gps'),
+                  ('imu/data', Imu, 'imu'), ('imu/mag', MagneticField, 'mag'),
+                  ('gps/fix', NavSatFix, 'gps'),
                   ('ground_truth/odom', Odometry, 'gt'), ('ground_truth/scan_labels', ScanLabels, 'labels')]
         for topic, typ, key in topics:
             rospy.Subscriber(topic, typ, cls.msgs[key].append, queue_size=1000)
@@ -41,6 +42,7 @@ class SimContract(unittest.TestCase):
         self.assertAlmostEqual(self.rate('scan'), 40.0, delta=2.0)
         self.assertGreaterEqual(self.rate('joint_states'), 95.0)
         self.assertAlmostEqual(self.rate('imu'), 50.0, delta=3.0)
+        self.assertAlmostEqual(self.rate('mag'), 50.0, delta=3.0)
         self.assertGreaterEqual(len(self.msgs['gps']), 2)
         # /clock at 50 Hz: in steps of 20 ms (rospy's own /clock queue of 1 may skip some)
         steps = [b - a for a, b in zip(self.clock, self.clock[1:])]
@@ -57,6 +59,10 @@ class SimContract(unittest.TestCase):
         self.assertTrue(any(0.7 < r < 15.0 for r in s.ranges))
         self.assertEqual(self.msgs['imu'][-1].header.frame_id, 'imu_link')
         self.assertEqual(self.msgs['gps'][-1].header.frame_id, 'gps_link')
+        m = self.msgs['mag'][-1]
+        self.assertEqual(m.header.frame_id, 'imu_link')
+        f = m.magnetic_field
+        self.assertTrue(20e-6 < math.sqrt(f.x ** 2 + f.y ** 2 + f.z ** 2) < 70e-6)  # tesla
         gt = self.msgs['gt'][-1]
         self.assertEqual((gt.header.frame_id, gt.child_frame_id), ('world', 'base_link'))
         js = self.msgs['joint_states'][-1]

@@ -628,7 +628,13 @@ class Simulator(SceneBuilder):
         lin = np.array(lin)
         roll, pitch, yaw = pb.getEulerFromQuaternion(q)
         n = self.noise
-        ic = self.cfg['imu']
+        ic, mc = self.cfg['imu'], self.cfg['magnetometer']
+        # The phone's magnetometer: the Earth's field (ENU) in the body (imu_link = base_link).
+        d, h = mc['declination'], mc['field_horizontal']
+        field = rm.T @ np.array([h * math.sin(d), h * math.cos(d), mc['field_up']])
+        if n:
+            field = field + self.rng.normal(0, mc['noise_std'], 3)
+        yaw += d  # a phone's orientation is referred to magnetic north as well
         rp = ic['roll_pitch_noise_std'] if n else 0.0
         roll += self.rng.normal(0, rp) if n else 0.0
         pitch += self.rng.normal(0, rp) if n else 0.0
@@ -644,7 +650,7 @@ class Simulator(SceneBuilder):
         if n:
             acc = acc + self.rng.normal(0, ic['accel_noise_std'], 3)
         return {'orientation': pb.getQuaternionFromEuler((roll, pitch, yaw)),
-                'angular_velocity': gyro, 'linear_acceleration': acc}
+                'angular_velocity': gyro, 'linear_acceleration': acc, 'magnetic_field': field}
 
     def ground_truth(self):
         """Base pose (position, quaternion xyzw) and twist in the base frame."""

@@ -100,6 +100,29 @@ def test_robot_rests_with_laser_at_0_73_m(flat_sim):
     assert sim.total_mass == pytest.approx(41.0)
 
 
+def test_magnetometer_reads_the_earth_field_in_the_body_and_imu_yaw_is_magnetic():
+    d = 0.2
+    cfg = config.load_sim_config(overrides={'magnetometer': {'declination': d}})
+    w = world.parse_world({'extent': [30, 30]}, 'flat.yaml')
+    sim = Simulator(w, config.DEFAULT_URDF, config.load_robot_config(), cfg, noise=False,
+                    start=(0.0, 0.0, 1.0))
+    try:
+        out = {}
+        while 'imu' not in out:
+            out = sim.step()
+        mc = cfg['magnetometer']
+        _, rm, q = sim.base_pose()
+        world_field = np.array([mc['field_horizontal'] * math.sin(d),
+                                mc['field_horizontal'] * math.cos(d), mc['field_up']])
+        assert np.allclose(out['imu']['magnetic_field'], rm.T @ world_field, atol=1e-9)
+        yaw_true = pb.getEulerFromQuaternion(q)[2]
+        yaw_imu = pb.getEulerFromQuaternion(out['imu']['orientation'])[2]
+        assert yaw_true == pytest.approx(1.0, abs=0.01)
+        assert yaw_imu == pytest.approx(yaw_true + d, abs=1e-6)
+    finally:
+        sim.close()
+
+
 def make_sim(objects, start=(0.0, 0.0, 0.0), extent=(30, 30), terrain=None):
     data = {'extent': list(extent), 'objects': objects}
     if terrain:
