@@ -8,6 +8,10 @@ odometry_node:
   right_wheel_joints: [front_right_wheel, rear_right_wheel]   # encoder joints (URDF), right tread
   odom_frame: odom
   base_frame: base_link
+  imu_frame: imu_link           # frame_id imu/data and imu/mag must carry (URDF link, aligned with base_link)
+  yaw_source: imu               # heading from imu/data's orientation (imu) or imu/mag tilt-compensated (mag)
+  magnetic_declination: 0.0     # [rad] magnetic north east of true north (+), applied to either heading
+  mag_timeout: 0.1              # [s] (mag) newest imu/mag further than this from imu/data -> no update
   encoder_timeout: 0.5          # [s] joint_states older than this -> the treads count as stopped
   max_step: 0.5                 # [s] an IMU gap longer than this is not integrated
   # Attitude filter (gyro rates + inclinometers / compass): time constants of the pull towards

@@ -1,9 +1,16 @@
 #!/usr/bin/env python3
-"""odometry_node: wheel encoders (joint_states) + imu/data -> odom and TF odom -> base_link.
+"""odometry_node: wheel encoders (joint_states) + imu/data (+ imu/mag) -> odom and TF
+odom -> base_link.
 
 Publishes for every IMU message, stamped with the IMU stamp, so that the scan assembler can level
 scans with a TF that is as fresh as the attitude itself: once the encoders of that time have come
 (or encoder_timeout later: andabata_navigation.odometry.WheelImuOdometry).
+
+The heading (~yaw_source) is imu/data's yaw or the tilt-compensated imu/mag field, both turned to
+true north by ~magnetic_declination (andabata_navigation.odometry.Compass); imu/heading is
+imu/data with that heading, for the steering. An IMU message in another frame than ~imu_frame is
+dropped with an error naming the expected frame (no odom: the stack stops), as is an IMU update
+with no fresh imu/mag reading.
 """
 import sys
 import threading
@@ -13,9 +20,10 @@ import rospy
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import Imu, JointState
+from sensor_msgs.msg import Imu, JointState, MagneticField
 
-from andabata_navigation.odometry import WheelImuOdometry, quaternion_from_euler
+from andabata_navigation.odometry import (Compass, WheelImuOdometry, euler_from_quaternion,
+                                          quaternion_from_euler)
 
 # Dead reckoning: a nominal diagonal for consumers that read covariances.
 _VARIANCES = (0.1, 0.1, 0.1, 0.01, 0.01, 0.02)
@@ -34,12 +42,21 @@ class OdometryNode:
                                     float(rospy.get_param('~attitude_tau_roll_pitch')),
                                     float(rospy.get_param('~attitude_tau_yaw')),
                                     float(rospy.get_param('~attitude_gate')))
+        self.compass = Compass(rospy.get_param('~yaw_source'),
+                               float(rospy.get_param('~magnetic_declination')),
+                               float(rospy.get_param('~mag_timeout')))
         self.odom_frame = rospy.get_param('~odom_frame', 'odom')
         self.base_frame = rospy.get_param('~base_frame', 'base_link')
+        self.imu_frame = rospy.get_param('~imu_frame')
         self.lock = threading.Lock()  # both callbacks integrate and publish
         self.stamps = deque()  # the stamps of the IMU updates in self.odo, in order
+        self.other_joints = None  # names of the newest joint_states without our wheel joints
         self.pub = rospy.Publisher('odom', Odometry, queue_size=20)
+        self.pub_heading = rospy.Publisher('imu/heading', Imu, queue_size=20)
         self.tf = tf2_ros.TransformBroadcaster()
+        if self.compass.source == 'mag':
+            rospy.Subscriber('imu/mag', MagneticField, self.on_mag, queue_size=20,
+                             tcp_nodelay=True)
         # Only the newest tread speeds count: older joint_states would be overwritten anyway.
         rospy.Subscriber('joint_states', JointState, self.on_joints, queue_size=1,
                          tcp_nodelay=True)
@@ -53,25 +70,56 @@ class OdometryNode:
             except ValueError as err:
                 rospy.logerr_throttle(5.0, 'joint_states dropped: %s' % err)
                 return
+            if not any(n in msg.name for n in self.odo.left + self.odo.right):
+                self.other_joints = list(msg.name)
             self.publish(poses)
 
-    def on_imu(self, msg):
-        q, w = msg.orientation, msg.angular_velocity
+    def wrong_frame(self, topic, msg):
+        if msg.header.frame_id == self.imu_frame:
+            return False
+        rospy.logerr_throttle(5.0, '%s dropped: frame_id %r, expected %r (~imu_frame; the URDF '
+                              'link the IMU is mounted on)' % (
+                                  topic, msg.header.frame_id, self.imu_frame))
+        return True
+
+    def on_mag(self, msg):
+        if self.wrong_frame('imu/mag', msg):
+            return
+        f = msg.magnetic_field
         with self.lock:
             try:
+                self.compass.on_field(msg.header.stamp.to_sec(), f.x, f.y, f.z)
+            except ValueError as err:
+                rospy.logerr_throttle(5.0, 'imu/mag dropped: %s' % err)
+
+    def on_imu(self, msg):
+        if self.wrong_frame('imu/data', msg):
+            return
+        q, w = msg.orientation, msg.angular_velocity
+        stamp = msg.header.stamp.to_sec()
+        with self.lock:
+            try:
+                roll, pitch, yaw = euler_from_quaternion(q.x, q.y, q.z, q.w)
+                yaw = self.compass.yaw(stamp, roll, pitch, yaw)
                 # covariance[0] = -1: the IMU has no rate estimate (sensor_msgs/Imu)
                 gyro = None if msg.angular_velocity_covariance[0] == -1 else (w.x, w.y, w.z)
-                poses = self.odo.on_imu(msg.header.stamp.to_sec(), q.x, q.y, q.z, q.w, gyro=gyro)
+                poses = self.odo.on_imu(stamp, q.x, q.y, q.z, q.w, gyro=gyro, yaw=yaw)
             except ValueError as err:
                 rospy.logerr_throttle(5.0, 'imu/data dropped: %s' % err)
                 return
             self.stamps.append(msg.header.stamp)
             self.publish(poses)
+        # The steering turns by this heading, so that it agrees with odom's.
+        o = msg.orientation
+        o.x, o.y, o.z, o.w = quaternion_from_euler(roll, pitch, yaw)
+        self.pub_heading.publish(msg)
 
     def publish(self, poses):
         if poses and self.odo.stale:
-            rospy.logwarn_throttle(10.0, 'no recent joint_states with wheel joints %s: treads '
-                                   'taken as stopped' % (self.odo.left + self.odo.right))
+            rospy.logwarn_throttle(10.0, 'no recent joint_states with wheel joints %s (~left_'
+                                   'wheel_joints, ~right_wheel_joints)%s: treads taken as stopped'
+                                   % (self.odo.left + self.odo.right, '' if self.other_joints
+                                      is None else '; joint_states had %s' % self.other_joints))
         for p in poses:
             odom = Odometry()
             odom.header.stamp = self.stamps.popleft()  # p.stamp exactly
