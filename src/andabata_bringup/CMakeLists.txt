@@ -7,6 +7,7 @@ catkin_package()
 
 catkin_install_python(PROGRAMS
   nodes/fault_injector_node.py
+  nodes/frame_aliases.py
   scripts/play_when_ready
   scripts/run_mission
   scripts/world_datum

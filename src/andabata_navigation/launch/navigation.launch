@@ -7,6 +7,8 @@
   <!-- Drive constants (robot/*) and robot_description: loaded here unless the including launch already does. -->
   <arg name="load_robot_params" default="true"/>
   <arg name="config" default="$(find andabata_navigation)/config/navigation.yaml"/>
+  <!-- The steering's heading: imu/data, or the odometry's imu/heading (compass yaw, declination). -->
+  <arg name="steering_imu" default="imu/data"/>
   <!-- false: something else publishes navigation_goal (tests, a teleoperation tool). -->
   <arg name="waypoint_navigator" default="true"/>
 
@@ -21,7 +23,9 @@
   <node pkg="andabata_navigation" type="odometry_node.py" name="odometry_node" output="screen"/>
   <node pkg="andabata_navigation" type="reactive_navigator.py" name="reactive_navigator"
         output="screen"/>
-  <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen"/>
+  <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen">
+    <remap from="imu/data" to="$(arg steering_imu)"/>
+  </node>
   <node if="$(arg waypoint_navigator)" pkg="andabata_navigation" type="waypoint_navigator.py"
         name="waypoint_navigator" output="screen">
     <param if="$(eval arg('datum_latitude') != '')" name="datum_latitude" type="double"
