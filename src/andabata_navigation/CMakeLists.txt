@@ -16,6 +16,7 @@ catkin_install_python(PROGRAMS
   test/rostest/chain_test.py
   test/rostest/watchdog_test.py
   test/rostest/mission_test.py
+  test/rostest/bad_drivers_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -31,4 +32,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/chain.test)
   add_rostest(test/rostest/watchdog.test)
   add_rostest(test/rostest/mission.test)
+  add_rostest(test/rostest/bad_drivers.test)
 endif()

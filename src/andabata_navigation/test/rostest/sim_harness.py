@@ -27,6 +27,7 @@ class SimRobot(threading.Thread):
         self.yaw = 0.0
         self.wheel = 0.0          # [rad/s] all wheels
         self.imu_on = True
+        self.imu_frame = 'imu_link'
         self.imu_delay = 0.0      # [s] imu/data stamped this much before the clock
         self.imu_stamps = []      # stamps of every imu/data published
         self.joints = None        # (left names, right names) once known
@@ -57,7 +58,8 @@ class SimRobot(threading.Thread):
     def publish_sensors(self, now):
         if self.imu_on:
             m = Imu()
-            m.header.stamp, m.header.frame_id = now - rospy.Duration(self.imu_delay), 'imu_link'
+            m.header.stamp = now - rospy.Duration(self.imu_delay)
+            m.header.frame_id = self.imu_frame
             (m.orientation.x, m.orientation.y, m.orientation.z,
              m.orientation.w) = quaternion_yaw(self.yaw)
             self.imu.publish(m)
