@@ -39,7 +39,7 @@ imu:
   gyro_noise_std: 0.005         # [rad/s]
   accel_noise_std: 0.05         # [m/s^2]
 magnetometer:                   # imu/mag (sensor_msgs/MagneticField, REP 145: tesla in imu_link), read with the IMU
-  field_horizontal: 2.8e-5      # [T] horizontal intensity of the Earth's field (southern Spain ~28 uT)
+  field_horizontal: 2.8e-5      # [T] horizontal intensity of the Earth's field (mid-latitudes: 20-30 uT)
   field_up: -3.5e-5             # [T] its vertical component, up positive (northern hemisphere: down)
   declination: 0.0              # [rad] magnetic north east of true north (+); imu/data's yaw is magnetic too (a phone's)
   noise_std: 5.0e-7             # [T] per axis; ~1 deg of heading with 28 uT horizontal

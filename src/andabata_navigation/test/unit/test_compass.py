@@ -7,7 +7,7 @@ import pytest
 from andabata_navigation.odometry import (Compass, WheelImuOdometry, quaternion_from_euler,
                                           tilt_compensated_yaw)
 
-# A field like southern Spain's [T] in ENU: 28 uT horizontal, 35 uT down.
+# A mid-latitude field [T] in ENU: 28 uT horizontal, 35 uT down.
 H, Z = 2.8e-5, -3.5e-5
 
 
@@ -54,7 +54,7 @@ def test_without_tilt_compensation_a_slope_turns_the_heading():
 
 
 def test_declination_turns_magnetic_to_true_north():
-    d = math.radians(-1.5)   # west, like Malaga's
+    d = math.radians(-1.5)   # west
     for yaw in (-2.0, 0.3, 1.4):
         b = body_field(0.1, -0.2, yaw, d)
         assert tilt_compensated_yaw(b, 0.1, -0.2, d) == pytest.approx(yaw, abs=1e-9)
