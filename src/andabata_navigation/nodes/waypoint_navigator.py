@@ -33,8 +33,7 @@ from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsActionGoal,
                                FollowWaypointsResult, MotionDirection, NavigationGoal, Waypoint)
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
                                            check_geo, check_radius_and_speed, geo_goal,
-                                           goal_from_offset, needs_datum, resolve_waypoints,
-                                           transform_point)
+                                           goal_from_offset, resolve_waypoints, transform_point)
 
 FRAMES = {Waypoint.FRAME_GEOGRAPHIC: 'geo', Waypoint.FRAME_LOCAL: 'local'}
 
@@ -79,8 +78,7 @@ class WaypointNavigator:
     @staticmethod
     def read_datum():
         """~datum_latitude/~datum_longitude if set (both or neither), else None."""
-        has = [rospy.has_param('~datum_' + k) for k in ('latitude', 'longitude')]
-        if not any(has):
+        if not any(rospy.has_param('~datum_' + k) for k in ('latitude', 'longitude')):
             rospy.loginfo('no ~datum_latitude/~datum_longitude: the first good GPS fix will be '
                           'the datum of local waypoints')
             return None
@@ -228,7 +226,7 @@ class WaypointNavigator:
         rospy.loginfo('mission: %d waypoints, proximity %.1f m' % (len(mission.waypoints), radius))
         if not self.wait_first_fix(speed):
             return
-        if datum is None and needs_datum(entries):
+        if datum is None:  # local waypoints from the first fix's datum
             with self.lock:
                 mission = Mission(resolve_waypoints(entries, self.datum), radius)
         start = rospy.Time.now()

@@ -165,11 +165,6 @@ def parse_mission_file(data):
     return entries, radius, speed, ignored
 
 
-def needs_datum(entries):
-    """True when resolve_waypoints needs a datum for these entries (some are local)."""
-    return any(frame == 'local' for frame, *_ in entries)
-
-
 def transform_point(translation, rotation, point):
     """A point (x, y, z) moved by a transform: rotation (x, y, z, w) unit quaternion, then
     translation (x, y, z) (what tf2 does to a geometry_msgs/PointStamped)."""

@@ -3,10 +3,9 @@ import math
 import pytest
 
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
-                                           check_radius_and_speed,
-                                           geo_goal, goal_from_offset, local_to_geo,
-                                           needs_datum, transform_point, parse_mission_file, range_and_direction,
-                                           resolve_waypoints)
+                                           check_radius_and_speed, geo_goal, goal_from_offset,
+                                           local_to_geo, parse_mission_file, range_and_direction,
+                                           resolve_waypoints, transform_point)
 
 DATUM = Geo(36.7213, -4.4214)   # any datum; the navigator's comes from a parameter
 
@@ -98,11 +97,6 @@ def test_parse_mission_file():
         parse_mission_file([1, 2])
     with pytest.raises(MissionError, match='speed'):
         parse_mission_file({'waypoints': [{'east': 1, 'north': 2}], 'speed': 'fast'})
-
-
-def test_only_local_waypoints_need_a_datum():
-    assert needs_datum([('geo', 36.7, -4.4, 0, 0), ('local', 0, 0, 5.0, 5.0)])
-    assert not needs_datum([('geo', 36.7, -4.4, 0, 0)])
 
 
 def test_goal_from_offset_is_that_far_and_that_way_from_the_fix():
