@@ -10,6 +10,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <exec_depend>andabata_bullet_sim</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>andabata_msgs</exec_depend>
   <exec_depend>andabata_navigation</exec_depend>
   <exec_depend>andabata_perception</exec_depend>
@@ -27,6 +28,8 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <test_depend>actionlib</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
