@@ -10,10 +10,10 @@
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <exec_depend>andabata_bullet_sim</exec_depend>
-  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>andabata_msgs</exec_depend>
   <exec_depend>andabata_navigation</exec_depend>
   <exec_depend>andabata_perception</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>python3-geographiclib</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
