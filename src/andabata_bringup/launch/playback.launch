@@ -27,5 +27,6 @@
   <node pkg="andabata_bringup" type="play_when_ready" name="rosbag_play"
         args="points/classified traversability_map --
               --clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)
-              --topics scan joint_states imu/data gps/fix ground_truth/odom ground_truth/scan_labels"/>
+              --topics scan joint_states imu/data imu/mag gps/fix ground_truth/odom
+                     ground_truth/scan_labels"/>
 </launch>
