@@ -332,6 +332,9 @@ class Simulator(SceneBuilder):
         self.labels_on = labels
         self.noise = noise
         self.rng = np.random.default_rng(seed)
+        # The magnetometer's noise has a stream of its own: every other sensor's noise stays
+        # what it was for a seed before imu/mag existed.
+        self.mag_rng = np.random.default_rng([seed, 145])
         ph = sim_cfg['physics']
         self.rate = ph['rate']
         self.dt = 1.0 / self.rate
@@ -633,7 +636,7 @@ class Simulator(SceneBuilder):
         d, h = mc['declination'], mc['field_horizontal']
         field = rm.T @ np.array([h * math.sin(d), h * math.cos(d), mc['field_up']])
         if n:
-            field = field + self.rng.normal(0, mc['noise_std'], 3)
+            field = field + self.mag_rng.normal(0, mc['noise_std'], 3)
         yaw += d  # a phone's orientation is referred to magnetic north as well
         rp = ic['roll_pitch_noise_std'] if n else 0.0
         roll += self.rng.normal(0, rp) if n else 0.0
