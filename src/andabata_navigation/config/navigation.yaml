@@ -8,6 +8,10 @@ odometry_node:
   right_wheel_joints: [front_right_wheel, rear_right_wheel]   # encoder joints (URDF), right tread
   odom_frame: odom
   base_frame: base_link
+  imu_frame: imu_link           # frame_id imu/data and imu/mag must carry (URDF link, aligned with base_link)
+  yaw_source: imu               # heading from imu/data's orientation (imu) or imu/mag tilt-compensated (mag)
+  magnetic_declination: 0.0     # [rad] magnetic north east of true north (+), applied to either heading
+  mag_timeout: 0.1              # [s] (mag) newest imu/mag further than this from imu/data -> no update
   encoder_timeout: 0.5          # [s] joint_states older than this -> the treads count as stopped
   max_step: 0.5                 # [s] an IMU gap longer than this is not integrated
   # Attitude filter (gyro rates + inclinometers / compass): time constants of the pull towards
@@ -112,7 +116,11 @@ steering_node:
 waypoint_navigator:
   proximity_radius: 3.0         # [m] switch to the next waypoint within this distance
   # datum_latitude, datum_longitude [deg]: origin of local waypoints, set by navigation.launch
-  # from its args (the world file's datum); without them local waypoints are rejected.
+  # from its args (bringup's sim launches: the world file's datum); without them the first good
+  # GPS fix is the datum.
+  odom_frame: odom              # move_base_simple/goal poses are brought to this frame by TF...
+  base_frame: base_link         # ...and taken relative to this one (the offset put at the GPS fix)
+  tf_timeout: 0.5               # [s] wait this long for a goal's transform before refusing it
   gps_timeout: 10.0             # [s] no valid fix this long during a mission -> abort (no_gps)
   fix_timeout: 2.0              # [s] a fix older than this gives no goal direction
   mission_timeout: 1800.0       # [s] a longer mission is aborted (timeout); 0 = none

@@ -1,14 +1,14 @@
 <!-- Andabata navigation: odometry, reactive navigator (polar map + direction), steering and the
      waypoint mission server. Bringup's launch files include this one. -->
 <launch>
-  <!-- Origin of local (east/north) waypoints [deg]: the `datum` of the world file, unless
-       datum_latitude/datum_longitude are given. -->
-  <arg name="world" default=""/>
+  <!-- Origin of local (east/north) waypoints [deg]; empty: the first good GPS fix. -->
   <arg name="datum_latitude" default=""/>
   <arg name="datum_longitude" default=""/>
   <!-- Drive constants (robot/*) and robot_description: loaded here unless the including launch already does. -->
   <arg name="load_robot_params" default="true"/>
   <arg name="config" default="$(find andabata_navigation)/config/navigation.yaml"/>
+  <!-- The steering's heading: imu/data, or the odometry's imu/heading (compass yaw, declination). -->
+  <arg name="steering_imu" default="imu/data"/>
   <!-- false: something else publishes navigation_goal (tests, a teleoperation tool). -->
   <arg name="waypoint_navigator" default="true"/>
 
@@ -23,13 +23,14 @@
   <node pkg="andabata_navigation" type="odometry_node.py" name="odometry_node" output="screen"/>
   <node pkg="andabata_navigation" type="reactive_navigator.py" name="reactive_navigator"
         output="screen"/>
-  <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen"/>
+  <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen">
+    <remap from="imu/data" to="$(arg steering_imu)"/>
+  </node>
   <node if="$(arg waypoint_navigator)" pkg="andabata_navigation" type="waypoint_navigator.py"
         name="waypoint_navigator" output="screen">
     <param if="$(eval arg('datum_latitude') != '')" name="datum_latitude" type="double"
            value="$(arg datum_latitude)"/>
     <param if="$(eval arg('datum_longitude') != '')" name="datum_longitude" type="double"
            value="$(arg datum_longitude)"/>
-    <param name="world_file" value="$(arg world)"/>
   </node>
 </launch>
