@@ -12,10 +12,12 @@ catkin_install_python(PROGRAMS
   nodes/steering_node.py
   nodes/waypoint_navigator.py
   nodes/send_mission.py
+  nodes/view_node.py
   bench/drift_mission.py
   test/rostest/chain_test.py
   test/rostest/watchdog_test.py
   test/rostest/mission_test.py
+  test/rostest/views_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -31,4 +33,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/chain.test)
   add_rostest(test/rostest/watchdog.test)
   add_rostest(test/rostest/mission.test)
+  add_rostest(test/rostest/views.test)
 endif()

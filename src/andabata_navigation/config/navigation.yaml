@@ -121,3 +121,10 @@ waypoint_navigator:
                                 #     a backstop: the recovery chain ends first (unreachable: ...)
   no_progress_distance: 1.0     # [m]
   rate: 5.0                     # [Hz] feedback and navigation_goal rate
+
+view_node:                      # headless views (sensor_msgs/Image), drawn only with subscribers
+  image_size: 600               # [px] both views are image_size x image_size
+  range: 12.0                   # [m] classified_top shows this far each way from the robot
+                                #     (perception classifies points within 12 m)
+  point_size: 2                 # [px] square per point in classified_top
+  footprint: robot_description  # polygon [[x, y], ...] [m] in base_link, or robot_description

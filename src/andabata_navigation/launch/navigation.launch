@@ -11,6 +11,8 @@
   <arg name="config" default="$(find andabata_navigation)/config/navigation.yaml"/>
   <!-- false: something else publishes navigation_goal (tests, a teleoperation tool). -->
   <arg name="waypoint_navigator" default="true"/>
+  <!-- views/polar_map, views/classified_top: drawn only while someone subscribes -->
+  <arg name="views" default="true"/>
 
   <rosparam if="$(arg load_robot_params)" command="load"
             file="$(find andabata_bringup)/config/robot.yaml"/>
@@ -24,6 +26,8 @@
   <node pkg="andabata_navigation" type="reactive_navigator.py" name="reactive_navigator"
         output="screen"/>
   <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen"/>
+  <node if="$(arg views)" pkg="andabata_navigation" type="view_node.py" name="view_node"
+        output="screen"/>
   <node if="$(arg waypoint_navigator)" pkg="andabata_navigation" type="waypoint_navigator.py"
         name="waypoint_navigator" output="screen">
     <param if="$(eval arg('datum_latitude') != '')" name="datum_latitude" type="double"
