@@ -27,6 +27,8 @@ debian_packages=(
   libtf2-geometry-msgs-dev ros-robot-state-publisher libactionlib-dev python3-actionlib
   python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev libnodelet-dev
   liblaser-geometry-dev libpcl-conversions-dev libnanoflann-dev libcv-bridge-dev
+  python3-cv-bridge python3-opencv libdiagnostic-updater-dev python3-diagnostic-updater
+  libdiagnostic-msgs-dev python3-diagnostic-msgs
   # C++ libraries and toolchain
   libpcl-dev libeigen3-dev libopencv-dev libgtest-dev g++ cmake make
   # Python libraries
