@@ -5,19 +5,19 @@ matplotlib.use('Agg')
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LightSource  # noqa: E402
-from matplotlib.patches import Circle, Polygon, Wedge  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
 
-from andabata_msgs.msg import PointLabel, PolarTraversabilityMap  # noqa: E402
+from andabata_msgs.msg import PointLabel  # noqa: E402
+from andabata_navigation.views import POINT_COLOURS, PolarMapView  # noqa: E402
 
 OBSTACLE_COLORS = {'rock': '#7f7f7f', 'tree': '#2e6b2e', 'trunk': '#6b4a2e', 'grass': '#b5c93a',
                    'fence': '#8b5a2b', 'barrier': '#d62728', 'puddle': '#6fa8dc',
                    'ditch': '#3b2f2f', 'box': '#9467bd', 'cylinder': '#8c564b'}
-POINT_COLORS = {PointLabel.TRAVERSABLE: 'green', PointLabel.NONTRAVERSABLE: 'red',
-                PointLabel.INDEFINITE: 'blue'}
-CELL_COLORS = {PolarTraversabilityMap.EMPTY: 'white',
-               PolarTraversabilityMap.TRAVERSABLE: '#2ca02c',
-               PolarTraversabilityMap.NONTRAVERSABLE: '#d62728',
-               PolarTraversabilityMap.INDEFINITE: '#a0a0a0'}
+# the headless views' colours (andabata_navigation.views), as matplotlib takes them
+POINT_COLORS = {label: tuple(c / 255.0 for c in POINT_COLOURS[label])
+                for label in (PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE,
+                              PointLabel.INDEFINITE)}
+MAP_PIXELS = 500   # [px] each map of figure 11
 
 
 def _world_axes(ax, world, fig=None):
@@ -137,7 +137,7 @@ def classified_scan(path, cloud, center=None, max_range=None):
         sel = cloud[:, 3] == label
         name = {PointLabel.TRAVERSABLE: 'traversable', PointLabel.NONTRAVERSABLE: 'nontraversable',
                 PointLabel.INDEFINITE: 'indefinite'}[label]
-        ax.scatter(cloud[sel, 0], cloud[sel, 1], s=0.3, c=color,
+        ax.scatter(cloud[sel, 0], cloud[sel, 1], s=0.3, color=color,
                    label='%s (%d)' % (name, int(sel.sum())), rasterized=True)
     if center is not None:
         ax.plot(center[0], center[1], 'k^', ms=8)
@@ -155,28 +155,11 @@ def classified_scan(path, cloud, center=None, max_range=None):
 
 
 def _polar_map(ax, m):
-    sectors, annuli = m.labels.shape
-    width = 360.0 / sectors
-    for s in range(sectors):
-        for a in range(annuli):
-            color = CELL_COLORS.get(int(m.labels[s, a]), 'black')
-            ax.add_patch(Wedge((0, 0), m.radii[a + 1], s * width, (s + 1) * width,
-                               width=m.radii[a + 1] - m.radii[a], fc=color, ec='#555555',
-                               lw=0.3))
-    r = m.radii[-1]
-    ax.add_patch(Circle((0, 0), m.radii[0], fc='#eeeeee', ec='#555555', lw=0.3))
-    arrows = (('goal', m.goal_direction, 'blue'), ('heading', m.heading, 'black'),
-              ('chosen', m.direction, 'magenta'))
-    for name, angle, color in arrows:
-        if np.isfinite(angle):
-            ax.annotate('', xy=(r * np.cos(angle), r * np.sin(angle)), xytext=(0, 0),
-                        arrowprops=dict(arrowstyle='->', color=color, lw=2))
-            ax.plot([], [], color=color, lw=2, label=name)
-    ax.set_xlim(-r * 1.05, r * 1.05)
-    ax.set_ylim(-r * 1.05, r * 1.05)
-    ax.set_aspect('equal')
-    ax.set_xticks([])
-    ax.set_yticks([])
+    """One map as view_node draws it (views/polar_map): the same pixels in the report."""
+    img = PolarMapView(MAP_PIXELS, m.radii, m.labels.shape[0]).draw(
+        m.labels, m.direction if m.valid else float('nan'), m.goal_direction, m.heading)
+    ax.imshow(img, interpolation='nearest')
+    ax.set_axis_off()
     state = '' if m.valid else ' (no admissible sector)'
     ax.set_title('scan %d, map %d%s' % (m.scan_id, m.map_index + 1, state), fontsize=9)
 
@@ -191,8 +174,6 @@ def polar_maps(path, maps):
     if not maps:
         axes[0].text(0.5, 0.5, 'no traversability map', ha='center', transform=axes[0].transAxes)
         axes[0].set_axis_off()
-    else:
-        axes[0].legend(loc='lower left', fontsize=7)
     fig.suptitle('Traversability maps of one 3D scan (figure 11); north up, east right')
     fig.tight_layout()
     fig.savefig(path, dpi=110)
