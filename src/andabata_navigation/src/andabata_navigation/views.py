@@ -91,8 +91,8 @@ class PolarMapView:
         if unknown:
             raise ValueError('polar map view: unknown cell labels %s (PolarTraversabilityMap: '
                              '%s)' % (sorted(unknown), sorted(CELL_COLOURS)))
-        palette = np.array([CELL_COLOURS[k] for k in range(len(CELL_COLOURS))] + [CENTRE, BACKGROUND],
-                           dtype=np.uint8)
+        palette = np.array([CELL_COLOURS[k] for k in range(len(CELL_COLOURS))]
+                           + [CENTRE, BACKGROUND], dtype=np.uint8)
         img = palette[np.where(self.index == -2, len(CELL_COLOURS),
                                np.where(self.index == -1, len(CELL_COLOURS) + 1,
                                         labels.ravel()[np.maximum(self.index, 0)]))]
@@ -110,8 +110,9 @@ class PolarMapView:
         for y, (name, angle) in enumerate((('heading', heading), ('goal', goal_direction),
                                            ('chosen', direction))):
             if math.isfinite(angle):
-                cv2.arrowedLine(img, c, self.pixel(reach * math.cos(angle), reach * math.sin(angle)),
-                                ARROW_COLOURS[name], thickness, cv2.LINE_AA, tipLength=0.06)
+                tip = self.pixel(reach * math.cos(angle), reach * math.sin(angle))
+                cv2.arrowedLine(img, c, tip, ARROW_COLOURS[name], thickness, cv2.LINE_AA,
+                                tipLength=0.06)
             _text(img, name, (4, int(self.size * (0.04 + 0.035 * y))), ARROW_COLOURS[name])
         if caption:
             _text(img, caption, (4, self.size - 8))
