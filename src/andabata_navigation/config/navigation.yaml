@@ -15,6 +15,9 @@ odometry_node:
   attitude_tau_roll_pitch: 1.7  # [s]
   attitude_tau_yaw: 3.5         # [s]
   attitude_gate: 0.17           # [rad] a reading this far from the gyro's prediction (10 sigma of the compass) is taken as it is
+  diagnostics:                  # on /diagnostics: odom rate outside [min, max] -> WARN
+    rate: [25.0, 100.0]         # [Hz] one odom per imu/data message (50 Hz)
+    window: 10                  # [-] the rate is measured over this many updates (~1 s each)
 
 reactive_navigator:
   num_sectors: 32               # [-] world-aligned sectors of 11.25 deg, edges on E/N/W/S
@@ -80,6 +83,9 @@ reactive_navigator:
   goal_timeout: 2.0             # [s] navigation_goal older than this -> no goal direction
   odom_timeout: 0.5             # [s] odom older than this when a map is due -> map skipped
   frame_id: odom                # frame of the classified clouds and of the maps
+  diagnostics:                  # traversability_map rate outside [min, max] -> WARN
+    rate: [0.45, 1.8]           # [Hz] three maps per 3D scan of 3.3 s (0.9 Hz)
+    window: 10                  # [-] updates (~1 s each)
 
 steering_node:
   v_sp: 0.3                     # [m/s] (live) linear setpoint when the mission gives none
@@ -108,6 +114,9 @@ steering_node:
     scan_timeout: 0.2           # [s] no usable scan this long (8 scans) -> stop
     fixed_frame: odom           # the points are remembered in this frame
     base_frame: base_link
+  diagnostics:                  # cmd_vel rate outside [min, max] -> WARN
+    rate: [25.0, 100.0]         # [Hz] one command per imu/data message (50 Hz)
+    window: 10                  # [-] updates (~1 s each)
 
 waypoint_navigator:
   proximity_radius: 3.0         # [m] switch to the next waypoint within this distance
@@ -121,6 +130,9 @@ waypoint_navigator:
                                 #     a backstop: the recovery chain ends first (unreachable: ...)
   no_progress_distance: 1.0     # [m]
   rate: 5.0                     # [Hz] feedback and navigation_goal rate
+  diagnostics:                  # navigation_goal rate off ~rate by more than tolerance -> WARN
+    tolerance: 0.5              # [-] fraction of ~rate
+    window: 10                  # [-] updates (~1 s each)
 
 view_node:                      # headless views (sensor_msgs/Image), drawn only with subscribers
   image_size: 600               # [px] both views are image_size x image_size

@@ -9,8 +9,10 @@ import sys
 import threading
 from collections import deque
 
+import diagnostic_updater
 import rospy
 import tf2_ros
+from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
@@ -44,6 +46,22 @@ class OdometryNode:
         rospy.Subscriber('joint_states', JointState, self.on_joints, queue_size=1,
                          tcp_nodelay=True)
         rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=20, tcp_nodelay=True)
+        d = rospy.get_param('~diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.odom_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'odom', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
+        self.diag.add('odometry', self.diagnose)
+        # update() publishes every ~diagnostic_period (1 s)
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+
+    def diagnose(self, stat):
+        with self.lock:
+            stale = self.odo.stale
+        stat.summary(DiagnosticStatus.WARN if stale else DiagnosticStatus.OK,
+                     'no recent joint_states: treads taken as stopped' if stale else 'ok')
+        stat.add('wheel joints', ' '.join(self.odo.left + self.odo.right))
 
     def on_joints(self, msg):
         stamp = msg.header.stamp if not msg.header.stamp.is_zero() else rospy.Time.now()
@@ -92,6 +110,7 @@ class OdometryNode:
             t.transform.rotation = o
             self.tf.sendTransform(t)
             self.pub.publish(odom)
+            self.odom_rate.tick()
 
 
 def main():

@@ -9,8 +9,10 @@ import math
 import sys
 import threading
 
+import diagnostic_updater
 import numpy as np
 import rospy
+from diagnostic_msgs.msg import DiagnosticStatus
 from dynamic_reconfigure.server import Server
 from geometry_msgs.msg import Point
 from nav_msgs.msg import Odometry
@@ -88,6 +90,36 @@ class ReactiveNavigator:
         rospy.Subscriber('points/classified', PointCloud2, self.on_cloud, queue_size=1,
                          buff_size=2 ** 24)
         self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer)
+        d = gp('diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.map_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'traversability_map', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
+        self.diag.add('direction', self.diagnose)
+        self.last_direction = None   # the newest motion_direction sent
+        # update() publishes every ~diagnostic_period (1 s)
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+
+    def diagnose(self, stat):
+        with self.lock:
+            d, goal = self.last_direction, self.goal_direction(rospy.Time.now()) is not None
+        if d is None:
+            stat.summary(DiagnosticStatus.OK, 'no map yet')
+            return
+        if d.recovery.startswith('unreachable'):
+            stat.summary(DiagnosticStatus.ERROR, d.recovery)
+        elif d.recovery:
+            stat.summary(DiagnosticStatus.WARN, 'recovery step %s' % d.recovery)
+        elif goal and not d.valid:
+            stat.summary(DiagnosticStatus.WARN, 'no admissible sector')
+        else:
+            stat.summary(DiagnosticStatus.OK, 'driving' if goal else 'no goal')
+        stat.add('direction [rad]', '%.3f' % d.direction)
+        stat.add('valid', d.valid)
+        stat.add('mode', {MotionDirection.DRIVE: 'drive', MotionDirection.TURN: 'turn',
+                          MotionDirection.REVERSE: 'reverse'}.get(d.mode, d.mode))
+        stat.add('scan', d.scan_id)
 
     def make_chooser(self, k1, k2, k3, k4, padding, reach, negative_annuli,
                      negative_blocked_annuli, drop_height):
@@ -237,6 +269,8 @@ class ReactiveNavigator:
         d.n = np.minimum(choice.n, 255).astype(np.uint8).tobytes()
         self.pub_map.publish(m)
         self.pub_dir.publish(d)
+        self.map_rate.tick()
+        self.last_direction = d
         if self.pub_markers.get_num_connections() > 0:
             self.pub_markers.publish(self.markers(m.header, pos, grid, d))
 

@@ -10,9 +10,11 @@ With ~near_field/enabled, every 2D `scan` (40 Hz) gives the near-field speed fac
 import sys
 import threading
 
+import diagnostic_updater
 import numpy as np
 import rospy
 import tf2_ros
+from diagnostic_msgs.msg import DiagnosticStatus
 from dynamic_reconfigure.server import Server
 from geometry_msgs.msg import Twist
 from sensor_msgs.msg import Imu, LaserScan
@@ -23,7 +25,8 @@ from andabata_navigation.footprint import FootprintError, footprint_param
 from andabata_navigation.near_field import NearField, NearFieldParams, ScanError, scan_points
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.steering import (DRIVING, MODE_DRIVE, MODE_REVERSE, MODE_TURN,
-                                          STOP_IMU_SILENT, Steering, SteeringParams)
+                                          STOP_IMU_SILENT, STOP_NO_MISSION, Steering,
+                                          SteeringParams)
 
 MODES = {MotionDirection.DRIVE: MODE_DRIVE, MotionDirection.TURN: MODE_TURN,
          MotionDirection.REVERSE: MODE_REVERSE}
@@ -77,6 +80,25 @@ class SteeringNode:
             rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1, tcp_nodelay=True)
         rate = float(rospy.get_param('~watchdog_rate', 10.0))
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_watchdog)
+        d = rospy.get_param('~diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.cmd_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'cmd_vel', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
+        self.diag.add('watchdogs', self.diagnose)
+        # update() publishes every ~diagnostic_period (1 s)
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+
+    def diagnose(self, stat):
+        """The watchdogs' state: OK while driving or idle, ERROR with the IMU silent, else WARN
+        (the robot stands: stale map, goal or scan, no direction)."""
+        reason = self.reason
+        stat.summary(DiagnosticStatus.OK if reason in (DRIVING, STOP_NO_MISSION, None) else
+                     DiagnosticStatus.ERROR if reason == STOP_IMU_SILENT else
+                     DiagnosticStatus.WARN, reason or 'no imu/data yet')
+        if self.steering.params.near_field:
+            stat.add('near field', 'obstacle ahead: slowing' if self.blocked else 'clear')
 
     def on_reconfigure(self, config, _level):
         with self.lock:
@@ -164,6 +186,7 @@ class SteeringNode:
         cmd = Twist()
         cmd.linear.x, cmd.angular.z = v, w
         self.pub.publish(cmd)
+        self.cmd_rate.tick()
 
 
 def main():

@@ -13,8 +13,10 @@ import sys
 import threading
 
 import actionlib
+import diagnostic_updater
 import rospy
 import yaml
+from diagnostic_msgs.msg import DiagnosticStatus
 from sensor_msgs.msg import NavSatFix, NavSatStatus
 
 from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsFeedback,
@@ -51,7 +53,33 @@ class WaypointNavigator:
         self.server = actionlib.SimpleActionServer('follow_waypoints', FollowWaypointsAction,
                                                    execute_cb=self.execute, auto_start=False)
         self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer)
+        d = rospy.get_param('~diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.goal_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'navigation_goal', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': self.rate, 'max': self.rate}, float(d['tolerance']), int(d['window'])))
+        self.diag.add('mission', self.diagnose)
+        # update() publishes every ~diagnostic_period (1 s)
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
         self.server.start()
+
+    def diagnose(self, stat):
+        """OK idle or with a fresh fix; WARN in a mission without one (the robot stands)."""
+        with self.lock:
+            s, fix_rx = self.state, self.fix_rx
+            active, valid, index, distance = s.active, s.valid, s.waypoint_index, s.distance
+        age = float('inf') if fix_rx is None else (rospy.Time.now() - fix_rx).to_sec()
+        if not active:
+            stat.summary(DiagnosticStatus.OK, 'idle')
+        elif valid:
+            stat.summary(DiagnosticStatus.OK, 'mission: waypoint %d, %.1f m'
+                         % (index + 1, distance))
+        else:
+            stat.summary(DiagnosticStatus.WARN, 'mission: no GPS fix for %.1f s' % age)
+        stat.add('gps fix age [s]', '%.1f' % age)
+        stat.add('datum', 'none' if self.datum is None else
+                 '%.7f %.7f' % (self.datum.latitude, self.datum.longitude))
 
     @staticmethod
     def read_datum():
@@ -109,6 +137,7 @@ class WaypointNavigator:
             self.state.header.stamp = rospy.Time.now()
             self.state.header.frame_id = 'odom'
             self.pub.publish(self.state)
+        self.goal_rate.tick()
 
     def set_state(self, **fields):
         with self.lock:
