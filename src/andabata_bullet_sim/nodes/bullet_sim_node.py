@@ -8,11 +8,13 @@ import threading
 import time
 import warnings
 
+import diagnostic_updater
 import rospkg
 import rospy
 import yaml
 from andabata_msgs.msg import PolarTraversabilityMap, ScanLabels
 from andabata_msgs.srv import SetPose, SetPoseResponse
+from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
@@ -146,6 +148,33 @@ class BulletSimNode:
         rospy.Service('~pause', SetBool, self._on_pause)
         rospy.loginfo('bullet_sim: world %s (%s), real_time_factor %g, synchronous %s, labels %s',
                       world_path, world.name, self.rtf, self.synchronous, self.labels)
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.diag.add('simulator', self.diagnose)
+        self.diag_last = (time.monotonic(), self.sim.time, 0)   # wall, sim time, sync timeouts
+        # On wall time: a held clock must not hold the simulator's own diagnostics.
+        threading.Thread(target=self._diagnostics, daemon=True).start()
+
+    def _diagnostics(self):
+        while not rospy.is_shutdown():
+            time.sleep(float(rospy.get_param('~diagnostic_period', 1.0)))
+            self.diag.force_update()
+
+    def diagnose(self, stat):
+        """Real-time factor since the last update; WARN when the sync gate timed out since."""
+        wall, sim, timeouts = time.monotonic(), self.sim.time, self.holds[2] + self.lag_holds[2]
+        wall0, sim0, timeouts0 = self.diag_last
+        self.diag_last = (wall, sim, timeouts)
+        stat.summary(DiagnosticStatus.WARN if timeouts > timeouts0 else DiagnosticStatus.OK,
+                     'sync gate timed out (stack too slow)' if timeouts > timeouts0 else
+                     'paused' if self.paused else 'running')
+        stat.add('rtf', '%.2f' % ((sim - sim0) / max(wall - wall0, 1e-9)))
+        stat.add('rtf wanted', '%g' % self.rtf if self.rtf > 0 else 'as fast as possible')
+        stat.add('sim time [s]', '%.1f' % sim)
+        if self.synchronous:
+            stat.add('sync: holds', self.holds[0] + self.lag_holds[0])
+            stat.add('sync: wall time held [s]', '%.1f' % (self.holds[1] + self.lag_holds[1]))
+            stat.add('sync: timeouts', timeouts)
 
     @staticmethod
     def _mission_start(path):
