@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.10)
 project(andabata_perception)
 
-set(CATKIN_DEPS andabata_msgs cv_bridge nodelet pcl_conversions pluginlib roscpp sensor_msgs tf2
-  tf2_eigen tf2_ros)
+set(CATKIN_DEPS andabata_msgs cv_bridge diagnostic_updater nodelet pcl_conversions pluginlib roscpp
+  sensor_msgs tf2 tf2_eigen tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenMP REQUIRED)

@@ -11,6 +11,7 @@
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <depend>andabata_msgs</depend>
   <depend>cv_bridge</depend>
+  <depend>diagnostic_updater</depend>
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>
   <depend>pcl_conversions</depend>

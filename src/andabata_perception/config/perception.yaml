@@ -8,6 +8,10 @@ scan_assembler:
   publish_partial: false     # publish the half turn the node started in (incomplete 3D scan)
   min_scans: 60              # 2D scans a half turn needs to be published (132 at 3.3 s and 40 Hz)
   max_scans: 400             # 2D scans after which an unfinished half turn is discarded (laser_rotation stalled)
+  diagnostics:               # /diagnostics: a rate outside [min, max] -> WARN, measured over `window` updates (~1 s each)
+    scan_rate: [20.0, 80.0]  # Hz: 2D scans in (40 Hz)
+    cloud_rate: [0.15, 0.6]  # Hz: points/levelled out (a half turn per 3.3 s)
+    window: 10
   # No-return regions (points/no_return): beams aimed below the horizon that came back empty
   # although, from the beam's own levelled pose, they should have met the ground within
   # max_distance. The ground ahead is the line through the returns before the gap in the same 2D scan.
@@ -38,9 +42,15 @@ feature_extractor:
   # The three features chosen by the ablation plus context_height_range (issue 12's forward
   # selection, README); the cloud declares them in Feature order.
   features: [normal_verticality, height_range, height_above_sensor, context_height_range]
+  diagnostics:               # points/features rate outside [min, max] -> WARN (over `window` updates, ~1 s each)
+    rate: [0.15, 0.6]        # Hz: a cloud per half turn of 3.3 s
+    window: 10
 
 traversability_classifier:
   model: models/traversability_forest.pkl.gz  # relative to the package
   training_data: data/training_data.npz       # refits the model if scikit-learn's version differs
   n_jobs: 1                  # threads for the trees' predictions (2 cost more than they save: sizing table)
+  diagnostics:               # points/classified rate outside [min, max] -> WARN (over `window` updates, ~1 s each)
+    rate: [0.15, 0.6]        # Hz: a cloud per half turn of 3.3 s
+    window: 10
   no_return_wait: 0.5        # s of wall time a classified cloud waits for points/no_return of its stamp (sent right after points/levelled, so normally there already), then goes out without

@@ -8,8 +8,10 @@ import sys
 import threading
 import time
 
+import diagnostic_updater
 import rospkg
 import rospy
+from diagnostic_msgs.msg import DiagnosticStatus
 from sensor_msgs.msg import PointCloud2
 
 from andabata_perception.cloud_arrays import CloudLayoutError, array_to_cloud, cloud_to_array
@@ -51,16 +53,44 @@ class TraversabilityClassifier(object):
         # points/classified arrives, so a sim-time timer would stand still.
         self.expiry = threading.Thread(target=self.expire_on_wall_time, daemon=True)
         self.expiry.start()
+        d = rospy.get_param('~diagnostics')
+        self.model = model
+        self.errors, self.last_error = 0, ''
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.out_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'points/classified', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
+        self.diag.add('model', self.diagnose)
+        # update() publishes every ~diagnostic_period (1 s)
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+
+    def diagnose(self, stat):
+        """The model is loaded (or the node would not run); WARN for a period with dropped clouds."""
+        with self.lock:
+            errors, self.errors = self.errors, 0
+        stat.summary(DiagnosticStatus.WARN if errors else DiagnosticStatus.OK,
+                     'last error: %s' % self.last_error if errors else 'model loaded')
+        stat.add('model', self.model)
+        stat.add('features', ' '.join(self.forest.feature_names))
+        stat.add('trees', len(self.forest.forest.estimators_))
+        stat.add('dropped clouds', errors)
+
+    def error(self, text):
+        rospy.logerr_throttle(5.0, 'traversability_classifier: %s' % text)
+        with self.lock:
+            self.errors, self.last_error = self.errors + 1, text
 
     def publish(self, released):
         for _, header, points in released:
             self.pub.publish(array_to_cloud(points, header))
+            self.out_rate.tick()
 
     def on_no_return(self, cloud):
         try:
             points = no_return_points(cloud_to_array(cloud, required=['x', 'y', 'z']))
         except CloudLayoutError as e:
-            rospy.logerr_throttle(5.0, 'traversability_classifier: cloud on points/no_return dropped: %s' % e)
+            self.error('cloud on points/no_return dropped: %s' % e)
             return
         with self.lock:
             self.frame_of_no_return = cloud.header.frame_id
@@ -71,19 +101,19 @@ class TraversabilityClassifier(object):
             points = cloud_to_array(cloud, required=required_fields(self.forest))
             out = classify_points(points, self.forest)
         except CloudLayoutError as e:
-            rospy.logerr_throttle(5.0, 'traversability_classifier: cloud on points/features dropped: %s' % e)
+            self.error('cloud on points/features dropped: %s' % e)
             return
         with self.lock:
             if self.no_return_sub.get_num_connections() == 0:
                 self.publish(self.merger.expire(float('inf')))  # no assembler: nothing to wait for
-                self.pub.publish(array_to_cloud(out, cloud.header))
+                self.publish([(None, cloud.header, out)])
                 return
             if self.frame_of_no_return not in (None, cloud.header.frame_id):
                 rospy.logerr_throttle(5.0, 'traversability_classifier: points/no_return in frame %r, points/features '
                                       'in %r: no-return points not merged' % (self.frame_of_no_return,
                                                                               cloud.header.frame_id))
                 self.publish(self.merger.expire(float('inf')))
-                self.pub.publish(array_to_cloud(out, cloud.header))
+                self.publish([(None, cloud.header, out)])
                 return
             self.publish(self.merger.add_classified(cloud.header.stamp.to_nsec(), cloud.header, out,
                                                     time.monotonic()))
@@ -101,6 +131,10 @@ def main():
         TraversabilityClassifier()
     except (ModelError, ValueError) as e:
         rospy.logfatal('traversability_classifier: %s' % e)
+        sys.exit(1)
+    except KeyError as e:
+        rospy.logfatal('traversability_classifier: parameter %s not set (load '
+                       'config/perception.yaml)' % e)
         sys.exit(1)
     rospy.spin()
 

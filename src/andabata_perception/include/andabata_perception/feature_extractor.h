@@ -1,8 +1,12 @@
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/publisher.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
@@ -24,6 +28,9 @@ public:
 
 private:
   void cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& cloud);
+  void dropped(const std::string& why);  // counts a dropped cloud for /diagnostics
+  // /diagnostics: WARN for a period in which clouds were dropped, with the last reason.
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_;
   ros::Subscriber cloud_sub_;
@@ -34,6 +41,14 @@ private:
   double tf_wait_;  // s
   FeatureParams params_;
   std::vector<int> feature_ids_;  // which features to publish
+
+  diagnostic_updater::Updater diagnostics_;
+  double rate_[2];  // Hz, min and max of points/features
+  std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> out_freq_;
+  ros::Timer diagnostics_timer_;
+  std::mutex diagnostics_mutex_;
+  int dropped_ = 0, dropped_reported_ = 0;
+  std::string last_error_;
 };
 
 }  // namespace andabata_perception

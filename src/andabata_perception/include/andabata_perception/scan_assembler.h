@@ -2,10 +2,13 @@
 
 #include <deque>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 
 #include <andabata_msgs/ScanLabels.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <diagnostic_updater/publisher.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
@@ -40,6 +43,8 @@ private:
   void addScan(const sensor_msgs::LaserScan& scan, const andabata_msgs::ScanLabels* labels);
   // Publishes the assembled half turn if it is complete, then empties it.
   void publishTurn(bool partial_turn);
+  // /diagnostics: WARN for a period in which scans were dropped, with the last reason.
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat);
 
   ros::NodeHandle nh_;
   ros::Subscriber scan_sub_, labels_sub_, joint_sub_;
@@ -70,6 +75,12 @@ private:
   int dropped_scans_ = 0;
   std::map<std::string, ros::WallTime> last_scan_error_;  // kind of fault -> last logged
   ros::Time last_scan_stamp_;
+  std::string last_error_;        // why the last scan was dropped
+  int dropped_reported_ = 0;      // dropped_scans_ at the last diagnostics update
+
+  diagnostic_updater::Updater diagnostics_;
+  double scan_rate_[2], cloud_rate_[2];  // Hz, min and max
+  std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> scan_freq_, cloud_freq_;
 };
 
 }  // namespace andabata_perception

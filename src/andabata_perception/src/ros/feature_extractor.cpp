@@ -33,7 +33,7 @@ std::string joined(const std::vector<std::string>& names)
 }  // namespace
 
 FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), tf_buffer_(ros::Duration(30.0)), tf_listener_(tf_buffer_, nh)
+  : nh_(nh), tf_buffer_(ros::Duration(30.0)), tf_listener_(tf_buffer_, nh), diagnostics_(nh, pnh, pnh.getNamespace())
 {
   sensor_frame_ = requiredParam<std::string>(pnh, "sensor_frame");
   tf_wait_ = requiredParam<double>(pnh, "tf_wait");
@@ -78,6 +78,23 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
            params_.neighbours, params_.search_radius, backend.c_str(),
            NeighbourSearch(params_.search_backend, params_.octree_resolution).search().getName().c_str(),
            params_.threads);
+  const auto rate = requiredParam<std::vector<double>>(pnh, "diagnostics/rate");
+  const int window = requiredParam<int>(pnh, "diagnostics/window");
+  if (rate.size() != 2 || !(rate[0] > 0.0 && rate[0] <= rate[1]) || window < 1)
+  {
+    ROS_FATAL("feature_extractor: diagnostics/rate must be [min, max] Hz with 0 < min <= max and "
+              "diagnostics/window >= 1");
+    throw std::invalid_argument("bad feature_extractor diagnostics parameters");
+  }
+  rate_[0] = rate[0];
+  rate_[1] = rate[1];
+  diagnostics_.setHardwareID("andabata");
+  out_freq_.reset(new diagnostic_updater::HeaderlessTopicDiagnostic(
+      "points/features", diagnostics_, diagnostic_updater::FrequencyStatusParam(&rate_[0], &rate_[1], 0.1, window)));
+  diagnostics_.add("features", this, &FeatureExtractor::diagnose);
+  // update() publishes every ~diagnostic_period (1 s)
+  diagnostics_timer_ = nh_.createTimer(ros::Duration(0.25), [this](const ros::TimerEvent&) { diagnostics_.update(); });
+
   features_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/features", 2);
   cloud_sub_ = nh_.subscribe("points/levelled", 2, &FeatureExtractor::cloudCallback, this);
 }
@@ -91,6 +108,7 @@ void FeatureExtractor::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& c
   if (!fromLevelledCloud(*cloud, *xyz, labels, labelled, error))
   {
     ROS_ERROR_THROTTLE(5.0, "feature_extractor: cloud on points/levelled dropped: %s", error.c_str());
+    dropped(error);
     return;
   }
   Eigen::Vector3f centre;
@@ -104,6 +122,7 @@ void FeatureExtractor::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& c
   {
     ROS_WARN_THROTTLE(5.0, "feature_extractor: no scan centre (TF %s -> %s at %.3f): cloud dropped: %s",
                       cloud->header.frame_id.c_str(), sensor_frame_.c_str(), cloud->header.stamp.toSec(), e.what());
+    dropped(std::string("no scan centre: ") + e.what());
     return;
   }
 
@@ -123,6 +142,27 @@ void FeatureExtractor::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& c
   sensor_msgs::PointCloud2::Ptr out(new sensor_msgs::PointCloud2);
   toFeatureCloud(result.points, feature_ids_, labelled, cloud->header, *out);
   features_pub_.publish(out);
+  out_freq_->tick();
+}
+
+void FeatureExtractor::dropped(const std::string& why)
+{
+  std::lock_guard<std::mutex> lock(diagnostics_mutex_);
+  ++dropped_;
+  last_error_ = why;
+}
+
+void FeatureExtractor::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
+  std::lock_guard<std::mutex> lock(diagnostics_mutex_);
+  if (dropped_ > dropped_reported_)
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%d clouds dropped, last: %s", dropped_ - dropped_reported_,
+                  last_error_.c_str());
+  else
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "ok");
+  dropped_reported_ = dropped_;
+  stat.add("dropped clouds", dropped_);
+  stat.add("last error", last_error_);
 }
 
 }  // namespace andabata_perception

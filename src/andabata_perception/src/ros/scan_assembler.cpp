@@ -51,7 +51,11 @@ ros::Time lastBeamTime(const sensor_msgs::LaserScan& scan)
 }  // namespace
 
 ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
-  : nh_(nh), tf_buffer_(ros::Duration(30.0)), tf_listener_(tf_buffer_, nh), turn_(andabata_msgs::PointLabel::NONE)
+  : nh_(nh)
+  , tf_buffer_(ros::Duration(30.0))
+  , tf_listener_(tf_buffer_, nh)
+  , turn_(andabata_msgs::PointLabel::NONE)
+  , diagnostics_(nh, pnh, pnh.getNamespace())
 {
   fixed_frame_ = requiredParam<std::string>(pnh, "fixed_frame");
   joint_name_ = requiredParam<std::string>(pnh, "joint_name");
@@ -79,6 +83,25 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (!bad.empty())
     throw std::runtime_error("scan_assembler: no_return/" + bad + " (config/perception.yaml)");
 
+  const int window = requiredParam<int>(pnh, "diagnostics/window");
+  const auto readRate = [&](const std::string& name, double* out) {
+    const auto rate = requiredParam<std::vector<double>>(pnh, "diagnostics/" + name);
+    if (rate.size() != 2 || !(rate[0] > 0.0 && rate[0] <= rate[1]) || window < 1)
+      throw std::runtime_error("scan_assembler: diagnostics/" + name + " must be [min, max] Hz with 0 < min <= max "
+                               "and diagnostics/window >= 1 (config/perception.yaml)");
+    out[0] = rate[0];
+    out[1] = rate[1];
+  };
+  readRate("scan_rate", scan_rate_);
+  readRate("cloud_rate", cloud_rate_);
+  diagnostics_.setHardwareID("andabata");
+  scan_freq_.reset(new diagnostic_updater::HeaderlessTopicDiagnostic(
+      "scan", diagnostics_, diagnostic_updater::FrequencyStatusParam(&scan_rate_[0], &scan_rate_[1], 0.1, window)));
+  cloud_freq_.reset(new diagnostic_updater::HeaderlessTopicDiagnostic(
+      "points/levelled", diagnostics_,
+      diagnostic_updater::FrequencyStatusParam(&cloud_rate_[0], &cloud_rate_[1], 0.1, window)));
+  diagnostics_.add("assembly", this, &ScanAssembler::diagnose);
+
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/levelled", 2);
   no_return_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points/no_return", 2);
   image_pub_ = nh_.advertise<sensor_msgs::Image>("points/range_image", 2);
@@ -92,6 +115,7 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
 
 void ScanAssembler::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan)
 {
+  scan_freq_->tick();
   std::lock_guard<std::mutex> lock(mutex_);
   if (!last_scan_stamp_.isZero() && scan->header.stamp < last_scan_stamp_)
   {
@@ -109,6 +133,7 @@ void ScanAssembler::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan)
   if (!bad.empty())
   {
     ++dropped_scans_;
+    last_error_ = bad;
     // Throttled per kind of fault, so that one does not hide another.
     ros::WallTime& last = last_scan_error_[kind];
     if (last.isZero() || (ros::WallTime::now() - last).toSec() > 5.0)
@@ -160,8 +185,26 @@ void ScanAssembler::jointCallback(const sensor_msgs::JointState::ConstPtr& joint
 
 void ScanAssembler::timerCallback(const ros::WallTimerEvent&)
 {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    processPending();
+  }
+  diagnostics_.update();  // publishes every ~diagnostic_period (1 s) of ROS time
+}
+
+void ScanAssembler::diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat)
+{
   std::lock_guard<std::mutex> lock(mutex_);
-  processPending();
+  if (dropped_scans_ > dropped_reported_)
+    stat.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%d scans dropped, last: %s",
+                  dropped_scans_ - dropped_reported_, last_error_.c_str());
+  else
+    stat.summary(diagnostic_msgs::DiagnosticStatus::OK, "ok");
+  dropped_reported_ = dropped_scans_;
+  stat.add("dropped scans", dropped_scans_);
+  stat.add("last error", last_error_);
+  stat.add("pending scans", pending_.size());
+  stat.add("2D scans in this half turn", turn_.rows());
 }
 
 bool ScanAssembler::jointAngleAt(const ros::Time& t, double& angle) const
@@ -215,6 +258,8 @@ void ScanAssembler::processPending()
       if (!waited_too_long)
         return;  // wait for TF / joint angle / labels: later data may complete it
       ++dropped_scans_;
+      last_error_ = !have_tf ? "no TF " + fixed_frame_ + " -> " + scan->header.frame_id + ": " + tf_error :
+                               "no joint_states for " + joint_name_;
       if (!have_tf)
         ROS_WARN_THROTTLE(2.0, "scan_assembler: no TF %s -> %s at %.3f after waiting %.2f s; scan dropped (%d so far): %s",
                           fixed_frame_.c_str(), scan->header.frame_id.c_str(), first.toSec(), tf_wait_,
@@ -262,6 +307,7 @@ void ScanAssembler::addScan(const sensor_msgs::LaserScan& scan, const andabata_m
   catch (const tf2::TransformException& e)
   {
     ++dropped_scans_;
+    last_error_ = e.what();
     ROS_WARN_THROTTLE(2.0, "scan_assembler: TF lookup failed, scan dropped: %s", e.what());
     return;
   }
@@ -275,6 +321,7 @@ void ScanAssembler::addScan(const sensor_msgs::LaserScan& scan, const andabata_m
   if (!turn_.addScan(data, pose_first, pose_last, labels ? labels->labels.data() : nullptr, error))
   {
     ++dropped_scans_;
+    last_error_ = error;
     ROS_ERROR_THROTTLE(5.0, "scan_assembler: scan at %.3f dropped (%d so far): %s", scan.header.stamp.toSec(),
                        dropped_scans_, error.c_str());
   }
@@ -307,6 +354,7 @@ void ScanAssembler::publishTurn(bool partial_turn)
     }
     msg->header = header;
     cloud_pub_.publish(msg);
+    cloud_freq_->tick();
 
     // The no-return regions (a few ms) after the cloud, off the feature extractor's critical
     // path; the classifier waits for them (no_return_wait) when they come after the features.
