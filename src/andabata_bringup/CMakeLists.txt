@@ -17,6 +17,7 @@ catkin_install_python(PROGRAMS
   test/puddle_mission_test.py
   test/playback_test.py
   test/run_mission_robustness_test.py
+  test/diagnostics_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY config launch rviz
@@ -35,6 +36,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/run_mission_robustness.test)
   add_rostest(test/playback.test)
   add_rostest(test/fault_injector.test)
+  add_rostest(test/diagnostics.test)
   # Closed-loop outcomes (goal behind a rock, ditch crossing, closed fence), ~1-2 min each.
   # -DANDABATA_MISSION_TESTS=OFF (make MISSION_TESTS=OFF test) leaves them out.
   option(ANDABATA_MISSION_TESTS "register the closed-loop mission rostests" ON)
