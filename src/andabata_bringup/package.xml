@@ -27,6 +27,7 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
+  <test_depend>diagnostic_msgs</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>

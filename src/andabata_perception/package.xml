@@ -12,6 +12,7 @@
   <depend>andabata_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>diagnostic_updater</depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>
   <depend>pcl_conversions</depend>
