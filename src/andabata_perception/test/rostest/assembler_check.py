@@ -6,7 +6,8 @@ fed by synthetic_scanner.py.
 with a label field when ~expect_labels; each has a no-return cloud and a range image (32FC1,
 1081 columns, at most ~max_rows rows) of its stamp. With ~puddle [x, y, radius]: no-return
 points inside it, none beyond ~margin of it. ~expect_errors: substrings that must appear in
-the scan_assembler's log (bad input named). false: no cloud at all (TF missing), node alive."""
+the scan_assembler's log (bad input named), and one of them in a WARN of its status on
+/diagnostics. false: no cloud at all (TF missing), node alive."""
 import threading
 import time
 import unittest
@@ -16,6 +17,7 @@ import rosnode
 import rospy
 import rostest
 from andabata_msgs.msg import PointLabel
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import Image, PointCloud2
 
@@ -27,6 +29,9 @@ class AssemblerCheck(unittest.TestCase):
     def setUp(self):
         self.lock = threading.Lock()
         self.clouds, self.no_return, self.images, self.log = [], [], [], []
+        self.statuses = []   # scan_assembler's own status on /diagnostics
+        rospy.Subscriber('/diagnostics', DiagnosticArray, lambda msg: self.store(
+            [s for s in msg.status if s.name == 'scan_assembler: assembly'], self.statuses))
         rospy.Subscriber('points/levelled', PointCloud2, self.store, callback_args=self.clouds)
         rospy.Subscriber('points/no_return', PointCloud2, self.store, callback_args=self.no_return)
         rospy.Subscriber('points/range_image', Image, self.store, callback_args=self.images)
@@ -34,7 +39,7 @@ class AssemblerCheck(unittest.TestCase):
 
     def store(self, msg, into):
         with self.lock:
-            into.append(msg)
+            into.extend(msg) if isinstance(msg, list) else into.append(msg)
 
     def wait(self, seconds, enough):
         deadline = time.monotonic() + seconds  # wall time: generous on a loaded machine
@@ -44,11 +49,28 @@ class AssemblerCheck(unittest.TestCase):
                     return
             time.sleep(0.1)
 
+    def check_diagnostics(self, expected):
+        """scan_assembler reports on /diagnostics; a WARN names one of `expected` (dropped scans),
+        in the update after the drop: waits for it."""
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline:
+            with self.lock:
+                warned = [st.message for st in self.statuses if st.level == DiagnosticStatus.WARN]
+                seen = bool(self.statuses)
+            if seen and (not expected or any(e in m for m in warned for e in expected)):
+                break
+            time.sleep(0.2)
+        self.assertTrue(seen, 'no scan_assembler status on /diagnostics')
+        if expected:
+            self.assertTrue(any(e in m for m in warned for e in expected),
+                            'no WARN on /diagnostics names a dropped scan: %s' % warned[-5:])
+
     def test_levelled_clouds(self):
         if not rospy.get_param('~expect_clouds'):
             self.wait(8.0, 1)
             self.assertEqual(len(self.clouds), 0, 'a cloud was published although TF odom->base_link is missing')
             self.assertTrue(rosnode.rosnode_ping('/scan_assembler', max_count=1), 'scan_assembler died')
+            self.check_diagnostics(['no TF odom -> '])
             return
         self.wait(60.0, rospy.get_param('~clouds', 2))
         time.sleep(0.5)  # the range image follows its cloud
@@ -100,9 +122,11 @@ class AssemblerCheck(unittest.TestCase):
             # every valid range is one point of the cloud
             self.assertEqual(int(np.isfinite(ranges).sum()), levelled[image.header.stamp])
 
-        for expected in rospy.get_param('~expect_errors', []):
+        expected_errors = rospy.get_param('~expect_errors', [])
+        for expected in expected_errors:
             self.assertTrue(any(expected in m for m in log), 'no log of the scan_assembler says %r: %s'
                             % (expected, log[-10:]))
+        self.check_diagnostics(expected_errors)
         self.assertTrue(rosnode.rosnode_ping('/scan_assembler', max_count=1), 'scan_assembler died')
 
 
