@@ -66,9 +66,12 @@ class PolarMapView:
                           / (2 * np.pi / self.num_sectors)).astype(int) % self.num_sectors
         annulus = np.searchsorted(self.radii, r, side='right') - 1
         inside = (annulus >= 0) & (annulus < self.num_annuli)
-        # cell index per pixel; the two extra entries: the centre disc, the background
+        # cell index per pixel; the two after the cells: the centre disc, the background
+        cells = self.num_sectors * self.num_annuli
         self.index = np.where(inside, sector * self.num_annuli + annulus,
-                              np.where(r < self.radii[0], -2, -1))
+                              np.where(r < self.radii[0], cells, cells + 1))
+        self.palette = np.array([CELL_COLOURS[k] for k in range(len(CELL_COLOURS))]
+                                + [CENTRE, BACKGROUND], dtype=np.uint8)
 
     def fits(self, size, radii, num_sectors):
         return (size == self.size and num_sectors == self.num_sectors
@@ -91,11 +94,8 @@ class PolarMapView:
         if unknown:
             raise ValueError('polar map view: unknown cell labels %s (PolarTraversabilityMap: '
                              '%s)' % (sorted(unknown), sorted(CELL_COLOURS)))
-        palette = np.array([CELL_COLOURS[k] for k in range(len(CELL_COLOURS))]
-                           + [CENTRE, BACKGROUND], dtype=np.uint8)
-        img = palette[np.where(self.index == -2, len(CELL_COLOURS),
-                               np.where(self.index == -1, len(CELL_COLOURS) + 1,
-                                        labels.ravel()[np.maximum(self.index, 0)]))]
+        codes = np.concatenate([labels.ravel(), [len(CELL_COLOURS), len(CELL_COLOURS) + 1]])
+        img = self.palette[codes[self.index]]
         c = self.pixel(0.0, 0.0)
         for r in self.radii:
             cv2.circle(img, c, int(round(r * self.scale)), GRID, 1, cv2.LINE_8)
