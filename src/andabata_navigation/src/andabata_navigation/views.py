@@ -11,7 +11,7 @@ import numpy as np
 
 from andabata_msgs.msg import PointLabel, PolarTraversabilityMap
 
-# RGB, the colours of the paper's figures (cells: figure 11; points: figure 10)
+# RGB; the report's figures 10 (points) and 11 (cells) take them too
 CELL_COLOURS = {PolarTraversabilityMap.EMPTY: (255, 255, 255),
                 PolarTraversabilityMap.TRAVERSABLE: (44, 160, 44),
                 PolarTraversabilityMap.NONTRAVERSABLE: (214, 39, 40),
@@ -148,7 +148,8 @@ class ScanTopView:
                 np.round(self.centre - np.asarray(north) * self.scale).astype(int))
 
     def draw(self, points, labels, x, y, heading, caption=''):
-        """points (N, >=2) and labels (N,) in the frame of the robot pose (x, y, heading)."""
+        """points (N, >=2) and labels (N,), in the frame of the robot pose x, y [m], heading
+        [rad] (odom); heading NaN: no footprint."""
         img = np.full((self.size, self.size, 3), BACKGROUND, dtype=np.uint8)
         points, labels = np.asarray(points, dtype=float), np.asarray(labels)
         if points.ndim != 2 or points.shape[1] < 2 or len(points) != len(labels):
