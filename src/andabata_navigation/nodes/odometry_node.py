@@ -40,18 +40,19 @@ class OdometryNode:
         self.base_frame = rospy.get_param('~base_frame', 'base_link')
         self.lock = threading.Lock()  # both callbacks integrate and publish
         self.stamps = deque()  # the stamps of the IMU updates in self.odo, in order
-        self.pub = rospy.Publisher('odom', Odometry, queue_size=20)
-        self.tf = tf2_ros.TransformBroadcaster()
-        # Only the newest tread speeds count: older joint_states would be overwritten anyway.
-        rospy.Subscriber('joint_states', JointState, self.on_joints, queue_size=1,
-                         tcp_nodelay=True)
-        rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=20, tcp_nodelay=True)
+        # before any callback can tick a rate
         d = rospy.get_param('~diagnostics')
         self.diag = diagnostic_updater.Updater()
         self.diag.setHardwareID('andabata')
         self.odom_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
             'odom', self.diag, diagnostic_updater.FrequencyStatusParam(
                 {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
+        self.pub = rospy.Publisher('odom', Odometry, queue_size=20)
+        self.tf = tf2_ros.TransformBroadcaster()
+        # Only the newest tread speeds count: older joint_states would be overwritten anyway.
+        rospy.Subscriber('joint_states', JointState, self.on_joints, queue_size=1,
+                         tcp_nodelay=True)
+        rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=20, tcp_nodelay=True)
         self.diag.add('odometry', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
         self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())

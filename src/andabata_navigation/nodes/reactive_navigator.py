@@ -81,6 +81,14 @@ class ReactiveNavigator:
         self.goal = None
         self.goal_rx = None
         self.previous = None
+        self.last_direction = None   # the newest motion_direction sent
+        # before any callback can tick a rate
+        d = gp('diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.map_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'traversability_map', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
         self.pub_map = rospy.Publisher('traversability_map', PolarTraversabilityMap, queue_size=5)
         self.pub_dir = rospy.Publisher('motion_direction', MotionDirection, queue_size=5)
         self.pub_markers = rospy.Publisher('traversability_markers', MarkerArray, queue_size=2)
@@ -90,14 +98,7 @@ class ReactiveNavigator:
         rospy.Subscriber('points/classified', PointCloud2, self.on_cloud, queue_size=1,
                          buff_size=2 ** 24)
         self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer)
-        d = gp('diagnostics')
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
-        self.map_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
-            'traversability_map', self.diag, diagnostic_updater.FrequencyStatusParam(
-                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
         self.diag.add('direction', self.diagnose)
-        self.last_direction = None   # the newest motion_direction sent
         # update() publishes every ~diagnostic_period (1 s)
         self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
 

@@ -57,6 +57,13 @@ class SteeringNode:
                                  float(rospy.get_param('robot/v_max')), params)
         self.lock = threading.Lock()
         self.reason = None
+        # before any callback can tick a rate
+        d = rospy.get_param('~diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.cmd_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'cmd_vel', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
         self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
         self.dyn = Server(SteeringConfig, self.on_reconfigure)
         rospy.Subscriber('motion_direction', MotionDirection, self.on_direction, queue_size=5)
@@ -80,12 +87,6 @@ class SteeringNode:
             rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1, tcp_nodelay=True)
         rate = float(rospy.get_param('~watchdog_rate', 10.0))
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_watchdog)
-        d = rospy.get_param('~diagnostics')
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
-        self.cmd_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
-            'cmd_vel', self.diag, diagnostic_updater.FrequencyStatusParam(
-                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
         self.diag.add('watchdogs', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
         self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())

@@ -46,6 +46,13 @@ class WaypointNavigator:
         self.fix_rx = None       # when it was received
         self.state = NavigationGoal(active=False, valid=False, direction=float('nan'),
                                     distance=float('nan'))
+        # before any callback can tick a rate
+        d = rospy.get_param('~diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.goal_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'navigation_goal', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': self.rate, 'max': self.rate}, float(d['tolerance']), int(d['window'])))
         self.pub = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=5)
         self.unreachable = None  # (stamp, reason) of the navigator's exhausted recovery chain
         rospy.Subscriber('gps/fix', NavSatFix, self.on_fix, queue_size=5)
@@ -53,12 +60,6 @@ class WaypointNavigator:
         self.server = actionlib.SimpleActionServer('follow_waypoints', FollowWaypointsAction,
                                                    execute_cb=self.execute, auto_start=False)
         self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer)
-        d = rospy.get_param('~diagnostics')
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
-        self.goal_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
-            'navigation_goal', self.diag, diagnostic_updater.FrequencyStatusParam(
-                {'min': self.rate, 'max': self.rate}, float(d['tolerance']), int(d['window'])))
         self.diag.add('mission', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
         self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())

@@ -44,6 +44,15 @@ class TraversabilityClassifier(object):
         self.merger = NoReturnMerger(float(rospy.get_param('~no_return_wait')))
         self.lock = threading.Lock()
         self.frame_of_no_return = None
+        self.model = model
+        self.errors, self.last_error = 0, ''
+        # before any callback can tick a rate
+        d = rospy.get_param('~diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.out_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'points/classified', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
         self.pub = rospy.Publisher('points/classified', PointCloud2, queue_size=2)
         self.no_return_sub = rospy.Subscriber('points/no_return', PointCloud2, self.on_no_return, queue_size=4,
                                               buff_size=1 << 22)
@@ -53,14 +62,6 @@ class TraversabilityClassifier(object):
         # points/classified arrives, so a sim-time timer would stand still.
         self.expiry = threading.Thread(target=self.expire_on_wall_time, daemon=True)
         self.expiry.start()
-        d = rospy.get_param('~diagnostics')
-        self.model = model
-        self.errors, self.last_error = 0, ''
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
-        self.out_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
-            'points/classified', self.diag, diagnostic_updater.FrequencyStatusParam(
-                {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
         self.diag.add('model', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
         self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
