@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """steering_node's watchdogs zero cmd_vel: IMU silent or late, stale map, no mission, no GPS
 direction; and its near field: an obstacle close ahead in the 2D scans stops the drive (not the
-turn), no scan or a malformed one stops the robot, and it drives on once the obstacle is gone."""
+turn), no scan or a malformed one stops the robot, and it drives on once the obstacle is gone.
+Each state is on /diagnostics (steering_node: watchdogs) with its level."""
 import math
 import os
 import sys
@@ -10,6 +11,7 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from dynamic_reconfigure.client import Client
 from geometry_msgs.msg import Twist, TransformStamped
 from sensor_msgs.msg import LaserScan
@@ -25,6 +27,8 @@ class Watchdogs(unittest.TestCase):
     def setUp(self):
         self.cmds = []
         rospy.Subscriber('cmd_vel', Twist, self.cmds.append)
+        self.status = None   # the newest steering_node: watchdogs on /diagnostics
+        rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diagnostics)
         self.dir_pub = rospy.Publisher('motion_direction', MotionDirection, queue_size=2)
         self.goal_pub = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=2)
         self.goal = dict(active=True, valid=True, direction=0.5)
@@ -59,6 +63,22 @@ class Watchdogs(unittest.TestCase):
                 angle_min=-math.pi, angle_increment=0.0 if self.scan == 'bad' else 2 * math.pi / n,
                 angle_max=math.pi, range_min=0.1, range_max=15.0, ranges=ranges))
 
+    def on_diagnostics(self, msg):
+        for st in msg.status:
+            if st.name == 'steering_node: watchdogs':
+                self.status = st
+
+    def assertDiagnosed(self, level, message, near_field=None):
+        """The watchdogs' status comes with this level and message (near field: its value)."""
+        def matches():
+            st = self.status
+            values = dict((kv.key, kv.value) for kv in st.values) if st else {}
+            return st is not None and (st.level, st.message) == (level, message) and (
+                near_field is None or values.get('near field') == near_field)
+        self.assertTrue(wait_for(matches), 'steering_node: watchdogs is %s, expected %s %r'
+                        % (self.status and (self.status.level, self.status.message), level,
+                           message))
+
     @staticmethod
     def transform(now, parent, child, z):
         t = TransformStamped()
@@ -87,9 +107,11 @@ class Watchdogs(unittest.TestCase):
         self.assertTrue(wait_for(lambda: self.dir_pub.get_num_connections() > 0
                                  and self.goal_pub.get_num_connections() > 0))
         self.assertDriving()
+        self.assertDiagnosed(DiagnosticStatus.OK, 'driving', 'clear')
 
         self.robot.imu_on = False                       # IMU silent -> the timer sends zero
         self.assertStopped(1.0)
+        self.assertDiagnosed(DiagnosticStatus.ERROR, 'imu_silent')
         self.robot.imu_on = True
         self.assertDriving()
         self.robot.imu_delay = 0.5                      # IMU data 0.5 s late -> zero as well
@@ -99,11 +121,13 @@ class Watchdogs(unittest.TestCase):
 
         self.maps_on = False                            # no new map for > map_timeout
         self.assertStopped(rospy.get_param('/steering_node/map_timeout') + 1.0)
+        self.assertDiagnosed(DiagnosticStatus.WARN, 'stale_map')
         self.maps_on = True
         self.assertDriving()
 
         self.goal['active'] = False                     # mission over
         self.assertStopped(1.0)
+        self.assertDiagnosed(DiagnosticStatus.OK, 'no_mission')
         self.goal.update(active=True, valid=False)      # mission runs but no GPS fix
         self.assertStopped(1.0)
         self.goal['valid'] = True
@@ -115,11 +139,13 @@ class Watchdogs(unittest.TestCase):
         c = self.last_cmd_after(1.0)
         self.assertEqual(c.linear.x, 0.0)
         self.assertGreater(c.angular.z, 0.0)
+        self.assertDiagnosed(DiagnosticStatus.OK, 'driving', 'obstacle ahead: slowing')
         self.scan = 'clear'
         wait_sim(self.robot, rospy.get_param('/steering_node/near_field/memory') + 2.0)
         self.assertDriving()
         self.scan = 'off'                               # no scan: stop
         self.assertStopped(1.0)
+        self.assertDiagnosed(DiagnosticStatus.WARN, 'stale_scan')
         self.scan = 'bad'                               # malformed scans: stop
         self.assertStopped(1.0)
         self.scan = 'clear'
