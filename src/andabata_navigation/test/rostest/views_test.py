@@ -60,11 +60,14 @@ class Views(unittest.TestCase):
             if s.name.startswith('view_node'):
                 cls.status = s
 
-    def value(self, key):
+    def value(self, key, fresh=False):
+        """A value of view_node's status; fresh: of a status sent after this call."""
+        if fresh:
+            Views.status = None
         wait_for(lambda: self.status is not None, what='view_node on /diagnostics')
         return dict((kv.key, kv.value) for kv in self.status.values)[key]
 
-    def publish_inputs(self, labels_count=None):
+    def publish_inputs(self, labels_count=None, cloud_fields=None):
         Views.seq += 1
         now = rospy.Time.now()
         radii = paper_radii(1.0682, 10, 10.0)
@@ -83,7 +86,8 @@ class Views(unittest.TestCase):
         odom.header.stamp, odom.header.frame_id = now, 'odom'
         odom.pose.pose.position.x, odom.pose.pose.orientation.w = 5.0, 1.0
         self.odom_pub.publish(odom)
-        cloud = PointCloud2(height=1, width=2, fields=make_classified_fields(), point_step=16,
+        cloud = PointCloud2(height=1, width=2, fields=cloud_fields or make_classified_fields(),
+                            point_step=16,
                             row_step=32, is_dense=True, is_bigendian=False,
                             data=pack_classified([[8.0, 0.0, 0.0], [5.0, 4.0, 0.0]],
                                                  [PointLabel.NONTRAVERSABLE,
@@ -105,9 +109,7 @@ class Views(unittest.TestCase):
         for _ in range(20):
             self.publish_inputs()
             time.sleep(0.1)
-        wait_for(lambda: self.status is not None, what='view_node on /diagnostics')
-        time.sleep(1.5)   # a fresh status, after the inputs above
-        self.assertEqual(self.value('polar_map images'), '0')
+        self.assertEqual(self.value('polar_map images', fresh=True), '0')
         self.assertEqual(self.value('classified_top images'), '0')
         for topic in ('traversability_map', 'motion_direction', 'points/classified', 'odom'):
             self.assertFalse(subscribed(topic), topic)
@@ -140,7 +142,7 @@ class Views(unittest.TestCase):
         wait_for(lambda: subscribed('traversability_map'), what='view_node to subscribe')
         time.sleep(0.5)
         del got[:]
-        before = int(self.value('polar_map images'))
+        before = int(self.value('polar_map images', fresh=True))
         deadline = time.monotonic() + 20.0
         while time.monotonic() < deadline and self.status.level != DiagnosticStatus.WARN:
             self.publish_inputs(labels_count=10)
@@ -149,6 +151,22 @@ class Views(unittest.TestCase):
         self.assertEqual(self.status.level, DiagnosticStatus.WARN)
         self.assertIn('10 labels for 32 sectors x 9 annuli', self.status.message)
         self.assertEqual(int(self.value('polar_map images')), before)
+        self.assertEqual(got, [])
+
+    def test_4_cloud_without_labels_named_no_image(self):
+        got = []
+        sub = rospy.Subscriber('views/classified_top', Image, got.append, queue_size=5)
+        wait_for(lambda: subscribed('points/classified'), what='view_node to subscribe')
+        time.sleep(0.5)
+        del got[:]
+        xyz_only = make_classified_fields()[:3]
+        deadline = time.monotonic() + 20.0
+        while time.monotonic() < deadline and "no field 'label'" not in self.status.message:
+            self.publish_inputs(cloud_fields=xyz_only)
+            time.sleep(0.2)
+        sub.unregister()
+        self.assertEqual(self.status.level, DiagnosticStatus.WARN)
+        self.assertIn("cloud has no field 'label'", self.status.message)
         self.assertEqual(got, [])
 
 
