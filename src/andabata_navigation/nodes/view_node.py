@@ -76,7 +76,8 @@ class ViewNode:
         self.diag = diagnostic_updater.Updater()
         self.diag.setHardwareID('andabata')
         self.diag.add('views', self.diagnose)
-        self.diag_timer = rospy.Timer(rospy.Duration(1.0), lambda _e: self.diag.update())
+        # update() publishes every ~diagnostic_period (1 s)
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
 
     def error(self, text):
         rospy.logerr_throttle(5.0, 'view_node: %s' % text)
