@@ -11,6 +11,8 @@
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <depend>andabata_msgs</depend>
   <depend>cv_bridge</depend>
+  <depend>diagnostic_updater</depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
   <depend>libopencv-dev</depend>
   <depend>libpcl-all-dev</depend>
   <depend>pcl_conversions</depend>

@@ -11,6 +11,8 @@
   <arg name="steering_imu" default="imu/data"/>
   <!-- false: something else publishes navigation_goal (tests, a teleoperation tool). -->
   <arg name="waypoint_navigator" default="true"/>
+  <!-- views/polar_map, views/classified_top: drawn only while someone subscribes -->
+  <arg name="views" default="true"/>
 
   <rosparam if="$(arg load_robot_params)" command="load"
             file="$(find andabata_description)/config/robot.yaml"/>
@@ -26,6 +28,8 @@
   <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen">
     <remap from="imu/data" to="$(arg steering_imu)"/>
   </node>
+  <node if="$(arg views)" pkg="andabata_navigation" type="view_node.py" name="view_node"
+        output="screen"/>
   <node if="$(arg waypoint_navigator)" pkg="andabata_navigation" type="waypoint_navigator.py"
         name="waypoint_navigator" output="screen">
     <param if="$(eval arg('datum_latitude') != '')" name="datum_latitude" type="double"

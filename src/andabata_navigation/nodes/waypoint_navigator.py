@@ -22,9 +22,11 @@ import sys
 import threading
 
 import actionlib
+import diagnostic_updater
 import rospy
 import tf2_ros
 from actionlib_msgs.msg import GoalID
+from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import PoseStamped
 from sensor_msgs.msg import NavSatFix, NavSatStatus
 
@@ -59,6 +61,13 @@ class WaypointNavigator:
         self.fix_rx = None       # when it was received
         self.state = NavigationGoal(active=False, valid=False, direction=float('nan'),
                                     distance=float('nan'))
+        # before any callback can tick a rate
+        d = rospy.get_param('~diagnostics')
+        self.diag = diagnostic_updater.Updater()
+        self.diag.setHardwareID('andabata')
+        self.goal_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
+            'navigation_goal', self.diag, diagnostic_updater.FrequencyStatusParam(
+                {'min': self.rate, 'max': self.rate}, float(d['tolerance']), int(d['window'])))
         self.pub = rospy.Publisher('navigation_goal', NavigationGoal, queue_size=5)
         self.unreachable = None  # (stamp, reason) of the navigator's exhausted recovery chain
         rospy.Subscriber('gps/fix', NavSatFix, self.on_fix, queue_size=5)
@@ -73,7 +82,27 @@ class WaypointNavigator:
         rospy.Subscriber('move_base_simple/goal', PoseStamped, self.on_pose_goal, queue_size=1)
         rospy.Subscriber('gps_goal', NavSatFix, self.on_geo_goal, queue_size=1)
         self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer)
+        self.diag.add('mission', self.diagnose)
+        # update() publishes every ~diagnostic_period (1 s)
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
         self.server.start()
+
+    def diagnose(self, stat):
+        """OK idle or with a fresh fix; WARN in a mission without one (the robot stands)."""
+        with self.lock:
+            s, fix_rx = self.state, self.fix_rx
+            active, valid, index, distance = s.active, s.valid, s.waypoint_index, s.distance
+        age = float('inf') if fix_rx is None else (rospy.Time.now() - fix_rx).to_sec()
+        if not active:
+            stat.summary(DiagnosticStatus.OK, 'idle')
+        elif valid:
+            stat.summary(DiagnosticStatus.OK, 'mission: waypoint %d, %.1f m'
+                         % (index + 1, distance))
+        else:
+            stat.summary(DiagnosticStatus.WARN, 'mission: no GPS fix for %.1f s' % age)
+        stat.add('gps fix age [s]', '%.1f' % age)
+        stat.add('datum', 'none' if self.datum is None else
+                 '%.7f %.7f' % (self.datum.latitude, self.datum.longitude))
 
     @staticmethod
     def read_datum():
@@ -170,6 +199,7 @@ class WaypointNavigator:
             self.state.header.stamp = rospy.Time.now()
             self.state.header.frame_id = 'odom'
             self.pub.publish(self.state)
+        self.goal_rate.tick()
 
     def set_state(self, **fields):
         with self.lock:
