@@ -28,6 +28,7 @@
     negative_annuli: 0
     fill_from_previous_scan: false
     obstacle_memory: {max_age: 0.0}
+    swept_arc: {enabled: false}
   </rosparam>
   <param name="scan_assembler/no_return/min_pixels" value="1000000000"/>
 </launch>

@@ -36,6 +36,12 @@ reactive_navigator:
                                 #     swept corridor (footprint half width + padding) they touch
   close_turn: 0.35              # [rad] with an obstacle point within the footprint's turning circle
                                 #     (circumradius + padding) only lines this close to the heading
+  swept_arc:                    # the arc steering drives until the next map (README, "Swept arc")
+    enabled: true               # [-] false: the straight corridor alone
+    horizon: 1.5                # [s] sim time the arc is followed (longest gap between two maps:
+                                #     t_s - 2 t_d = 1.4 s)
+    step: 0.1                   # [s] the footprint (+ footprint_padding) is checked every step
+    steering: steering_node     # node whose v_sp, g and slow_turns give the arc
   lines_per_sector: 16          # [-] candidate lines per sector (1 = the paper's centre lines)
   step_height: 0.2              # [m] (live) a nontraversable point this high above its cell's ground
                                 #     is an obstacle point (misclassified flat ground is not)

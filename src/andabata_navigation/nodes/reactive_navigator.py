@@ -30,6 +30,7 @@ from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_r
 from andabata_navigation.recovery import (REVERSE, TURN, Command, RecoveryChain,
                                           RecoveryParams)
 from andabata_navigation.schedule import MapSchedule
+from andabata_navigation.swept_arc import SweptArc, SweptArcParams
 
 CELL_COLOURS = {PolarTraversabilityMap.EMPTY: (1.0, 1.0, 1.0, 0.15),
                 PolarTraversabilityMap.TRAVERSABLE: (0.1, 0.8, 0.1, 0.6),
@@ -60,6 +61,7 @@ class ReactiveNavigator:
             float(gp('step_height')), float(gp('clearance_reach')))
         self.lines_per_sector = int(gp('lines_per_sector'))
         self.close_turn = float(gp('close_turn'))
+        self.arc, self.v_sp = self.arc_params(gp('swept_arc'))
         self.chooser = self.make_chooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
                                          gp('footprint_padding'), gp('clearance_reach'),
                                          gp('negative_annuli'), gp('negative_blocked_annuli'),
@@ -89,14 +91,31 @@ class ReactiveNavigator:
                          buff_size=2 ** 24)
         self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer)
 
+    @staticmethod
+    def arc_params(cfg):
+        """(SweptArc arguments or None when disabled, steering's v_sp [m/s]) from
+        ~swept_arc and steering's own parameters (v_sp, g, slow_turns: one fact in one place)."""
+        if not cfg['enabled']:
+            return None, 0.0
+        steering = str(cfg['steering']).rstrip('/') + '/'
+        args = (float(rospy.get_param('robot/y_icr')), float(rospy.get_param('robot/v_max')),
+                float(cfg['horizon']), float(cfg['step']), float(rospy.get_param(steering + 'g')),
+                bool(rospy.get_param(steering + 'slow_turns')))
+        return args, float(rospy.get_param(steering + 'v_sp'))
+
     def make_chooser(self, k1, k2, k3, k4, padding, reach, negative_annuli,
                      negative_blocked_annuli, drop_height):
         if not padding >= 0.0:
             raise ValueError('footprint_padding must be >= 0 m, got %r' % (padding,))
+        arc = None
+        if self.arc is not None:
+            y_icr, v_max, horizon, step, g, slow_turns = self.arc[0]
+            arc = SweptArc(self.footprint, y_icr, v_max,
+                           SweptArcParams(horizon, step, padding, g, slow_turns))
         return DirectionChooser(k1, k2, k3, k4, half_width(self.footprint) + padding, reach,
                                 self.lines_per_sector, negative_annuli,
                                 negative_blocked_annuli, drop_height, self.builder.radii,
-                                circumradius(self.footprint) + padding, self.close_turn)
+                                circumradius(self.footprint) + padding, self.close_turn, arc)
 
     def on_reconfigure(self, config, _level):
         with self.lock:
@@ -182,8 +201,10 @@ class ReactiveNavigator:
                                          grid.obstacles)
             valid, mode, direction, step = False, MotionDirection.DRIVE, choice.direction, ''
         else:
+            speed = self.goal.speed if self.goal.speed > 0.0 else self.v_sp
             choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.ground,
-                                         grid.obstacles, cmd.goal_weight, cmd.exclude_side)
+                                         grid.obstacles, cmd.goal_weight, cmd.exclude_side,
+                                         speed)
             cmd = self.recovery.update(now.to_sec(), pos.x, pos.y, heading, goal,
                                        self.goal.distance, self.goal.waypoint_index,
                                        choice.valid, choice.direction,
@@ -191,7 +212,8 @@ class ReactiveNavigator:
             if cmd.goal_weight != self.command.goal_weight or \
                     cmd.exclude_side != self.command.exclude_side:
                 choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.ground,
-                                             grid.obstacles, cmd.goal_weight, cmd.exclude_side)
+                                             grid.obstacles, cmd.goal_weight, cmd.exclude_side,
+                                             speed)
             if cmd.step != self.command.step or cmd.unreachable != self.command.unreachable:
                 why = [h[1] for h in self.recovery.history[-3:] if h[1] != 'step']
                 (rospy.logwarn if cmd.step or cmd.unreachable else rospy.loginfo)(

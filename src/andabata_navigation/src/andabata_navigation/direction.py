@@ -166,12 +166,13 @@ class DirectionChooser:
     def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, half_width=0.0, reach=0.0,
                  lines_per_sector=1, negative_annuli=0, negative_blocked_annuli=0,
                  drop_height=float('inf'), radii=None, turn_radius=0.0,
-                 close_turn=math.pi / 4):
+                 close_turn=math.pi / 4, arc=None):
         """half_width: footprint half width + padding [m]; reach: how far ahead obstacle
         points block a line [m] (0 = no footprint rule); radii: the map's radii [m] (for
         drops); turn_radius: footprint circumradius + padding [m]: with an obstacle point that
         close, turning in place would swing a corner into it, so only lines within close_turn
-        [rad] of the heading stay admissible."""
+        [rad] of the heading stay admissible; arc: a swept_arc.SweptArc, or None: the best
+        lines are checked along the arc steering drives until the next map."""
         if k3 <= 0.0 or k4 < 0.0 or k1 < 0.0 or k2 < 0.0:
             raise ValueError('gains must satisfy k1, k2, k4 >= 0 and k3 > 0 (got %r, %r, %r, %r)'
                              % (k1, k2, k3, k4))
@@ -190,6 +191,7 @@ class DirectionChooser:
             raise ValueError('turn_radius must be >= 0 m and close_turn in (0, pi] rad, got '
                              '%r, %r' % (turn_radius, close_turn))
         self.turn_radius, self.close_turn = float(turn_radius), float(close_turn)
+        self.arc = arc
         self.radii = None if radii is None else np.asarray(radii, dtype=float)
         self.half_width, self.reach = float(half_width), float(reach)
         self.lines_per_sector = int(lines_per_sector)
@@ -204,8 +206,22 @@ class DirectionChooser:
         return bool(self.turn_radius > 0.0 and pts.size and
                     np.min(pts[:, 0] ** 2 + pts[:, 1] ** 2) < self.turn_radius ** 2)
 
+    def check_arcs(self, j_lines, lines, obstacles, heading, speed, batch=16):
+        """Sets J to inf, in place, for lines whose swept arc hits an obstacle point, best J
+        first in batches, until the best remaining line is clear: usually one batch."""
+        order = np.argsort(j_lines)
+        for first in range(0, order.size, batch):
+            cand = order[first:first + batch]
+            cand = cand[np.isfinite(j_lines[cand])]
+            if cand.size == 0:
+                return
+            hit = self.arc.hits(obstacles, heading, lines[cand], speed)
+            j_lines[cand[hit]] = np.inf
+            if not hit.all():
+                return
+
     def choose(self, labels, goal, heading, previous, heights=None, obstacles=None,
-               goal_weight=1.0, exclude_side=0):
+               goal_weight=1.0, exclude_side=0, speed=0.0):
         """Direction on a map of cell labels (num_sectors, num_annuli); angles in rad.
 
         heights: optional mean height of each cell's ground (traversable points) [m] for the
@@ -214,7 +230,8 @@ class DirectionChooser:
         optional (N, 2) obstacle points relative to the centre [m] (PolarMap.obstacles);
         goal_weight: factor on |Delta| in G (< 1 widens it: the recovery chain lets the
         robot stray farther from the goal direction); exclude_side: +1 blocks the lines left
-        of the goal direction (ccw), -1 those right of it, 0 none (recovery: the other side)."""
+        of the goal direction (ccw), -1 those right of it, 0 none (recovery: the other side);
+        speed: the robot's speed setpoint [m/s] for the swept arc."""
         labels = np.asarray(labels)
         for name, value in (('goal', goal), ('heading', heading), ('previous', previous)):
             if not np.isfinite(value):
@@ -237,6 +254,9 @@ class DirectionChooser:
         if exclude_side:
             blocked_l = blocked_l | (np.sign(wrap_angle(lines - goal)) == np.sign(exclude_side))
         j_lines = np.where(blocked_l, np.inf, g_lines / np.repeat(t, k))
+        if self.arc is not None and self.reach > 0.0:
+            self.check_arcs(j_lines, lines, pts, heading, speed)
+            blocked_l = np.isinf(j_lines)
         per = j_lines.reshape(num_sectors, k)
         best_in = per.argmin(axis=1)
         j = per[np.arange(num_sectors), best_in]
