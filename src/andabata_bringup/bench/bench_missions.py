@@ -5,8 +5,10 @@
     BENCH_MISSIONS=N make bench          # N missions of each kind (default 20)
 
 Seeds (README "Seeds"): navigation was tuned on seeds 1-99, perception trains and validates on
-100-249; this bench uses only test seeds from 301 on, which nothing was tuned on (seed 300 was
-looked at while tuning: README). For each kind (natural, clutter) it takes seeds 301, 302, ... until --missions worlds were generated (a
+100-249; this bench uses only test seeds from --first-seed (301) on, which nothing was tuned on
+(seed 300 was looked at while tuning: README; a later bench starts past the seeds an earlier
+one has shown). For each kind (natural, clutter) it takes seeds --first-seed, --first-seed + 1,
+... until --missions worlds were generated (a
 clutter seed the generator refuses as impassable, exit 2, is skipped and counted). Natural: a
 one-waypoint mission `--distance` metres from the world's start in the first free direction;
 clutter: the world's own goal, 10-20 m away through its corridor. run_mission runs each in
@@ -14,7 +16,8 @@ synchronous mode as fast as the machine allows. Writes one flat JSON object:
 missions.success_rate (natural), missions.clutter_success_rate, missions.collisions (total of
 both), missions.clutter_collisions, missions.path_length_ratio (mean travelled / straight line
 over successful natural missions), missions.runs, missions.clutter_runs,
-missions.clutter_refused, missions.scenarios_passed / missions.scenarios_total (the paper's
+missions.clutter_refused, missions.first_seed / missions.clutter_first_seed (the first test
+seed of each kind), missions.scenarios_passed / missions.scenarios_total (the paper's
 failures as test worlds: canopy, low bough, goal behind tall grass, puddle; reached without
 contact; puddle_mission.test also checks that the robot kept off the water),
 and sim.rtf_closed_loop (median real-time factor of all runs).
@@ -79,7 +82,7 @@ def mission_for(kind, world_file, distance):
 def run_kind(kind, count, args, work):
     """Runs `count` missions of one kind; returns (metrics list, refused seeds)."""
     runs, refused = [], []
-    seed = FIRST_TEST_SEED
+    seed = args.first_seed
     while len(runs) < count and seed <= LAST_TEST_SEED:
         world_file = os.path.join(work, '%s_%d.yaml' % (kind, seed))
         gen = run(['rosrun', 'andabata_bullet_sim', 'generate_world', '--kind', kind, '--seed',
@@ -163,6 +166,9 @@ def main(argv=None):
                         default=int(os.environ.get('BENCH_MISSIONS', '20')),
                         help='missions of each kind (default: $BENCH_MISSIONS or 20)')
     parser.add_argument('--kinds', default='natural,clutter', help='comma-separated kinds')
+    parser.add_argument('--first-seed', type=int, default=FIRST_TEST_SEED,
+                        help='first test seed of each kind (default %d; %d-%d are '
+                        'test seeds)' % (FIRST_TEST_SEED, FIRST_TEST_SEED, LAST_TEST_SEED))
     parser.add_argument('--distance', type=float, default=20.0,
                         help='goal distance in natural worlds [m]')
     parser.add_argument('--work', default=None, help='folder for worlds and reports')
@@ -171,6 +177,9 @@ def main(argv=None):
     parser.add_argument('--reuse', action='store_true',
                         help='redraw the reports already in --work instead of running again')
     args = parser.parse_args(argv)
+    if not FIRST_TEST_SEED <= args.first_seed <= LAST_TEST_SEED:
+        parser.error('--first-seed must be a test seed, %d-%d, got %d'
+                     % (FIRST_TEST_SEED, LAST_TEST_SEED, args.first_seed))
     work = args.work or tempfile.mkdtemp(prefix='bench_missions_')
     os.makedirs(work, exist_ok=True)
     result, rtfs = {}, []
@@ -187,7 +196,7 @@ def main(argv=None):
                 float(np.mean([m['path_length_ratio'] for m in ok])) if ok else None)
         else:
             result[prefix + 'refused'] = len(refused)
-        result[prefix + 'first_seed'] = FIRST_TEST_SEED
+        result[prefix + 'first_seed'] = args.first_seed
         print('bench_missions: %s: %d/%d reached; failed seeds: %s; refused: %s'
               % (kind, len(ok), len(runs), ' '.join(str(m['seed']) for m in runs
                                                    if not m['success']) or 'none',
