@@ -3,8 +3,9 @@
   .venv/bin/python3 src/andabata_navigation/bench/bench_navigation.py --out FILE
 
 Writes one flat JSON object: navigation.map_ms (cells and obstacle points),
-navigation.direction_ms (footprint rule over 512 lines, J = G / T; medians, vectorised core)
-and, measured in the same run, navigation.baseline_map_ms and
+navigation.direction_ms (footprint rule over 512 lines with the turning circle and the swept
+arc as reactive_navigator configures them, J = G / T; medians, vectorised core), beside it
+navigation.direction_straight_ms (the same without the swept arc) and, measured in the same run, navigation.baseline_map_ms and
 navigation.baseline_direction_ms (straightforward per-point / per-cell Python loops);
 navigation.parse_ms is the PointCloud2 -> numpy conversion the node does first.
 """
@@ -31,8 +32,10 @@ from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE,  # noqa: E4
                                         CELL_NONTRAVERSABLE, CELL_TRAVERSABLE,
                                         POINT_INDEFINITE, POINT_NONTRAVERSABLE,
                                         POINT_TRAVERSABLE)
-from andabata_navigation.footprint import footprint_from_urdf, half_width  # noqa: E402
+from andabata_navigation.footprint import (circumradius, footprint_from_urdf,  # noqa: E402
+                                           half_width)
 from andabata_navigation.polar_map import PolarMapBuilder, paper_radii  # noqa: E402
+from andabata_navigation.swept_arc import SweptArc, SweptArcParams  # noqa: E402
 
 
 def scan(n=32000, seed=1):
@@ -55,6 +58,12 @@ def scan(n=32000, seed=1):
     pts[wall, 1] = rng.uniform(-3.0, 1.0, wall.size)
     pts[wall, 2] = rng.uniform(0.0, 1.5, wall.size)
     labels[wall] = POINT_NONTRAVERSABLE
+    # a post 0.8 m to the right front of the robot (heading 0.8 rad): within the swept arc's reach
+    post = rng.choice(n, 60, replace=False)
+    pts[post, :2] = (np.array([0.3 + 0.8 * math.cos(0.3), -0.2 + 0.8 * math.sin(0.3)])
+                     + rng.normal(0.0, 0.03, (post.size, 2)))
+    pts[post, 2] = rng.uniform(0.0, 1.0, post.size)
+    labels[post] = POINT_NONTRAVERSABLE
     labels[rng.uniform(size=n) < 0.12] = POINT_NONTRAVERSABLE
     pts[rng.choice(n, 100, replace=False)] = np.nan
     return pts + np.array([2.0, -1.0, 0.0]), labels.astype(np.uint32)
@@ -138,16 +147,25 @@ def main():
     parser.add_argument('--repeats', type=int, default=200)
     args = parser.parse_args()
     with open(os.path.join(HERE, '..', 'config', 'navigation.yaml')) as f:
-        c = yaml.safe_load(f)['reactive_navigator']
+        config = yaml.safe_load(f)
+    with open(os.path.join(HERE, '..', '..', 'andabata_bringup', 'config', 'robot.yaml')) as f:
+        robot = yaml.safe_load(f)['robot']
+    c, s = config['reactive_navigator'], config['steering_node']
     radii = paper_radii(c['tau'], c['num_radii'], c['max_radius'])
     builder = PolarMapBuilder(radii, c['num_sectors'], c['nontraversable_fraction'],
                               c['traversable_fraction'], c['overhang_height'],
                               c['step_height'], c['clearance_reach'])
     with open(os.path.join(HERE, '..', '..', 'andabata_bringup', 'urdf', 'andabata.urdf')) as f:
-        width = half_width(footprint_from_urdf(f.read())) + c['footprint_padding']
-    chooser = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], width, c['clearance_reach'],
-                               c['lines_per_sector'], c['negative_annuli'],
-                               c['negative_blocked_annuli'], c['drop_height'], radii)
+        footprint = footprint_from_urdf(f.read())
+    pad = c['footprint_padding']
+    arc = SweptArc(footprint, robot['y_icr'], robot['v_max'],
+                   SweptArcParams(c['swept_arc']['horizon'], c['swept_arc']['step'], pad,
+                                  s['g'], s['slow_turns'], c['swept_arc']['resolution']))
+    choosers = [DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], half_width(footprint) + pad,
+                                 c['clearance_reach'], c['lines_per_sector'],
+                                 c['negative_annuli'], c['negative_blocked_annuli'],
+                                 c['drop_height'], radii, circumradius(footprint) + pad,
+                                 c['close_turn'], a) for a in (arc, None)]
     pts, labels = scan()
     center = (2.3, -0.8, 0.0)
     grid = builder.build(pts, labels, center)
@@ -160,7 +178,10 @@ def main():
     args_dir = (goal, heading, prev, c['k1'], c['k2'], c['k3'], c['k4'])
     result = {
         'navigation.map_ms': median_ms(lambda: builder.build(pts, labels, center), args.repeats),
-        'navigation.direction_ms': median_ms(lambda: chooser.choose(
+        'navigation.direction_ms': median_ms(lambda: choosers[0].choose(
+            grid.labels, goal, heading, prev, grid.ground, grid.obstacles, speed=s['v_sp']),
+            args.repeats),
+        'navigation.direction_straight_ms': median_ms(lambda: choosers[1].choose(
             grid.labels, goal, heading, prev, grid.ground, grid.obstacles), args.repeats),
         'navigation.baseline_map_ms': median_ms(
             lambda: baseline_map(pts, labels, center[:2], radii.tolist(), c['num_sectors']),

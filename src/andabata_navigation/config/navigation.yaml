@@ -41,6 +41,7 @@ reactive_navigator:
     horizon: 1.5                # [s] sim time the arc is followed (longest gap between two maps:
                                 #     t_s - 2 t_d = 1.4 s)
     step: 0.1                   # [s] the footprint (+ footprint_padding) is checked every step
+    resolution: 0.01            # [rad] arcs are tabulated for heading errors this far apart
     steering: steering_node     # node whose v_sp, g and slow_turns give the arc
   lines_per_sector: 16          # [-] candidate lines per sector (1 = the paper's centre lines)
   step_height: 0.2              # [m] (live) a nontraversable point this high above its cell's ground

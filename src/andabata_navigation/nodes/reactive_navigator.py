@@ -100,7 +100,7 @@ class ReactiveNavigator:
         steering = str(cfg['steering']).rstrip('/') + '/'
         args = (float(rospy.get_param('robot/y_icr')), float(rospy.get_param('robot/v_max')),
                 float(cfg['horizon']), float(cfg['step']), float(rospy.get_param(steering + 'g')),
-                bool(rospy.get_param(steering + 'slow_turns')))
+                bool(rospy.get_param(steering + 'slow_turns')), float(cfg['resolution']))
         return args, float(rospy.get_param(steering + 'v_sp'))
 
     def make_chooser(self, k1, k2, k3, k4, padding, reach, negative_annuli,
@@ -109,9 +109,9 @@ class ReactiveNavigator:
             raise ValueError('footprint_padding must be >= 0 m, got %r' % (padding,))
         arc = None
         if self.arc is not None:
-            y_icr, v_max, horizon, step, g, slow_turns = self.arc[0]
+            y_icr, v_max, horizon, step, g, slow_turns, resolution = self.arc
             arc = SweptArc(self.footprint, y_icr, v_max,
-                           SweptArcParams(horizon, step, padding, g, slow_turns))
+                           SweptArcParams(horizon, step, padding, g, slow_turns, resolution))
         return DirectionChooser(k1, k2, k3, k4, half_width(self.footprint) + padding, reach,
                                 self.lines_per_sector, negative_annuli,
                                 negative_blocked_annuli, drop_height, self.builder.radii,

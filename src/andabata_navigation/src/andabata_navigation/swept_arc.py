@@ -11,6 +11,8 @@ current pose and reports a direction as hit when an obstacle point comes inside 
 (its bounding rectangle, grown by `padding`) at any step. A point already inside the padded
 footprint at the start is checked against the bare footprint only: the robot may move on past
 something in its padding, as long as the motion does not bring it into contact.
+The arcs depend only on the heading error and the speed: they are integrated once per speed
+for heading errors `resolution` apart and looked up, so a check costs one footprint test.
 """
 from dataclasses import dataclass
 
@@ -26,14 +28,16 @@ class SweptArcParams:
     padding: float = 0.05   # [m] added to the footprint rectangle on every side
     g: float = 1.0          # [1/s] steering's heading gain
     slow_turns: bool = True  # steering's v = v_sp max(0, cos delta)
+    resolution: float = 0.01  # [rad] arcs are tabulated for heading errors this far apart
 
     def __post_init__(self):
         if not (self.horizon > 0.0 and 0.0 < self.step <= self.horizon):
             raise ValueError('swept arc: horizon must be > 0 s and step in (0, horizon], got '
                              '%r, %r' % (self.horizon, self.step))
-        if not (self.padding >= 0.0 and self.g > 0.0):
-            raise ValueError('swept arc: padding must be >= 0 m and g > 0 1/s, got %r, %r'
-                             % (self.padding, self.g))
+        if not (self.padding >= 0.0 and self.g > 0.0 and 0.0 < self.resolution <= 0.1):
+            raise ValueError('swept arc: padding must be >= 0 m, g > 0 1/s and resolution in '
+                             '(0, 0.1] rad, got %r, %r, %r'
+                             % (self.padding, self.g, self.resolution))
 
 
 class SweptArc:
@@ -49,6 +53,9 @@ class SweptArc:
         self.steps = int(np.ceil(self.params.horizon / self.params.step - 1e-9))
         # Points farther than this from the start cannot be reached within the horizon.
         self.circumradius = float(np.hypot(*poly.T).max()) + self.params.padding
+        half = int(np.ceil(np.pi / self.params.resolution))
+        self.table_deltas = np.linspace(-np.pi, np.pi, 2 * half + 1)
+        self.tables = {}   # speed [m/s] -> poses() of table_deltas
 
     def poses(self, deltas, speed):
         """(K, steps, 3) poses (x, y, yaw change) [m, m, rad] after each step, relative to the
@@ -67,8 +74,19 @@ class SweptArc:
             y = y + v * np.sin(mid) * p.step
             yaw = yaw + omega * p.step
             delta = delta - omega * p.step
-            out[:, k] = np.stack([x, y, yaw], axis=-1)
+            out[..., k, 0], out[..., k, 1], out[..., k, 2] = x, y, yaw
         return out
+
+    def lookup(self, deltas, speed):
+        """poses() of the tabulated heading errors nearest to deltas (wrapped) [rad]."""
+        table = self.tables.get(speed)
+        if table is None:
+            if len(self.tables) > 8:   # mission speeds change rarely: keep a few
+                self.tables.clear()
+            table = self.tables[speed] = self.poses(self.table_deltas, speed)
+        step = self.table_deltas[1] - self.table_deltas[0]
+        wrapped = (np.asarray(deltas, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
+        return table[np.rint((wrapped + np.pi) / step).astype(np.int64)]
 
     def inside(self, local, margin):
         """Whether points (..., 2) in base_link lie in the footprint rectangle grown by margin
@@ -89,8 +107,7 @@ class SweptArc:
         c, s = np.cos(heading), np.sin(heading)
         start = np.column_stack([c * pts[:, 0] + s * pts[:, 1], -s * pts[:, 0] + c * pts[:, 1]])
         margin = np.where(self.inside(start, self.params.padding), 0.0, self.params.padding)
-        deltas = (directions - heading + np.pi) % (2.0 * np.pi) - np.pi
-        pose = self.poses(deltas, speed)[:, :, None, :]   # (K, steps, 1, 3)
+        pose = self.lookup(directions - heading, float(speed))[:, :, None, :]  # (K, steps, 1, 3)
         dx, dy = start[:, 0] - pose[..., 0], start[:, 1] - pose[..., 1]
         cy, sy = np.cos(pose[..., 2]), np.sin(pose[..., 2])
         local = np.stack([cy * dx + sy * dy, -sy * dx + cy * dy], axis=-1)

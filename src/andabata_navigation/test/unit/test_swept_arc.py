@@ -28,7 +28,7 @@ def arc(footprint, robot, nav_config):
     a = c['swept_arc']
     return SweptArc(footprint, robot['y_icr'], robot['v_max'],
                     SweptArcParams(a['horizon'], a['step'], c['footprint_padding'], s['g'],
-                                   s['slow_turns']))
+                                   s['slow_turns'], a['resolution']))
 
 
 def chooser(nav_config, footprint, arc=None):
@@ -44,6 +44,13 @@ def test_straight_ahead_is_a_straight_line(arc):
     p = arc.poses([0.0], V)
     assert p.shape == (1, arc.steps, 3)
     assert p[0, -1] == pytest.approx([V * arc.params.horizon, 0.0, 0.0])
+
+
+def test_tabulated_arcs_match_the_integrated_ones(arc):
+    deltas = np.array([-3.1, -1.234, -0.2, 0.0, 0.777, 1.5, 3.14, 2 * math.pi + 0.5])
+    exact = arc.poses((deltas + math.pi) % (2 * math.pi) - math.pi, V)
+    assert np.allclose(arc.lookup(deltas, V), exact, atol=0.01)
+    assert arc.lookup([0.5], 0.2)[0, -1, 0] < arc.lookup([0.5], V)[0, -1, 0]   # per speed
 
 
 def test_arc_follows_steerings_control_law(arc, robot, nav_config):
@@ -126,7 +133,7 @@ def test_every_arc_hit_gives_no_valid_direction(nav_config, footprint, arc):
 
 @pytest.mark.parametrize('kw, words', [
     (dict(horizon=0.0), 'horizon'), (dict(step=2.0), 'step'),
-    (dict(padding=-0.1), 'padding'), (dict(g=0.0), 'g'),
+    (dict(padding=-0.1), 'padding'), (dict(g=0.0), 'g'), (dict(resolution=0.0), 'resolution'),
 ])
 def test_bad_parameters_raise(kw, words):
     with pytest.raises(ValueError, match=words):
