@@ -141,6 +141,19 @@ def median_ms(fn, repeats):
     return statistics.median(times)
 
 
+def alternating_median_ms(fns, repeats):
+    """Medians of fns called in turn: on a loaded host, both see the same load."""
+    for fn in fns:
+        fn()  # warm-up
+    times = [[] for _ in fns]
+    for _ in range(repeats):
+        for fn, t in zip(fns, times):
+            t0 = time.perf_counter()
+            fn()
+            t.append((time.perf_counter() - t0) * 1e3)
+    return [statistics.median(t) for t in times]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--out', required=True, help='JSON file to write')
@@ -178,11 +191,6 @@ def main():
     args_dir = (goal, heading, prev, c['k1'], c['k2'], c['k3'], c['k4'])
     result = {
         'navigation.map_ms': median_ms(lambda: builder.build(pts, labels, center), args.repeats),
-        'navigation.direction_ms': median_ms(lambda: choosers[0].choose(
-            grid.labels, goal, heading, prev, grid.ground, grid.obstacles, speed=s['v_sp']),
-            args.repeats),
-        'navigation.direction_straight_ms': median_ms(lambda: choosers[1].choose(
-            grid.labels, goal, heading, prev, grid.ground, grid.obstacles), args.repeats),
         'navigation.baseline_map_ms': median_ms(
             lambda: baseline_map(pts, labels, center[:2], radii.tolist(), c['num_sectors']),
             max(5, args.repeats // 20)),
@@ -192,6 +200,11 @@ def main():
         'navigation.scan_points': int(len(pts)),
         'navigation.obstacle_points': int(len(grid.obstacles)),
     }
+    result['navigation.direction_ms'], result['navigation.direction_straight_ms'] = \
+        alternating_median_ms([lambda ch=ch: ch.choose(grid.labels, goal, heading, prev,
+                                                       grid.ground, grid.obstacles,
+                                                       speed=s['v_sp']) for ch in choosers],
+                              args.repeats)
     result['navigation.map_direction_ms'] = (result['navigation.map_ms']
                                              + result['navigation.direction_ms'])
     result['navigation.map_speedup'] = (result['navigation.baseline_map_ms']

@@ -59,8 +59,8 @@ reactive_navigator:
                                 #     scan's points (angular gaps of a scan while turning)
   obstacle_memory:              # obstacle points of earlier scans near the robot (README,
                                 #     "Obstacle memory"): the blind wedge below the scanner
-    max_age: 0.0                # [s] sim time; scans older than this are forgotten; 0 = off (off
-                                #     for now: README, "With the obstacle memory"; 10 s as measured)
+    max_age: 0.0                # [s] sim time; scans older than this are forgotten; 0 = off (off:
+                                #     README, "With the swept arc"; 10 s as measured before)
     radius: 1.2                 # [m] remembered points this close to the robot still block
     resolution: 0.05            # [m] one remembered point per square this wide per scan
   recovery:                     # instead of standing still (README, "Recovery"); sim time

@@ -206,7 +206,7 @@ class DirectionChooser:
         return bool(self.turn_radius > 0.0 and pts.size and
                     np.min(pts[:, 0] ** 2 + pts[:, 1] ** 2) < self.turn_radius ** 2)
 
-    def check_arcs(self, j_lines, lines, obstacles, heading, speed, batch=16):
+    def check_arcs(self, j_lines, lines, obstacles, heading, speed, batch=8):
         """Sets J to inf, in place, for lines whose swept arc hits an obstacle point, best J
         first in batches, until the best remaining line is clear: usually one batch."""
         order = np.argsort(j_lines)
