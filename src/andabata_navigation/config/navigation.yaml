@@ -43,6 +43,13 @@ reactive_navigator:
                                 #     swept corridor (footprint half width + padding) they touch
   close_turn: 0.35              # [rad] with an obstacle point within the footprint's turning circle
                                 #     (circumradius + padding) only lines this close to the heading
+  swept_arc:                    # the arc steering drives until the next map (README, "Swept arc")
+    enabled: true               # [-] false: the straight corridor alone
+    horizon: 1.5                # [s] sim time the arc is followed (longest gap between two maps:
+                                #     t_s - 2 t_d = 1.4 s)
+    step: 0.1                   # [s] the footprint (+ footprint_padding) is checked every step
+    resolution: 0.01            # [rad] arcs are tabulated for heading errors this far apart
+    steering: steering_node     # node whose v_sp, g and slow_turns give the arc
   lines_per_sector: 16          # [-] candidate lines per sector (1 = the paper's centre lines)
   step_height: 0.2              # [m] (live) a nontraversable point this high above its cell's ground
                                 #     is an obstacle point (misclassified flat ground is not)
@@ -59,8 +66,8 @@ reactive_navigator:
                                 #     scan's points (angular gaps of a scan while turning)
   obstacle_memory:              # obstacle points of earlier scans near the robot (README,
                                 #     "Obstacle memory"): the blind wedge below the scanner
-    max_age: 0.0                # [s] sim time; scans older than this are forgotten; 0 = off (off
-                                #     for now: README, "With the obstacle memory"; 10 s as measured)
+    max_age: 0.0                # [s] sim time; scans older than this are forgotten; 0 = off (off:
+                                #     README, "With the swept arc"; 10 s as measured before)
     radius: 1.2                 # [m] remembered points this close to the robot still block
     resolution: 0.05            # [m] one remembered point per square this wide per scan
   recovery:                     # instead of standing still (README, "Recovery"); sim time
