@@ -20,6 +20,10 @@
   <arg name="attitude_tau_roll_pitch" default=""/>
   <arg name="attitude_tau_yaw" default=""/>
   <arg name="model" default=""/>
+  <!-- validation only: also record the compared clouds (levelled, every candidate feature, true
+       labels) to this npz, in the format of the training recordings, so that thresholds and
+       features can be chosen offline on the clouds of the closed loop; empty = no recording -->
+  <arg name="recording" default=""/>
 
   <include file="$(find andabata_bringup)/launch/mission.launch">
     <arg name="world" value="$(arg world)"/>
@@ -36,9 +40,20 @@
   <param if="$(eval attitude_tau_yaw != '')" name="odometry_node/attitude_tau_yaw"
          value="$(arg attitude_tau_yaw)"/>
   <param if="$(eval model != '')" name="traversability_classifier/model" value="$(arg model)"/>
+  <group if="$(eval recording != '')">
+    <!-- after mission.launch's perception.yaml: the classifier reads its features by name -->
+    <rosparam file="$(find andabata_perception)/config/all_features.yaml" command="load"/>
+    <!-- it ends the run once its file is written (label_recorder, done one cloud earlier or
+         at the same time, would cut the writing short) -->
+    <node pkg="andabata_perception" type="training_recorder_node.py" name="training_recorder"
+          output="screen" required="true">
+      <param name="output" value="$(arg recording)"/>
+      <param name="clouds" value="$(arg clouds)"/>
+    </node>
+  </group>
   <rosparam command="load" file="$(find andabata_perception)/config/evaluation.yaml"/>
   <node pkg="andabata_perception" type="label_recorder_node.py" name="label_recorder"
-        output="screen" required="true">
+        output="screen" required="$(eval recording == '')">
     <param name="output" value="$(arg output)"/>
     <param name="clouds" value="$(arg clouds)"/>
   </node>

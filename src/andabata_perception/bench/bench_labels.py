@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Benchmark: the classifier's labels on the clouds the running stack makes, in test worlds.
 
-    .venv/bin/python3 src/andabata_perception/bench/bench_labels.py --out FILE [--seeds 300-302]
-        [--clouds 20] [--work DIR] [--reuse] [--launch-arg name:=value ...]
+    .venv/bin/python3 src/andabata_perception/bench/bench_labels.py --out FILE
+        [--seeds 303-305] [--clouds 20] [--work DIR] [--reuse] [--record DIR] [--launch-arg name:=value ...]
 
 For each test seed N (never used for training or validation: models/metrics.json):
 `generate_world --seed N`, a one-waypoint mission 30 m away in a free direction (as
@@ -15,7 +15,9 @@ the first. Writes one flat JSON object:
   perception.runtime_missed_near  obstacle points within 4 m labelled traversable (goal <= 0.05)
   perception.runtime_false_red_<lo>_<hi>m, perception.runtime_missed_<lo>_<hi>m  every band
   perception.runtime_clouds       3D scans compared in all
-and prints the per-band table (the perception README's form).
+and prints the per-band table (the perception README's form). --record DIR also writes the
+compared clouds of seed N to DIR/seed_N.npz (train_model.py's recording format, every candidate
+feature): closed-loop clouds for choices on the validation seeds (train_model.py --closed-loop).
 """
 import argparse
 import json
@@ -50,7 +52,7 @@ def executable(package, name):
     return found[0]
 
 
-def record_world(seed, work, clouds, reuse, launch_args):
+def record_world(seed, work, clouds, reuse, launch_args, record=None):
     """Runs the stack in the world of `seed`; returns its LabelTally (None: nothing recorded)."""
     bringup = rospkg.RosPack().get_path('andabata_bringup')
     sys.path.insert(0, os.path.join(bringup, 'bench'))
@@ -75,6 +77,9 @@ def record_world(seed, work, clouds, reuse, launch_args):
         f.write('waypoints:\n  - {east: %.2f, north: %.2f}\n' % tuple(goal))
     if os.path.exists(labels):
         os.remove(labels)
+    if record:
+        os.makedirs(record, exist_ok=True)
+        launch_args = list(launch_args) + ['recording:=%s' % os.path.join(record, 'seed_%d.npz' % seed)]
     res = run([executable('andabata_bringup', 'run_mission'), '--no-progress', '--world', world_file,
                '--mission', mission_file, '--seed', str(seed), '--rtf', '0', '--sync',
                '--keep-going', '--out', os.path.join(work, 'seed_%d' % seed),
@@ -90,10 +95,13 @@ def record_world(seed, work, clouds, reuse, launch_args):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--out', required=True, help='JSON file to write')
-    parser.add_argument('--seeds', default='300-302', help='test seeds (models/metrics.json)')
+    parser.add_argument('--seeds', default='303-305',
+                        help='test seeds (perception README: 303-305 judge the committed model)')
     parser.add_argument('--clouds', type=int, default=20, help='3D scans compared per world')
     parser.add_argument('--work', default=None, help='folder for worlds, reports and counts')
     parser.add_argument('--reuse', action='store_true', help='reuse the counts already in --work')
+    parser.add_argument('--record', default=None,
+                        help='folder: also record the compared clouds of each seed (seed_N.npz)')
     parser.add_argument('--launch-arg', action='append', default=[],
                         help='extra name:=value for label_bench.launch')
     args = parser.parse_args(argv)
@@ -101,7 +109,8 @@ def main(argv=None):
     os.makedirs(work, exist_ok=True)
     total = LabelTally()
     for seed in seed_list(args.seeds):
-        t = record_world(seed, work, args.clouds, args.reuse, args.launch_arg)
+        t = record_world(seed, work, args.clouds, args.reuse, args.launch_arg,
+                         args.record and os.path.abspath(args.record))
         if t is None:
             continue
         print('bench_labels: seed %d: %d clouds, false red %s, missed 0-4 m %s'

@@ -11,11 +11,8 @@
 
   <rosparam file="$(find andabata_perception)/config/perception.yaml" command="load"/>
   <param name="scan_assembler/expect_labels" value="$(arg expect_labels)"/>
-  <rosparam if="$(arg all_features)" param="feature_extractor/features">
-    [scatterness, linearness, surfaceness, normal_verticality, line_verticality, height_range,
-     height_above_min, relative_height, height_above_sensor, context_height_above_min,
-     context_height_range]
-  </rosparam>
+  <rosparam if="$(arg all_features)" file="$(find andabata_perception)/config/all_features.yaml"
+            command="load"/>
 
   <group if="$(arg nodelets)">
     <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">

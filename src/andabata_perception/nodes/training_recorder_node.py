@@ -4,8 +4,10 @@
 points/features (all candidate features, ground-truth label) with the scan centre (TF
 odom -> laser_link at the cloud's stamp), and points/levelled (for the test fixture). After
 ~clouds feature clouds (the first ~skip are ignored: the robot is still settling) it writes
-~output and shuts the launch down (the node is `required`)."""
+~output and shuts the launch down (the node is `required`); shut down earlier (by another
+required node, as in label_bench.launch) it writes the clouds it has."""
 import os
+import threading
 
 import numpy as np
 import rospy
@@ -27,6 +29,9 @@ class TrainingRecorder(object):
         self.levelled = {}
         self.parts = []
         self.seen = 0
+        self.lock = threading.Lock()
+        self.written = False
+        rospy.on_shutdown(self.write)
         rospy.Subscriber('points/levelled', PointCloud2, self.on_levelled, queue_size=4, buff_size=1 << 24)
         rospy.Subscriber('points/features', PointCloud2, self.on_features, queue_size=4, buff_size=1 << 24)
 
@@ -47,7 +52,10 @@ class TrainingRecorder(object):
         centre = np.array([t.transform.translation.x, t.transform.translation.y, t.transform.translation.z])
         lev = self.levelled.pop(cloud.header.stamp, None)
         lev_pts = cloud_to_array(lev, required=['x', 'y', 'z', 'label']) if lev is not None else None
-        self.parts.append((cloud.header.stamp.to_sec(), centre, pts, lev_pts))
+        with self.lock:
+            if self.written:
+                return
+            self.parts.append((cloud.header.stamp.to_sec(), centre, pts, lev_pts))
         self.levelled = {s: c for s, c in self.levelled.items() if s > cloud.header.stamp}
         rospy.loginfo('training_recorder: cloud %d/%d, %d points', len(self.parts), self.wanted, pts.shape[0])
         if len(self.parts) >= self.wanted:
@@ -55,6 +63,12 @@ class TrainingRecorder(object):
             rospy.signal_shutdown('recorded %d clouds' % self.wanted)
 
     def write(self):
+        with self.lock:
+            if not self.written:
+                self.written = True
+                self.write_parts()
+
+    def write_parts(self):
         if not self.parts:
             rospy.logwarn('training_recorder: nothing recorded, %s not written', self.output)
             return
@@ -77,7 +91,9 @@ class TrainingRecorder(object):
                 out['levelled_%d' % i] = np.stack([lev['x'], lev['y'], lev['z']], 1).astype(np.float32)
                 out['levelled_label_%d' % i] = lev['label'].astype(np.uint8)
         os.makedirs(os.path.dirname(os.path.abspath(self.output)), exist_ok=True)
-        np.savez_compressed(self.output, **out)
+        tmp = self.output + '.tmp.npz'  # a complete file or none, also when killed while writing
+        np.savez_compressed(tmp, **out)
+        os.replace(tmp, self.output)
         rospy.loginfo('training_recorder: wrote %s (%d points)', self.output, out['xyz'].shape[0])
 
 
