@@ -42,10 +42,16 @@ FOREST_N_JOBS = 1  # prediction threads, as config/perception.yaml (threads cost
 # missions bench, 1 the demo world); the rostest worlds are hand-written files.
 TRAIN_SEEDS = '100-119'       # fit the forests
 VALIDATION_SEEDS = '200-204'  # feature choice, forest size, nontraversable threshold
-TEST_SEEDS = '300-302'        # reported numbers only (and bench_labels.py's worlds)
+TEST_SEEDS = '300-302'        # reported numbers only (offline accuracy)
+# The runtime bench's worlds (bench_labels.py's default): 300-302 judged the model of the first
+# round of issue 12 and so shaped the second; 303-305 were first run on the second's final model.
+RUNTIME_SEEDS = '303-305'
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.9 MB with 4 features)
-THRESHOLDS = (0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares tried
+THRESHOLDS = (0.8, 0.75, 0.7, 0.65, 0.6, 0.55, 0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares
 MAX_FALSE_RED = 0.02  # worst band within 8 m on the validation seeds: the runtime goal
+# The missed share within 4 m the threshold may leave on the validation seeds: the runtime goal
+# (0.05) less a margin for the spread between worlds (per world 0.005-0.44 on the validation seeds).
+MAX_MISSED = 0.035
 # A feature is added only if it cuts the missed share within 4 m on the validation seeds by this
 # much: the runtime bench's missed share moves by about +-0.01 between runs (README).
 MIN_MISSED_GAIN = 0.01
@@ -120,22 +126,30 @@ def collect(args):
               flush=True)
 
 
-def load(args, which):
+def load(args, which, wandering=True, closed_loop=True):
+    """{seed: recording} of the seeds in `which`: the wandering driver's (--recordings) and/or
+    the closed loop's (--closed-loop) clouds of each seed, joined."""
+    folders = ([args.recordings] if wandering else []) + ([args.closed_loop] if closed_loop and args.closed_loop
+                                                          else [])
     recs = {}
     for seed in seeds(which):
-        path = os.path.join(args.recordings, 'seed_%d.npz' % seed)
-        if os.path.exists(path):
-            recs[seed] = training.load_recording(path)
+        paths = [os.path.join(f, 'seed_%d.npz' % seed) for f in folders]
+        found = [training.load_recording(p) for p in paths if os.path.exists(p)]
+        if found:
+            recs[seed] = training.concat_recordings(found)
         else:
-            print('evaluate: no recording for seed %d (%s)' % (seed, path))
+            print('evaluate: no recording for seed %d (%s)' % (seed, ', '.join(paths)))
     return recs
 
 
 def evaluate(args):
     """Choices on the validation seeds, the model from the training seeds, numbers on the test
     seeds (evaluated once, at the end: nothing is chosen from them)."""
-    train, val, test = (load(args, args.train_seeds), load(args, args.validation_seeds),
-                        load(args, args.test_seeds))
+    # With --closed-loop the choices are made on the validation worlds' closed-loop clouds only
+    # (what the runtime goals measure); the offline test accuracy stays on the wandering clouds.
+    train, val, test = (load(args, args.train_seeds),
+                        load(args, args.validation_seeds, wandering=not args.closed_loop),
+                        load(args, args.test_seeds, closed_loop=False))
     if not train or not val or not test:
         sys.exit('evaluate: need recordings of the training, validation and test seeds in %s (run collect)'
                  % args.recordings)
@@ -181,17 +195,18 @@ def evaluate(args):
                         feature_names=np.array(chosen), seeds=np.array(sorted(train)))
     forest = fit_committed(data_path)
     # The nontraversable threshold, on the validation seeds' clouds per distance band: the
-    # highest missed-obstacle share within 4 m is what drives the robot into things, false red
-    # within 8 m is what blocks free ground; take the threshold with the fewest missed obstacles
-    # whose false red stays within MAX_FALSE_RED.
-    best, threshold_rows = best_threshold(training.band_tallies(va, forest, THRESHOLDS))
+    # missed-obstacle share within 4 m is what drives the robot into things, false red (worst
+    # band within 8 m) is what blocks free ground; take the threshold with the least false red
+    # whose missed share stays within MAX_MISSED.
+    best, threshold_rows = least_false_red(training.band_tallies(va, forest, THRESHOLDS))
     print('threshold on the validation seeds (false red worst band within 8 m, missed 0-4 m):')
     for r in threshold_rows:
         print('  %.2f  %.4f  %.4f' % (r['threshold'], r['false_red_worst_within_8m'], r['missed_0_4m']))
     threshold = best['threshold']
     with open(os.path.join(models, 'threshold.json'), 'w') as f:
-        json.dump({'validation_seeds': sorted(val), 'max_false_red': MAX_FALSE_RED, 'chosen': threshold,
-                   'rows': threshold_rows}, f, indent=1)
+        json.dump({'validation_seeds': sorted(val), 'closed_loop': bool(args.closed_loop), 'max_missed': MAX_MISSED,
+                   'rule': 'least false red (worst band within 8 m) with missed 0-4 m <= max_missed',
+                   'chosen': threshold, 'rows': threshold_rows}, f, indent=1)
     forest = fit_committed(data_path, threshold)
     xte, yte = training.labelled_subset(te, chosen)
     m = training.metrics(yte, forest.predict(xte))
@@ -201,9 +216,12 @@ def evaluate(args):
         'levelling': 'odometry_node (encoders + IMU with its attitude filter, sensor noise on), '
                      'as at runtime; never the ground-truth pose',
         'seeds': {'train': sorted(train), 'validation': sorted(val), 'test': sorted(test),
-                  'note': 'validation chose the features and the forest size; test only reported. '
-                          'Seeds 1-99 are navigation tuning seeds (1-10 bench_missions, the demo world is '
-                          'seed 1); the rostest worlds are hand-written; none of them is trained or '
+                  'runtime_test': seeds(args.runtime_seeds),
+                  'closed_loop_recordings': bool(args.closed_loop),
+                  'note': 'validation chose the features, the forest size and the threshold (on its closed-loop '
+                          'clouds when closed_loop_recordings); test only reported, runtime_test judged by '
+                          'bench_labels.py. Seeds 1-99 are navigation tuning seeds (1-10 bench_missions, the demo '
+                          'world is seed 1); the rostest worlds are hand-written; none of them is trained or '
                           'validated on.'},
         'train_points_committed': int(xtr.shape[0]),
         'train_points_available': int(training.labelled_subset(tr, chosen)[0].shape[0]),
@@ -215,22 +233,35 @@ def evaluate(args):
     if os.path.exists(metrics_path):  # keep the runtime rates of `runtime` until measured anew
         with open(metrics_path) as f:
             old = json.load(f)
-        for key in ('runtime', 'runtime_before'):
-            if key in old:
-                m[key] = old[key]
+        m.update({k: v for k, v in old.items() if k.startswith('runtime')})
     with open(metrics_path, 'w') as f:
         json.dump(m, f, indent=1)
     print('test accuracy %.4f on %d points (seeds %s)' % (m['accuracy'], xte.shape[0], sorted(test)))
     figure(forest, test, chosen, os.path.join(models, 'classified_test.png'))
 
 
-def best_threshold(tallies):
-    """The threshold with the fewest missed obstacles within 4 m whose false red (worst band
-    within 8 m) stays within MAX_FALSE_RED (0.5 if none does), and the rows of every threshold."""
-    rows = [{'threshold': t, 'false_red_worst_within_8m': tallies[t].false_red(8.0),
+def threshold_rows(tallies):
+    return [{'threshold': t, 'false_red_worst_within_8m': tallies[t].false_red(8.0),
              'missed_0_4m': tallies[t].missed(4.0)} for t in THRESHOLDS]
+
+
+def best_threshold(tallies):
+    """Feature selection's rule (`extend`): the threshold with the fewest missed obstacles within
+    4 m whose false red (worst band within 8 m) stays within MAX_FALSE_RED (0.5 if none does),
+    and the rows of every threshold."""
+    rows = threshold_rows(tallies)
     ok = [r for r in rows if r['false_red_worst_within_8m'] <= MAX_FALSE_RED]
-    return (min(ok, key=lambda r: (r['missed_0_4m'], -r['threshold'])) if ok else rows[0]), rows
+    return (min(ok, key=lambda r: (r['missed_0_4m'], -r['threshold'])) if ok else
+            next(r for r in rows if r['threshold'] == 0.5)), rows
+
+
+def least_false_red(tallies):
+    """The final threshold: the least false red (worst band within 8 m) whose missed share within
+    4 m stays within MAX_MISSED (if none does, the fewest missed), and the rows of every threshold."""
+    rows = threshold_rows(tallies)
+    ok = [r for r in rows if r['missed_0_4m'] <= MAX_MISSED]
+    return (min(ok, key=lambda r: (r['false_red_worst_within_8m'], r['threshold'])) if ok else
+            min(rows, key=lambda r: r['missed_0_4m'])), rows
 
 
 def extend(train, val, base, models, steps=2):
@@ -281,7 +312,7 @@ def runtime(args):
     from andabata_perception.label_rates import LabelTally
     work = os.path.abspath(args.work or os.path.join(WS, 'results', 'bench_labels'))
     out = os.path.join(work, 'bench.json')
-    if bench_labels.main(['--out', out, '--work', work, '--seeds', args.test_seeds,
+    if bench_labels.main(['--out', out, '--work', work, '--seeds', args.runtime_seeds,
                           '--clouds', str(args.runtime_clouds)] + (['--reuse'] if args.reuse else [])):
         sys.exit('runtime: bench_labels.py recorded nothing')
     metrics_path = os.path.join(PKG, 'models', 'metrics.json')
@@ -289,12 +320,12 @@ def runtime(args):
         m = json.load(f)
 
     def entry(tally, note):
-        return {'note': note, 'seeds': seeds(args.test_seeds), 'clouds': tally.clouds,
+        return {'note': note, 'seeds': seeds(args.runtime_seeds), 'clouds': tally.clouds,
                 'false_red_worst_within_8m': tally.false_red(8.0), 'missed_0_4m': tally.missed(4.0),
                 'bands': [{'range_m': [lo, hi], 'ground_points': g, 'ground_labelled_nontraversable': fr,
                            'obstacle_points': o, 'obstacles_labelled_traversable': mi}
                           for lo, hi, g, fr, o, mi in tally.rows()]}
-    m['runtime'] = entry(LabelTally.load(os.path.join(work, 'labels_all.json')),
+    m[args.runtime_key] = entry(LabelTally.load(os.path.join(work, 'labels_all.json')),
                          'bench_labels.py: mission.launch, synchronous, noise on, publish_labels; '
                          'points/classified against the true label per point, by distance from the robot')
     if args.before:
@@ -420,6 +451,9 @@ def main():
     p.add_argument('--train-seeds', default=TRAIN_SEEDS)
     p.add_argument('--validation-seeds', default=VALIDATION_SEEDS)
     p.add_argument('--test-seeds', default=TEST_SEEDS)
+    p.add_argument('--closed-loop', default=None,
+                   help='evaluate: folder of closed-loop recordings (bench_labels.py --record: seed_N.npz): '
+                        'training seeds found there are trained on as well, validation seeds chosen on alone')
     p.add_argument('--clouds', type=int, default=8, help='3D scans recorded per world')
     p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
     p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')
@@ -429,6 +463,8 @@ def main():
     p.add_argument('--force', action='store_true', help='re-record worlds already recorded')
     p.add_argument('--reuse-ablation', action='store_true', help='evaluate: keep models/ablation.json')
     p.add_argument('--skip-sizing', action='store_true', help='evaluate: keep models/sizing.json')
+    p.add_argument('--runtime-seeds', default=RUNTIME_SEEDS, help='runtime: bench_labels.py worlds')
+    p.add_argument('--runtime-key', default='runtime', help='runtime: key of models/metrics.json written')
     p.add_argument('--runtime-clouds', type=int, default=20, help='runtime, diagnose: 3D scans per world')
     p.add_argument('--work', default=None, help='runtime: bench_labels.py work folder')
     p.add_argument('--before', default=None, help='runtime: bench_labels.py work folder measured before')

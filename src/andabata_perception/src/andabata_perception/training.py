@@ -26,6 +26,25 @@ def load_recording(path):
     return rec
 
 
+def concat_recordings(recordings):
+    """One recording of the clouds of several (the same feature names), clouds renumbered in order."""
+    names = recordings[0]['feature_names']
+    if any(r['feature_names'] != names for r in recordings):
+        raise ValueError('recordings with different feature names cannot be joined')
+    out = {'feature_names': names}
+    for key in ('xyz', 'features', 'valid', 'label', 'centres'):
+        out[key] = np.concatenate([r[key] for r in recordings])
+    first = np.cumsum([0] + [len(r['centres']) for r in recordings])
+    out['cloud'] = np.concatenate([r['cloud'].astype(np.int64) + k for r, k in zip(recordings, first)]
+                                  ).astype(np.uint16)
+    for r, k in zip(recordings, first):
+        for i in range(len(r['centres'])):
+            for key in ('levelled_%d', 'levelled_label_%d'):
+                if key % i in r:
+                    out[key % (k + i)] = r[key % i]
+    return out
+
+
 def labelled_subset(recordings, feature_names, max_points=None, seed=0):
     """(X, y) of the valid points with a ground-truth class, from one or more recordings.
 

@@ -1,5 +1,6 @@
 """Training helpers: dataset selection, metrics, ablation ranking, the top-view figure."""
 import numpy as np
+import pytest
 
 from andabata_msgs.msg import PointLabel
 from andabata_perception import training
@@ -78,3 +79,21 @@ def test_band_tallies_count_like_the_runtime_recorder():
     assert int(t.counts['ground'].sum()) == n // 2        # invalid points still counted as ground...
     assert int(t.counts['ground_red'].sum()) == 0         # ...but indefinite: never red
     assert t.false_red(8.0) == 0.0 and t.missed(4.0) == 0.0
+
+
+def test_concat_recordings_renumbers_the_clouds():
+    a, b = recording(seed=0), recording(seed=1)
+    for rec, clouds in ((a, 2), (b, 3)):
+        rec['cloud'] = (np.arange(len(rec['label'])) % clouds).astype(np.uint16)
+        rec['centres'] = np.arange(clouds * 3, dtype=np.float32).reshape(clouds, 3)
+        rec['xyz'] = np.zeros((len(rec['label']), 3), np.float32)
+        rec['levelled_1'] = np.ones((4, 3), np.float32)
+    both = training.concat_recordings([a, b])
+    n = len(a['label'])
+    assert both['features'].shape == (n + len(b['label']), 4)
+    assert (both['cloud'][:n] == a['cloud']).all() and (both['cloud'][n:] == b['cloud'] + 2).all()
+    assert (both['centres'][2:] == b['centres']).all()
+    assert sorted(k for k in both if k.startswith('levelled_')) == ['levelled_1', 'levelled_3']
+    b['feature_names'] = ALL[::-1]
+    with pytest.raises(ValueError):
+        training.concat_recordings([a, b])
