@@ -161,7 +161,7 @@ def main():
     args = parser.parse_args()
     with open(os.path.join(HERE, '..', 'config', 'navigation.yaml')) as f:
         config = yaml.safe_load(f)
-    with open(os.path.join(HERE, '..', '..', 'andabata_bringup', 'config', 'robot.yaml')) as f:
+    with open(os.path.join(HERE, '..', '..', 'andabata_description', 'config', 'robot.yaml')) as f:
         robot = yaml.safe_load(f)['robot']
     c, s = config['reactive_navigator'], config['steering_node']
     radii = paper_radii(c['tau'], c['num_radii'], c['max_radius'])

@@ -11,7 +11,7 @@ from andabata_navigation.steering import MODE_DRIVE, Steering, SteeringParams
 from andabata_navigation.swept_arc import SweptArc, SweptArcParams
 
 URDF = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..',
-                    'andabata_bringup', 'urdf', 'andabata.urdf')
+                    'andabata_description', 'urdf', 'andabata.urdf')
 V = 0.3   # [m/s] steering's v_sp
 
 
