@@ -1,28 +1,29 @@
 cmake_minimum_required(VERSION 3.10)
 project(andabata_bringup)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS andabata_description)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS
+andabata_install_python(PROGRAMS
   nodes/fault_injector_node.py
   scripts/play_when_ready
   scripts/run_mission
   scripts/world_datum
-  test/roundtrip_test.py
-  test/mission_outcome_test.py
-  test/fault_mission_test.py
-  test/fault_injector_test.py
-  test/puddle_mission_test.py
-  test/playback_test.py
-  test/run_mission_robustness_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
-install(DIRECTORY config launch rviz
-  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch missions rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# andabata_evaluate takes the natural worlds' goal rule from the mission bench (its one place).
+install(FILES bench/bench_missions.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 
 if(CATKIN_ENABLE_TESTING)
+  andabata_devel_python(
+    test/roundtrip_test.py
+    test/mission_outcome_test.py
+    test/fault_mission_test.py
+    test/fault_injector_test.py
+    test/puddle_mission_test.py
+    test/playback_test.py
+    test/run_mission_robustness_test.py)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(test)

@@ -10,7 +10,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <exec_depend>andabata_bullet_sim</exec_depend>
-  <exec_depend>andabata_description</exec_depend>
+  <depend>andabata_description</depend>
   <exec_depend>andabata_msgs</exec_depend>
   <exec_depend>andabata_navigation</exec_depend>
   <exec_depend>andabata_perception</exec_depend>

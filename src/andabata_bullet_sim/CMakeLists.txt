@@ -1,20 +1,18 @@
 cmake_minimum_required(VERSION 3.10)
 project(andabata_bullet_sim)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS andabata_description)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS
+andabata_install_python(PROGRAMS
   nodes/bullet_sim_node.py
   scripts/generate_world
-  test/sim_contract_test.py
-  test/sim_services_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
 install(DIRECTORY config worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  andabata_devel_python(test/sim_contract_test.py test/sim_services_test.py)
   find_package(rostest REQUIRED)
   # The ROS-free core: world files, generator, drive, GPS, lidar geometry, physics.
   catkin_run_tests_target("pytest" "${PROJECT_NAME}_unit" "pytest-${PROJECT_NAME}.xml"

@@ -1,16 +1,14 @@
 cmake_minimum_required(VERSION 3.10)
 project(andabata_evaluate)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS andabata_description)
 catkin_python_setup()
 catkin_package()
 
-catkin_install_python(PROGRAMS
+andabata_install_python(PROGRAMS
   scripts/andabata_evaluate
   scripts/andabata_tune
-  bench/scale.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -11,6 +11,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <exec_depend>andabata_bringup</exec_depend>
+  <build_depend>andabata_description</build_depend>  <!-- andabata_install_python -->
   <exec_depend>andabata_bullet_sim</exec_depend>
   <exec_depend>andabata_navigation</exec_depend>
   <exec_depend>python3-dask</exec_depend>

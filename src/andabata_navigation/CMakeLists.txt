@@ -1,26 +1,25 @@
 cmake_minimum_required(VERSION 3.10)
 project(andabata_navigation)
 
-find_package(catkin REQUIRED COMPONENTS dynamic_reconfigure)
+find_package(catkin REQUIRED COMPONENTS andabata_description dynamic_reconfigure)
 catkin_python_setup()
 generate_dynamic_reconfigure_options(cfg/Navigator.cfg cfg/Steering.cfg)
 catkin_package(CATKIN_DEPENDS dynamic_reconfigure)
 
-catkin_install_python(PROGRAMS
+andabata_install_python(PROGRAMS
   nodes/odometry_node.py
   nodes/reactive_navigator.py
   nodes/steering_node.py
   nodes/waypoint_navigator.py
   nodes/send_mission.py
-  bench/drift_mission.py
-  test/rostest/chain_test.py
-  test/rostest/watchdog_test.py
-  test/rostest/mission_test.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# Started by bench/odometry_drift.launch from the source tree.
+andabata_devel_python(bench/drift_mission.py)
 
 if(CATKIN_ENABLE_TESTING)
+  andabata_devel_python(test/rostest/chain_test.py test/rostest/watchdog_test.py
+    test/rostest/mission_test.py)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   # The ROS-free core: pytest, no master.

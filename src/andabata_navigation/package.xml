@@ -11,7 +11,7 @@
   <buildtool_depend>python3-setuptools</buildtool_depend>
   <depend>dynamic_reconfigure</depend>
   <exec_depend>actionlib</exec_depend>
-  <exec_depend>andabata_description</exec_depend>
+  <depend>andabata_description</depend>
   <exec_depend>andabata_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>

@@ -3,7 +3,7 @@ project(andabata_perception)
 
 set(CATKIN_DEPS andabata_msgs cv_bridge nodelet pcl_conversions pluginlib roscpp sensor_msgs tf2
   tf2_eigen tf2_ros)
-find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS} andabata_description)
 find_package(Eigen3 REQUIRED)
 find_package(OpenMP REQUIRED)
 # Clouds, filters, covariance and neighbour search (PCL 1.13 / 1.15); the range image and its
@@ -55,7 +55,7 @@ target_link_libraries(feature_extractor andabata_perception_ros ${catkin_LIBRARI
 add_executable(perception_core_bench bench/perception_core_bench.cpp)
 target_link_libraries(perception_core_bench andabata_perception_core ${catkin_LIBRARIES})
 
-catkin_install_python(PROGRAMS
+andabata_install_python(PROGRAMS
   nodes/ground_truth_tf_relay_node.py
   nodes/label_recorder_node.py
   nodes/training_driver_node.py
@@ -63,25 +63,25 @@ catkin_install_python(PROGRAMS
   nodes/traversability_classifier_node.py
   scripts/no_return_survey.py
   scripts/train_model.py
-  test/rostest/assembler_check.py
-  test/rostest/label_recorder_check.py
-  test/rostest/no_model_check.py
-  test/rostest/no_return_check.py
-  test/rostest/pipeline_check.py
-  test/rostest/synthetic_scanner.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS andabata_perception_core andabata_perception_ros andabata_perception_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS scan_assembler feature_extractor perception_core_bench
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS scan_assembler feature_extractor RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  andabata_devel_python(
+    test/rostest/assembler_check.py
+    test/rostest/label_recorder_check.py
+    test/rostest/no_model_check.py
+    test/rostest/no_return_check.py
+    test/rostest/pipeline_check.py
+    test/rostest/synthetic_scanner.py)
   catkin_add_gtest(${PROJECT_NAME}_core_test
     test/gtest/main.cpp
     test/gtest/test_fixture_features.cpp

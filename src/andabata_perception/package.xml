@@ -9,6 +9,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
+  <build_depend>andabata_description</build_depend>  <!-- andabata_install_python -->
   <depend>andabata_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>libopencv-dev</depend>
