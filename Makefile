@@ -19,7 +19,7 @@ CATKIN = catkin_make -j$(JOBS) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-Wal
 	-DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
 	-DANDABATA_MISSION_TESTS=$(MISSION_TESTS)
 
-.PHONY: setup build test test-missions demo bench bench-scale model lint clean
+.PHONY: setup build install-check test test-missions demo bench bench-scale model lint clean
 
 setup:
 	scripts/setup.sh
@@ -28,6 +28,13 @@ build: setup
 	$(ROS) && $(CATKIN)
 	@# Debian 13: the first configure caches an empty PYTHONPATH for run_tests; configure once more.
 	@if [ ! -f build/.reconfigured ]; then $(ROS) && $(CATKIN) --force-cmake >/dev/null && touch build/.reconfigured; fi
+
+# The install space a user gets: catkin_make install into install/ (ignored by git), then
+# scripts/install_check.sh with install/ and without devel/ in the environment (2-4 min).
+install-check: build
+	rm -rf install
+	$(ROS) && $(CATKIN) install >build/install.log 2>&1 || { tail -n 40 build/install.log; exit 1; }
+	scripts/install_check.sh $(PY)
 
 test: build
 	rm -rf build/test_results
