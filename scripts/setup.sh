@@ -13,6 +13,8 @@ ws=$PWD
 sys_python=/usr/bin/python3
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
+# What the package.xml files declare, by their Debian names (andabata_bringup's
+# test_package_graph checks the package graph; nanoflann is vendored in andabata_perception).
 debian_packages=(
   # ROS 1 core, build and test tools
   ros-base-dev ros-message-generation ros-message-runtime python3-rostest librostest-dev
@@ -23,10 +25,9 @@ debian_packages=(
   python3-geometry-msgs libsensor-msgs-dev python3-sensor-msgs libnav-msgs-dev python3-nav-msgs
   libvisualization-msgs-dev python3-visualization-msgs libactionlib-msgs-dev python3-actionlib-msgs
   # ROS libraries
-  libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev libtf2-sensor-msgs-dev python3-tf2-sensor-msgs
-  libtf2-geometry-msgs-dev ros-robot-state-publisher libactionlib-dev python3-actionlib
+  libtf2-ros-dev python3-tf2-ros libtf2-eigen-dev ros-robot-state-publisher python3-actionlib
   python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev libnodelet-dev
-  liblaser-geometry-dev libpcl-conversions-dev libnanoflann-dev libcv-bridge-dev
+  libpcl-conversions-dev libcv-bridge-dev
   # C++ libraries and toolchain
   libpcl-dev libeigen3-dev libopencv-dev libgtest-dev g++ cmake make
   # Python libraries
@@ -48,6 +49,7 @@ missing_debian() {
   done
 }
 
+venv_extra=()   # PyPI packages beyond requirements.txt where the distribution lacks them
 if [ -f /opt/ros/noetic/setup.bash ]; then
   echo "setup: using ROS Noetic from /opt/ros/noetic"
   set +u; source /opt/ros/noetic/setup.bash; set -u
@@ -55,7 +57,10 @@ if [ -f /opt/ros/noetic/setup.bash ]; then
     python3-matplotlib python3-geographiclib python3-tqdm python3-pytest catkin-lint
   [ -f /etc/ros/rosdep/sources.list.d/20-default.list ] || as_root rosdep init
   rosdep update
-  rosdep install --from-paths src --ignore-src -y
+  # andabata_evaluate's Dask and Optuna have no rosdep rule: from PyPI into .venv (below).
+  rosdep install --from-paths src --ignore-src -y \
+    --skip-keys "python3-dask python3-distributed python3-optuna python3-pybullet-pip"
+  venv_extra=(dask distributed optuna)
 elif command -v apt-get >/dev/null; then
   need=($(missing_debian))
   if [ ${#need[@]} -gt 0 ]; then
@@ -68,16 +73,19 @@ else
   exit 1
 fi
 
-# PyPI-only packages, in a venv that still sees rospy and the Debian packages.
+# PyPI-only packages (pybullet: rosdep key python3-pybullet-pip), in a venv that still sees
+# rospy and the Debian packages.
 venv=$ws/.venv
 stamp=$venv/.requirements.sha
 want=$(cat requirements.txt <("$sys_python" -V) | sha256sum | cut -d' ' -f1)
+[ ${#venv_extra[@]} -eq 0 ] || want=$(echo "$want ${venv_extra[*]}" | sha256sum | cut -d' ' -f1)
 if [ ! -x "$venv/bin/python3" ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   echo "setup: creating $venv (pybullet builds from source on Python 3.13: ~3 minutes)"
   "$sys_python" -m venv --system-site-packages "$venv"
   # GCC 14 (Debian 13) rejects pybullet's NumPy pointer casts unless told they are warnings.
   CFLAGS="${CFLAGS:-} -Wno-error=incompatible-pointer-types" \
-    "$venv/bin/python3" -m pip install -q --disable-pip-version-check -r requirements.txt
+    "$venv/bin/python3" -m pip install -q --disable-pip-version-check -r requirements.txt \
+      "${venv_extra[@]}"
   echo "$want" >"$stamp"
 fi
 "$venv/bin/python3" -c 'import rospy, pybullet, sklearn' >/dev/null \

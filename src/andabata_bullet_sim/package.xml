@@ -17,6 +17,7 @@
   <exec_depend>andabata_navigation</exec_depend>  <!-- the footprint of generated worlds -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-pil</exec_depend>
+  <exec_depend>python3-pybullet-pip</exec_depend>  <!-- rosdep rule: pip; make build: .venv -->
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

@@ -5,6 +5,7 @@ find_package(catkin REQUIRED COMPONENTS andabata_description)
 catkin_python_setup()
 catkin_package()
 
+#catkin_lint: ignore uninstalled_script (andabata_install_python installs them; bench/ is not)
 andabata_install_python(PROGRAMS
   scripts/andabata_evaluate
   scripts/andabata_tune

@@ -29,9 +29,12 @@ add_library(andabata_perception_core
   src/core/no_return_regions.cpp
   src/core/point_features.cpp
   src/core/scan_projection.cpp)
-# nanoflann is header-only (Debian: libnanoflann-dev); used through PCL's KdTreeNanoflann where
-# PCL has it (neighbour_search.cpp checks), else through include/.../nanoflann_search.h.
-find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+# nanoflann is header-only; used through PCL's KdTreeNanoflann where PCL has it
+# (neighbour_search.cpp checks), else through include/.../nanoflann_search.h. A system
+# nanoflann.hpp where there is one (the one PCL itself includes), else the vendored 1.4.3
+# (thirdparty/nanoflann: no rosdep rule for libnanoflann-dev on Ubuntu 20.04).
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp PATHS ${PROJECT_SOURCE_DIR}/thirdparty/nanoflann
+  NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
 target_include_directories(andabata_perception_core SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(andabata_perception_core OpenMP::OpenMP_CXX ${PCL_LIBRARIES} ${OpenCV_LIBRARIES})
 
@@ -51,7 +54,8 @@ target_link_libraries(scan_assembler andabata_perception_ros ${catkin_LIBRARIES}
 add_executable(feature_extractor src/ros/feature_extractor_node.cpp)
 target_link_libraries(feature_extractor andabata_perception_ros ${catkin_LIBRARIES})
 
-# Benchmark helper called by bench/bench_perception.py (no ROS).
+# Benchmark helper called by bench/bench_perception.py (no ROS), from devel/: not installed.
+#catkin_lint: ignore uninstalled_target
 add_executable(perception_core_bench bench/perception_core_bench.cpp)
 target_link_libraries(perception_core_bench andabata_perception_core ${catkin_LIBRARIES})
 
