@@ -10,7 +10,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
-  <exec_depend>andabata_description</exec_depend>
+  <depend>andabata_description</depend>
   <exec_depend>andabata_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>diagnostic_updater</exec_depend>
@@ -19,6 +19,7 @@
   <exec_depend>andabata_navigation</exec_depend>  <!-- the footprint of generated worlds -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-pil</exec_depend>
+  <exec_depend>python3-pybullet-pip</exec_depend>  <!-- rosdep rule: pip; make build: .venv -->
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

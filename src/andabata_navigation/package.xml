@@ -12,7 +12,7 @@
   <depend>dynamic_reconfigure</depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>actionlib_msgs</exec_depend>
-  <exec_depend>andabata_description</exec_depend>
+  <depend>andabata_description</depend>
   <exec_depend>andabata_msgs</exec_depend>
   <exec_depend>cv_bridge</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
@@ -32,4 +32,5 @@
   <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>tf2_msgs</test_depend>
 </package>

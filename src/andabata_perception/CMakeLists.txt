@@ -3,7 +3,7 @@ project(andabata_perception)
 
 set(CATKIN_DEPS andabata_msgs cv_bridge diagnostic_updater nodelet pcl_conversions pluginlib roscpp
   sensor_msgs tf2 tf2_eigen tf2_ros)
-find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS} andabata_description)
 find_package(Eigen3 REQUIRED)
 find_package(OpenMP REQUIRED)
 # Clouds, filters, covariance and neighbour search (PCL 1.13 / 1.15); the range image and its
@@ -29,9 +29,12 @@ add_library(andabata_perception_core
   src/core/no_return_regions.cpp
   src/core/point_features.cpp
   src/core/scan_projection.cpp)
-# nanoflann is header-only (Debian: libnanoflann-dev); used through PCL's KdTreeNanoflann where
-# PCL has it (neighbour_search.cpp checks), else through include/.../nanoflann_search.h.
-find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
+# nanoflann is header-only; used through PCL's KdTreeNanoflann where PCL has it
+# (neighbour_search.cpp checks), else through include/.../nanoflann_search.h. A system
+# nanoflann.hpp where there is one (the one PCL itself includes), else the vendored 1.4.3
+# (thirdparty/nanoflann: no rosdep rule for libnanoflann-dev on Ubuntu 20.04).
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp PATHS ${PROJECT_SOURCE_DIR}/thirdparty/nanoflann
+  NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
 target_include_directories(andabata_perception_core SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_link_libraries(andabata_perception_core OpenMP::OpenMP_CXX ${PCL_LIBRARIES} ${OpenCV_LIBRARIES})
 
@@ -51,11 +54,12 @@ target_link_libraries(scan_assembler andabata_perception_ros ${catkin_LIBRARIES}
 add_executable(feature_extractor src/ros/feature_extractor_node.cpp)
 target_link_libraries(feature_extractor andabata_perception_ros ${catkin_LIBRARIES})
 
-# Benchmark helper called by bench/bench_perception.py (no ROS).
+# Benchmark helper called by bench/bench_perception.py (no ROS), from devel/: not installed.
+#catkin_lint: ignore uninstalled_target
 add_executable(perception_core_bench bench/perception_core_bench.cpp)
 target_link_libraries(perception_core_bench andabata_perception_core ${catkin_LIBRARIES})
 
-catkin_install_python(PROGRAMS
+andabata_install_python(PROGRAMS
   nodes/ground_truth_tf_relay_node.py
   nodes/label_recorder_node.py
   nodes/training_driver_node.py
@@ -63,25 +67,25 @@ catkin_install_python(PROGRAMS
   nodes/traversability_classifier_node.py
   scripts/no_return_survey.py
   scripts/train_model.py
-  test/rostest/assembler_check.py
-  test/rostest/label_recorder_check.py
-  test/rostest/no_model_check.py
-  test/rostest/no_return_check.py
-  test/rostest/pipeline_check.py
-  test/rostest/synthetic_scanner.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS andabata_perception_core andabata_perception_ros andabata_perception_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS scan_assembler feature_extractor perception_core_bench
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS scan_assembler feature_extractor RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
+  andabata_devel_python(
+    test/rostest/assembler_check.py
+    test/rostest/label_recorder_check.py
+    test/rostest/no_model_check.py
+    test/rostest/no_return_check.py
+    test/rostest/pipeline_check.py
+    test/rostest/synthetic_scanner.py)
   catkin_add_gtest(${PROJECT_NAME}_core_test
     test/gtest/main.cpp
     test/gtest/test_fixture_features.cpp

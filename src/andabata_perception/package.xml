@@ -9,6 +9,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <buildtool_depend>python3-setuptools</buildtool_depend>
+  <build_depend>andabata_description</build_depend>  <!-- andabata_install_python -->
   <depend>andabata_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>diagnostic_updater</depend>
@@ -17,7 +18,6 @@
   <depend>libpcl-all-dev</depend>
   <depend>pcl_conversions</depend>
   <depend>eigen</depend>
-  <build_depend>libnanoflann-dev</build_depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
@@ -26,9 +26,13 @@
   <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <exec_depend>andabata_bullet_sim</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
@@ -36,6 +40,8 @@
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>roslaunch</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>rosnode</test_depend>
   <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
