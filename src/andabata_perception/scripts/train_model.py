@@ -16,8 +16,9 @@
   train_model.py diagnose the same drive levelled by the raw IMU attitude, the filtered odometry
                           and the ground-truth pose: how much of the error the pose makes
 
-Seeds: training 100-119, validation 200-204, test 300-302 (TRAIN_SEEDS below). Recordings go to
-results/training/."""
+Seeds: training 100-119, validation 200-204, test 300-302, runtime test 303-305 (TRAIN_SEEDS
+below). Recordings go to results/training/; `evaluate --closed-loop DIR` also reads the closed
+loop's recordings of `bench_labels.py --record DIR`."""
 import argparse
 import json
 import os
