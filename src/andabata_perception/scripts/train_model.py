@@ -50,9 +50,6 @@ RUNTIME_SEEDS = '303-305'
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.9 MB with 4 features)
 THRESHOLDS = (0.8, 0.75, 0.7, 0.65, 0.6, 0.55, 0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares
 MAX_FALSE_RED = 0.02  # worst band within 8 m on the validation seeds: the runtime goal
-# The missed share within 4 m the threshold may leave on the validation seeds: the runtime goal
-# (0.05) less a margin for the spread between worlds (per world 0.005-0.44 on the validation seeds).
-MAX_MISSED = 0.035
 # A feature is added only if it cuts the missed share within 4 m on the validation seeds by this
 # much: the runtime bench's missed share moves by about +-0.01 between runs (README).
 MIN_MISSED_GAIN = 0.01
@@ -197,16 +194,21 @@ def evaluate(args):
     forest = fit_committed(data_path)
     # The nontraversable threshold, on the validation seeds' clouds per distance band: the
     # missed-obstacle share within 4 m is what drives the robot into things, false red (worst
-    # band within 8 m) is what blocks free ground; take the threshold with the least false red
-    # whose missed share stays within MAX_MISSED.
-    best, threshold_rows = least_false_red(training.band_tallies(va, forest, THRESHOLDS))
+    # band within 8 m) is what blocks free ground; take the threshold with the fewest missed
+    # obstacles whose false red stays within MAX_FALSE_RED, or (--max-missed) the least false red
+    # whose missed share stays within that.
+    tallies = training.band_tallies(va, forest, THRESHOLDS)
+    best, threshold_rows = (least_false_red(tallies, args.max_missed) if args.max_missed is not None
+                            else best_threshold(tallies))
     print('threshold on the validation seeds (false red worst band within 8 m, missed 0-4 m):')
     for r in threshold_rows:
         print('  %.2f  %.4f  %.4f' % (r['threshold'], r['false_red_worst_within_8m'], r['missed_0_4m']))
     threshold = best['threshold']
     with open(os.path.join(models, 'threshold.json'), 'w') as f:
-        json.dump({'validation_seeds': sorted(val), 'closed_loop': bool(args.closed_loop), 'max_missed': MAX_MISSED,
-                   'rule': 'least false red (worst band within 8 m) with missed 0-4 m <= max_missed',
+        json.dump({'validation_seeds': sorted(val), 'closed_loop': bool(args.closed_loop),
+                   'rule': ('least false red (worst band within 8 m) with missed 0-4 m <= %g' % args.max_missed
+                            if args.max_missed is not None else
+                            'fewest missed 0-4 m with false red (worst band within 8 m) <= %g' % MAX_FALSE_RED),
                    'chosen': threshold, 'rows': threshold_rows}, f, indent=1)
     forest = fit_committed(data_path, threshold)
     xte, yte = training.labelled_subset(te, chosen)
@@ -247,20 +249,19 @@ def threshold_rows(tallies):
 
 
 def best_threshold(tallies):
-    """Feature selection's rule (`extend`): the threshold with the fewest missed obstacles within
-    4 m whose false red (worst band within 8 m) stays within MAX_FALSE_RED (0.5 if none does),
-    and the rows of every threshold."""
+    """The threshold with the fewest missed obstacles within 4 m whose false red (worst band
+    within 8 m) stays within MAX_FALSE_RED (0.5 if none does), and the rows of every threshold."""
     rows = threshold_rows(tallies)
     ok = [r for r in rows if r['false_red_worst_within_8m'] <= MAX_FALSE_RED]
     return (min(ok, key=lambda r: (r['missed_0_4m'], -r['threshold'])) if ok else
             next(r for r in rows if r['threshold'] == 0.5)), rows
 
 
-def least_false_red(tallies):
-    """The final threshold: the least false red (worst band within 8 m) whose missed share within
-    4 m stays within MAX_MISSED (if none does, the fewest missed), and the rows of every threshold."""
+def least_false_red(tallies, max_missed):
+    """The threshold with the least false red (worst band within 8 m) whose missed share within
+    4 m stays within max_missed (if none does, the fewest missed), and the rows of every threshold."""
     rows = threshold_rows(tallies)
-    ok = [r for r in rows if r['missed_0_4m'] <= MAX_MISSED]
+    ok = [r for r in rows if r['missed_0_4m'] <= max_missed]
     return (min(ok, key=lambda r: (r['false_red_worst_within_8m'], r['threshold'])) if ok else
             min(rows, key=lambda r: r['missed_0_4m'])), rows
 
@@ -455,6 +456,9 @@ def main():
     p.add_argument('--closed-loop', default=None,
                    help='evaluate: folder of closed-loop recordings (bench_labels.py --record: seed_N.npz): '
                         'training seeds found there are trained on as well, validation seeds chosen on alone')
+    p.add_argument('--max-missed', type=float, default=None,
+                   help='evaluate: threshold = least false red with at most this missed share within 4 m on the '
+                        'validation seeds (default: fewest missed with false red <= %g)' % MAX_FALSE_RED)
     p.add_argument('--clouds', type=int, default=8, help='3D scans recorded per world')
     p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
     p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')
