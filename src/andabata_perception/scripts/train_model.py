@@ -44,8 +44,8 @@ FOREST_N_JOBS = 1  # prediction threads, as config/perception.yaml (threads cost
 TRAIN_SEEDS = '100-119'       # fit the forests
 VALIDATION_SEEDS = '200-204'  # feature choice, forest size, nontraversable threshold
 TEST_SEEDS = '300-302'        # reported numbers only (offline accuracy)
-# The runtime bench's worlds (bench_labels.py's default): 300-302 judged the model of the first
-# round of issue 12 and so shaped the second; 303-305 were first run on the second's final model.
+# The runtime bench's worlds (bench_labels.py's default): 300-302 judged the first round of
+# issue 12 and so shaped the second; 303-305 judged the second's candidate and the committed model.
 RUNTIME_SEEDS = '303-305'
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.9 MB with 4 features)
 THRESHOLDS = (0.8, 0.75, 0.7, 0.65, 0.6, 0.55, 0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares
@@ -327,7 +327,7 @@ def runtime(args):
                 'bands': [{'range_m': [lo, hi], 'ground_points': g, 'ground_labelled_nontraversable': fr,
                            'obstacle_points': o, 'obstacles_labelled_traversable': mi}
                           for lo, hi, g, fr, o, mi in tally.rows()]}
-    m[args.runtime_key] = entry(LabelTally.load(os.path.join(work, 'labels_all.json')),
+    m[args.runtime_key or 'runtime_' + args.runtime_seeds.replace('-', '_').replace(',', '_')] = entry(LabelTally.load(os.path.join(work, 'labels_all.json')),
                          'bench_labels.py: mission.launch, synchronous, noise on, publish_labels; '
                          'points/classified against the true label per point, by distance from the robot')
     if args.before:
@@ -469,7 +469,8 @@ def main():
     p.add_argument('--reuse-ablation', action='store_true', help='evaluate: keep models/ablation.json')
     p.add_argument('--skip-sizing', action='store_true', help='evaluate: keep models/sizing.json')
     p.add_argument('--runtime-seeds', default=RUNTIME_SEEDS, help='runtime: bench_labels.py worlds')
-    p.add_argument('--runtime-key', default='runtime', help='runtime: key of models/metrics.json written')
+    p.add_argument('--runtime-key', default=None,
+                   help='runtime: key of models/metrics.json written (default runtime_<seeds>, e.g. runtime_303_305)')
     p.add_argument('--runtime-clouds', type=int, default=20, help='runtime, diagnose: 3D scans per world')
     p.add_argument('--work', default=None, help='runtime: bench_labels.py work folder')
     p.add_argument('--before', default=None, help='runtime: bench_labels.py work folder measured before')
