@@ -4,8 +4,8 @@
 points/features (all candidate features, ground-truth label) with the scan centre (TF
 odom -> laser_link at the cloud's stamp), and points/levelled (for the test fixture). After
 ~clouds feature clouds (the first ~skip are ignored: the robot is still settling) it writes
-~output and shuts the launch down (the node is `required`); shut down earlier (by another
-required node, as in label_bench.launch) it writes the clouds it has."""
+~output and shuts the launch down (the node is `required`); shut down earlier (the run ended
+by another node or by the user) it writes the clouds it has."""
 import os
 import threading
 
