@@ -36,7 +36,7 @@ install-check: build
 	$(ROS) && $(CATKIN) install >build/install.log 2>&1 || { tail -n 40 build/install.log; exit 1; }
 	scripts/install_check.sh $(PY)
 
-test: build
+test: build install-check
 	rm -rf build/test_results
 	$(ROS) && source devel/setup.bash && catkin_lint -q -W0 src
 	$(ROS) && source devel/setup.bash && $(CATKIN) run_tests -j1 -l1
@@ -66,7 +66,7 @@ bench-scale: build
 # clouds of the C++ nodes levelled by the runtime odometry, ablation, sizing, metrics
 # (src/andabata_perception/README.md).
 model: build
-	$(ROS) && source devel/setup.bash && $(PY) src/andabata_perception/scripts/train_model.py all
+	$(ROS) && source devel/setup.bash && $(PY) src/andabata_training/scripts/train_model.py all
 
 lint:
 	$(ROS) && catkin_lint -W1 src

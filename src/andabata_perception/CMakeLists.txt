@@ -65,8 +65,6 @@ andabata_install_python(PROGRAMS
   nodes/training_driver_node.py
   nodes/training_recorder_node.py
   nodes/traversability_classifier_node.py
-  scripts/no_return_survey.py
-  scripts/train_model.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(TARGETS andabata_perception_core andabata_perception_ros andabata_perception_nodelets

@@ -124,7 +124,8 @@ def runtime_uses(directory):
 
 def test_every_package_is_found():
     assert {'andabata_description', 'andabata_msgs', 'andabata_bullet_sim',
-            'andabata_perception', 'andabata_navigation', 'andabata_bringup'} <= PACKAGES.keys()
+            'andabata_perception', 'andabata_navigation', 'andabata_bringup',
+            'andabata_training'} <= PACKAGES.keys()
 
 
 def test_no_cycle_between_our_packages():
@@ -141,13 +142,7 @@ def test_bottom_packages_depend_on_none_of_ours(name):
     assert ours(PACKAGES[name][1]) == set()
 
 
-# Perception's training tools (train_model.py, no_return_survey.launch) run bringup's launch
-# files; they move to andabata_training in a commit of their own (after the model's work).
-TRAINING_IN_PERCEPTION = pytest.mark.xfail(strict=True, reason='training tools in perception')
-
-
-@pytest.mark.parametrize('name', [pytest.param(n, marks=TRAINING_IN_PERCEPTION)
-                                  if n == 'andabata_perception' else n for n in sorted(PACKAGES)])
+@pytest.mark.parametrize('name', sorted(PACKAGES))
 def test_runtime_uses_are_declared(name):
     directory, pkg = PACKAGES[name]
     runtime = declared(pkg, ('build_depends', 'exec_depends', 'build_export_depends'))

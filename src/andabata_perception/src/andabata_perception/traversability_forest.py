@@ -20,8 +20,8 @@ from sklearn.ensemble import RandomForestClassifier
 from andabata_msgs.msg import PointLabel
 
 MODEL_FORMAT = 1
-REBUILD_HINT = ('rebuild it from the committed training data with `rosrun andabata_perception '
-                'train_model.py fit` (= `.venv/bin/python3 src/andabata_perception/scripts/train_model.py fit` '
+REBUILD_HINT = ('rebuild it from the committed training data with `rosrun andabata_training '
+                'train_model.py fit` (= `.venv/bin/python3 src/andabata_training/scripts/train_model.py fit` '
                 'in the workspace), or from the simulator with `make model`')
 
 

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """Benchmark: the classifier's labels on the clouds the running stack makes, in test worlds.
 
-    .venv/bin/python3 src/andabata_perception/bench/bench_labels.py --out FILE
+    .venv/bin/python3 src/andabata_training/bench/bench_labels.py --out FILE
         [--seeds 303-305] [--clouds 20] [--work DIR] [--reuse] [--record DIR] [--launch-arg name:=value ...]
 
 For each test seed N (never used for training or validation: models/metrics.json):
 `generate_world --seed N`, a one-waypoint mission 30 m away in a free direction (as
 bench_missions), then run_mission (synchronous, sensor noise seed N, as fast as the machine
-allows) with andabata_bringup's label_bench.launch: mission.launch with publish_labels:=true
+allows) with andabata_training's label_bench.launch: mission.launch with publish_labels:=true
 plus label_recorder, which compares points/classified with the true label carried through
 points/features, per band of horizontal distance from the robot, for `--clouds` 3D scans after
 the first. Writes one flat JSON object:
@@ -83,7 +83,8 @@ def record_world(seed, work, clouds, reuse, launch_args, record=None):
     res = run([executable('andabata_bringup', 'run_mission'), '--no-progress', '--world', world_file,
                '--mission', mission_file, '--seed', str(seed), '--rtf', '0', '--sync',
                '--keep-going', '--out', os.path.join(work, 'seed_%d' % seed),
-               '--launch', os.path.join(bringup, 'launch', 'label_bench.launch'),
+               '--launch', os.path.join(rospkg.RosPack().get_path('andabata_training'), 'launch',
+                                        'label_bench.launch'),
                'output:=%s' % labels, 'clouds:=%d' % clouds] + list(launch_args))
     if not os.path.isfile(labels):
         print('bench_labels: seed %d: no labels recorded\n%s' % (seed, res.stdout[-3000:]),

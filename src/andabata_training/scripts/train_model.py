@@ -31,8 +31,10 @@ import numpy as np
 from andabata_perception import training
 from andabata_perception.traversability_forest import TraversabilityForest, load_training_data
 
-PKG = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-WS = os.path.dirname(os.path.dirname(PKG))
+HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # andabata_training
+WS = os.path.dirname(os.path.dirname(HERE))
+# The model and its data: andabata_perception's source tree, which this tool rewrites.
+PKG = os.path.join(os.path.dirname(HERE), 'andabata_perception')
 CANDIDATES = ['scatterness', 'linearness', 'surfaceness', 'normal_verticality', 'line_verticality',
               'height_range', 'height_above_min', 'relative_height', 'height_above_sensor',
               'context_height_above_min', 'context_height_range']
@@ -90,14 +92,14 @@ def world_file(args, seed):
 
 
 def record(args, seed, name, launch_args):
-    """One run of andabata_bringup's record_labelled.launch in the world of seed, on a master
+    """One run of andabata_training's record_labelled.launch in the world of seed, on a master
     of its own; its log is results/training/<name>.log."""
     world = world_file(args, seed)
     if world is None:
         return 0.0
     port = 11400 + seed % 500
     env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % port, ROS_HOSTNAME='localhost')
-    cmd = ['roslaunch', '--port', str(port), 'andabata_bringup', 'record_labelled.launch',
+    cmd = ['roslaunch', '--port', str(port), 'andabata_training', 'record_labelled.launch',
            'world:=%s' % world, 'seed:=%d' % seed] + launch_args
     print('%s: seed %d: %s' % (args.command, seed, ' '.join(cmd)), flush=True)
     t0 = time.time()
@@ -309,7 +311,7 @@ def runtime(args):
     """The per-band runtime rates of bench_labels.py (the whole stack, test seeds) into
     models/metrics.json: `runtime` with the committed model and odometry; --before names a
     bench_labels work folder measured before (stored as `runtime_before`)."""
-    sys.path.insert(0, os.path.join(PKG, 'bench'))
+    sys.path.insert(0, os.path.join(HERE, 'bench'))
     import bench_labels
     from andabata_perception.label_rates import LabelTally
     work = os.path.abspath(args.work or os.path.join(WS, 'results', 'bench_labels'))

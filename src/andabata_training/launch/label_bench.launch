@@ -1,6 +1,6 @@
 <!-- Evaluation only: mission.launch as a user runs it, plus label_recorder, which compares the
      classifier's label of every point with the simulator's true label, per band of distance
-     from the robot, and ends the run after `clouds` 3D scans. andabata_perception's
+     from the robot, and ends the run after `clouds` 3D scans. andabata_training's
      bench/bench_labels.py runs it through run_mission (its launch option) in test-seed worlds.
      label_recorder reads only points/features (which carries the true label when the simulator
      publishes labels), points/classified and TF; no stack node reads the truth. -->

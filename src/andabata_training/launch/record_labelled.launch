@@ -1,6 +1,6 @@
 <!-- Training and diagnosis: the simulator with labels in one world, driven around by a seeded
      wandering driver, the perception nodes and the pose source of the running stack:
-       roslaunch andabata_bringup record_labelled.launch world:=FILE seed:=N output:=F.npz
+       roslaunch andabata_training record_labelled.launch world:=FILE seed:=N output:=F.npz
          [pose:=odometry|ground_truth] [classifier:=false] [labels_output:=F.json] [clouds:=8]
      pose:=odometry (default): navigation's odometry_node (encoders + IMU, noise on) publishes
      TF odom -> base_link, exactly as at runtime: the clouds a model is trained on are levelled
