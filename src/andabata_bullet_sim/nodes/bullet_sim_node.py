@@ -16,22 +16,13 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import (Imu, JointState, LaserScan, MagneticField, NavSatFix,
-                             NavSatStatus)
+from sensor_msgs.msg import Imu, JointState, LaserScan, MagneticField, NavSatFix
 from std_srvs.srv import SetBool, SetBoolResponse
 from visualization_msgs.msg import Marker
 
-from andabata_bullet_sim import config
+from andabata_bullet_sim import config, messages
 from andabata_bullet_sim.sim_process import SimulatorProcess
 from andabata_bullet_sim.world import WorldError, load_world
-
-CLASS_NAMES = {2: 'rock', 3: 'trunk', 4: 'canopy', 5: 'grass', 6: 'fence', 7: 'barrier',
-               10: 'box', 11: 'cylinder', 13: 'walker'}
-
-
-def _stamp(t):
-    return rospy.Time.from_sec(t)
-
 
 class _NoDelay(rospy.SubscribeListener):
     """Nagle's algorithm off on every subscriber's socket, whatever the subscriber asked for
@@ -80,11 +71,6 @@ class BulletSimNode:
         d = world.datum
         rospy.set_param('~datum', {'latitude': d['latitude'], 'longitude': d['longitude'],
                                    'altitude': d['altitude']})
-        lc = self.sim.cfg['laser']
-        self.scan_template = dict(angle_min=lc['angle_min'], angle_max=lc['angle_max'],
-                                  angle_increment=(lc['angle_max'] - lc['angle_min']) / (lc['beams'] - 1),
-                                  time_increment=lc['time_increment'], scan_time=1.0 / lc['rate'],
-                                  range_min=lc['range_min'], range_max=lc['range_max'])
         self.paused = False
         # /clock every few physics steps: each message wakes the timers of every node.
         self.clock_every = int(round(self.sim.rate / self.sim.cfg['clock']['rate']))
@@ -228,94 +214,36 @@ class BulletSimNode:
 
     # --- publishing -----------------------------------------------------------------------
     def _publish(self, out):
-        t = self.sim.time
-        stamp = _stamp(t)
+        t, cfg = self.sim.time, self.sim.cfg
         if 'joint_states' in out:
-            names, pos, vel, eff = out['joint_states']
-            msg = JointState(name=names, position=pos, velocity=vel, effort=eff)
-            msg.header.stamp = stamp
-            self.pub_js.publish(msg)
+            self.pub_js.publish(messages.to_joint_states(t, *out['joint_states']))
         if 'imu' in out:
             d = out['imu']
-            ic = self.sim.cfg['imu']
-            msg = Imu()
-            msg.header.stamp = stamp
-            msg.header.frame_id = 'imu_link'
-            o = msg.orientation
-            o.x, o.y, o.z, o.w = d['orientation']
-            msg.orientation_covariance = [ic['roll_pitch_noise_std'] ** 2, 0, 0, 0,
-                                          ic['roll_pitch_noise_std'] ** 2, 0, 0, 0,
-                                          ic['yaw_noise_std'] ** 2]
-            a = msg.angular_velocity
-            a.x, a.y, a.z = d['angular_velocity']
-            msg.angular_velocity_covariance = [ic['gyro_noise_std'] ** 2, 0, 0, 0,
-                                               ic['gyro_noise_std'] ** 2, 0, 0, 0,
-                                               ic['gyro_noise_std'] ** 2]
-            la = msg.linear_acceleration
-            la.x, la.y, la.z = d['linear_acceleration']
-            msg.linear_acceleration_covariance = [ic['accel_noise_std'] ** 2, 0, 0, 0,
-                                                  ic['accel_noise_std'] ** 2, 0, 0, 0,
-                                                  ic['accel_noise_std'] ** 2]
-            self.pub_imu.publish(msg)
-            mag = MagneticField()
-            mag.header = msg.header
-            f = mag.magnetic_field
-            f.x, f.y, f.z = d['magnetic_field']
-            var = self.sim.cfg['magnetometer']['noise_std'] ** 2
-            mag.magnetic_field_covariance = [var, 0, 0, 0, var, 0, 0, 0, var]
-            self.pub_mag.publish(mag)
+            imu = messages.to_imu(t, d['orientation'], d['angular_velocity'],
+                                  d['linear_acceleration'], cfg['imu'])
+            self.pub_imu.publish(imu)
+            self.pub_mag.publish(messages.to_mag(imu.header, d['magnetic_field'],
+                                                 cfg['magnetometer']['noise_std']))
         if 'gps' in out:
-            lat, lon, alt, var = out['gps']
-            msg = NavSatFix(latitude=lat, longitude=lon, altitude=alt)
-            msg.header.stamp = stamp
-            msg.header.frame_id = 'gps_link'
-            msg.status.status = NavSatStatus.STATUS_FIX
-            msg.status.service = NavSatStatus.SERVICE_GPS
-            alt_var = self.sim.cfg['gps']['altitude_noise_std'] ** 2 + var
-            msg.position_covariance = [var, 0, 0, 0, var, 0, 0, 0, alt_var]
-            msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
-            self.pub_gps.publish(msg)
+            self.pub_gps.publish(messages.to_navsat_fix(t, *out['gps'],
+                                                        cfg['gps']['altitude_noise_std']))
         if 'ground_truth' in out:
             g = out['ground_truth']
-            msg = Odometry()
-            msg.header.stamp = stamp
-            msg.header.frame_id = 'world'
-            msg.child_frame_id = 'base_link'
-            p = msg.pose.pose.position
-            p.x, p.y, p.z = g['position']
-            q = msg.pose.pose.orientation
-            q.x, q.y, q.z, q.w = g['orientation']
-            tw = msg.twist.twist
-            tw.linear.x, tw.linear.y, tw.linear.z = g['linear']
-            tw.angular.x, tw.angular.y, tw.angular.z = g['angular']
-            self.pub_gt.publish(msg)
-        for name, cls, point, force in out.get('collisions', ()):
-            m = Marker(ns=CLASS_NAMES.get(cls, 'unknown'), text=name, type=Marker.SPHERE,
-                       action=Marker.ADD)
-            m.header.stamp = stamp
-            m.header.frame_id = 'world'
-            m.id = cls
-            m.pose.position.x, m.pose.position.y, m.pose.position.z = point
-            m.pose.orientation.w = 1.0
-            m.scale.x = m.scale.y = m.scale.z = 0.1 + 0.001 * force
-            m.color.r, m.color.a = 1.0, 1.0
-            m.lifetime = rospy.Duration(0.5)
-            self.pub_col.publish(m)
+            self.pub_gt.publish(messages.to_ground_truth_odom(
+                t, g['position'], g['orientation'], g['linear'], g['angular']))
+        for collision in out.get('collisions', ()):
+            self.pub_col.publish(messages.to_collision_marker(t, *collision))
         if 'scan' in out:
             s = out['scan']
-            msg = LaserScan(ranges=s.ranges.tolist(), **self.scan_template)
-            msg.header.stamp = _stamp(s.stamp)
-            msg.header.frame_id = 'laser_link'
-            self.pub_scan.publish(msg)
+            scan = messages.to_laser_scan(s.stamp, s.ranges, cfg['laser'])
+            self.pub_scan.publish(scan)
             if self.pub_labels is not None:
-                lab = ScanLabels(labels=s.labels.tobytes(), object_classes=s.classes.tobytes())
-                lab.header = msg.header
-                self.pub_labels.publish(lab)
+                self.pub_labels.publish(messages.to_scan_labels(scan.header, s.labels, s.classes))
 
     def _publish_clock(self):
         if self.sim.time != self.clock_sent:
             self.clock_sent = self.sim.time
-            self.pub_clock.publish(Clock(clock=_stamp(self.sim.time)))
+            self.pub_clock.publish(messages.to_clock(self.sim.time))
 
     def spin(self):
         self._publish_clock()
