@@ -21,8 +21,10 @@ from std_srvs.srv import SetBool, SetBoolResponse
 from visualization_msgs.msg import Marker
 
 from andabata_bullet_sim import config, messages
+from andabata_bullet_sim.clock_gate import ClockGate
 from andabata_bullet_sim.sim_process import SimulatorProcess
 from andabata_bullet_sim.world import WorldError, load_world
+
 
 class _NoDelay(rospy.SubscribeListener):
     """Nagle's algorithm off on every subscriber's socket, whatever the subscriber asked for
@@ -75,26 +77,14 @@ class BulletSimNode:
         # /clock every few physics steps: each message wakes the timers of every node.
         self.clock_every = int(round(self.sim.rate / self.sim.cfg['clock']['rate']))
         self.clock_sent = None  # sim time [s] last published on /clock
-        # Synchronous mode: after each half turn the clock runs on sync.run_on, then holds until
-        # the first map of that 3D scan (or sync.timeout of wall time); and it never runs more
-        # than sync.max_lag past the odometry's newest odom stamp or the steering's newest
-        # cmd_vel (received at that sim time): their sim-time watchdogs (0.2 s, 0.5 s) must
-        # not trip because the machine is slower than the clock.
+        # Synchronous mode (clock_gate.py): the clock waits for the stack's maps and answers.
         sync = self.sim.cfg['sync']
-        self.sync_run_on = float(sync['run_on'])
-        self.sync_max_lag = float(sync['max_lag'])
-        self.sync_timeout = float(rospy.get_param('~sync_timeout', sync['timeout']))
+        self.gate = ClockGate(float(sync['run_on']), float(sync['max_lag']),
+                              float(rospy.get_param('~sync_timeout', sync['timeout'])),
+                              self.sim.scan_period)
         # Topics the stack must publish before the clock starts (space-separated names).
         self.sync_wait_for = str(rospy.get_param('~sync_wait_for', '')).split()
         self.sync_startup_timeout = float(sync['startup_timeout'])
-        self.sync = threading.Condition()
-        self.mapped = None      # newest scan stamp [s] with a first map; None: no map yet
-        self._turn = None       # (half-turn index, stamp of its first 2D scan [s])
-        self._hold_at = None    # (scan stamp to wait for, sim time to hold at) [s]
-        self.holds = [0, 0.0, 0]  # holds, wall time held [s], timeouts (logged at the end)
-        # Newest sim time [s] each 50 Hz node answered at; None: not heard (again) yet.
-        self.answered = {'odom': None, 'cmd_vel': None}
-        self.lag_holds = [0, 0.0, 0]  # as holds, for late nodes
         self.last_warn = 0.0
         # ~publish_queue 0 (default): no queues, publish() writes to the subscribers' sockets
         # itself: no message is lost, and a subscriber that stops reading slows the simulator
@@ -145,7 +135,8 @@ class BulletSimNode:
 
     def diagnose(self, stat):
         """Real-time factor since the last update; WARN when the sync gate timed out since."""
-        wall, sim, timeouts = time.monotonic(), self.sim.time, self.holds[2] + self.lag_holds[2]
+        holds, lag = self.gate.map_holds, self.gate.lag_holds
+        wall, sim, timeouts = time.monotonic(), self.sim.time, holds.timeouts + lag.timeouts
         wall0, sim0, timeouts0 = self.diag_last
         self.diag_last = (wall, sim, timeouts)
         stat.summary(DiagnosticStatus.WARN if timeouts > timeouts0 else DiagnosticStatus.OK,
@@ -155,8 +146,8 @@ class BulletSimNode:
         stat.add('rtf wanted', '%g' % self.rtf if self.rtf > 0 else 'as fast as possible')
         stat.add('sim time [s]', '%.1f' % sim)
         if self.synchronous:
-            stat.add('sync: holds', self.holds[0] + self.lag_holds[0])
-            stat.add('sync: wall time held [s]', '%.1f' % (self.holds[1] + self.lag_holds[1]))
+            stat.add('sync: holds', holds.holds + lag.holds)
+            stat.add('sync: wall time held [s]', '%.1f' % (holds.held + lag.held))
             stat.add('sync: timeouts', timeouts)
 
     @staticmethod
@@ -177,7 +168,7 @@ class BulletSimNode:
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
         if self.synchronous:
-            self._answer('cmd_vel', self.sim.time)
+            self.gate.answer('cmd_vel', self.sim.time, self.sim.time)
         ok = self.sim.command(msg.linear.x, msg.angular.z)
         if not ok:
             now = time.monotonic()
@@ -187,22 +178,10 @@ class BulletSimNode:
                               msg.linear.x, msg.angular.z)
 
     def _on_map(self, msg):
-        if msg.map_index == 0:
-            with self.sync:
-                self.mapped = max(self.mapped or 0.0, msg.scan_stamp.to_sec())
-                self.sync.notify()
+        self.gate.on_map(msg.map_index, msg.scan_stamp.to_sec())
 
     def _on_odom(self, msg):
-        self._answer('odom', msg.header.stamp.to_sec())
-
-    def _answer(self, name, t):
-        with self.sync:
-            if self.answered[name] is None and t < self.sim.time - self.sync_max_lag:
-                # Given up on (or not yet heard): waited for again only once it keeps up, so that
-                # a node that lags behind (odometry without encoders) is not held for each step.
-                return
-            self.answered[name] = max(self.answered[name] or 0.0, t)
-            self.sync.notify()
+        self.gate.answer('odom', msg.header.stamp.to_sec(), self.sim.time)
 
     def _on_set_pose(self, req):
         ok, text = self.sim.reset_pose(req.x, req.y, req.yaw)
@@ -256,12 +235,12 @@ class BulletSimNode:
                 time.sleep(0.01)
                 wall0, sim0 = time.monotonic(), self.sim.time
                 continue
-            out = self.sim.step(until=self._hold_at[1] if self._hold_at else None)
+            out = self.sim.step(until=self.gate.until())
             if self.sim.k % self.clock_every == 0:
                 self._publish_clock()
             self._publish(out)
             if self.synchronous:
-                held = self._sync_step(out.get('scan'))
+                held = self._wait_for_map(out.get('scan'))
                 if self._wait_for_late() or held:
                     wall0, sim0 = time.monotonic(), self.sim.time
             if self.rtf > 0:
@@ -292,82 +271,38 @@ class BulletSimNode:
                 break
             time.sleep(0.2)
 
-    def _sync_step(self, scan):
-        """Synchronous mode, after each step: True when it held the clock.
-
-        The run-on past the half turn lets the scan assembler see the first 2D scan of the next
-        half turn and its TF, which it needs to close the 3D scan. The hold starts with the
-        stack's first map: before it nothing answers (the assembler discards the half turn it
-        wakes up in).
-        """
-        if scan is not None:
-            if self._turn is None or scan.half_turn != self._turn[0]:
-                self._turn = (scan.half_turn, scan.stamp)
-            if scan.completes_half_turn:
-                end = scan.stamp + self.sim.scan_period
-                self._hold_at = (self._turn[1], end + self.sync_run_on)
-        if self._hold_at is None or self.sim.time < self._hold_at[1] - 1e-9:
+    def _wait_for_map(self, scan):
+        """Synchronous mode, after each step: True when it held the clock for a map."""
+        start = self.gate.map_due(scan, self.sim.time)
+        if start is None:
             return False
-        start = self._hold_at[0]
-        self._hold_at = None
-        if self.mapped is None:
-            return False
-        # The assembler may see the half turn begin one 2D scan later than the simulator.
-        if not self._hold(lambda: self.mapped >= start - 1e-4, self.holds):
+        self._publish_clock()  # the stack sees the time it is held at
+        if not self.gate.wait_for_map(start, rospy.is_shutdown):
             rospy.logwarn('bullet_sim: no map of the 3D scan of %.3f s within %.1f s (wall); '
-                          'running on', start, self.sync_timeout)
+                          'running on', start, self.gate.timeout)
         return True
-
-    def _late(self):
-        now = self.sim.time - self.sync_max_lag + 1e-9
-        return [n for n, t in self.answered.items() if t is not None and t < now]
 
     def _wait_for_late(self):
-        """Synchronous mode, after each step: True when it held the clock for a late node.
-
-        A node silent for sync.timeout (wall) is not waited for again until it answers in time.
-        """
-        if not self._late():
+        """Synchronous mode, after each step: True when it held the clock for a late node."""
+        if not self.gate.late(self.sim.time):
             return False
-        if not self._hold(lambda: not self._late(), self.lag_holds):
-            with self.sync:
-                late = self._late()
-                for n in late:
-                    self.answered[n] = None
-            if late:  # (unless one answered just now)
-                rospy.logwarn('bullet_sim: no %s after sim time %.3f s within %.1f s (wall); '
-                              'running on without waiting for it', ' or '.join(late),
-                              self.sim.time - self.sync_max_lag, self.sync_timeout)
+        self._publish_clock()
+        late = self.gate.wait_for_late(self.sim.time, rospy.is_shutdown)
+        if late:
+            rospy.logwarn('bullet_sim: no %s after sim time %.3f s within %.1f s (wall); '
+                          'running on without waiting for it', ' or '.join(late),
+                          self.sim.time - self.gate.max_lag, self.gate.timeout)
         return True
-
-    def _hold(self, done, stats):
-        """Holds the clock until done() (checked under self.sync) or sync_timeout of wall time;
-        counts into stats [holds, wall time held, timeouts]. False when it timed out."""
-        self._publish_clock()  # the stack sees the time it is held at
-        wall = time.monotonic()
-        deadline = wall + self.sync_timeout
-        ok = True
-        with self.sync:
-            while not done() and not rospy.is_shutdown():
-                left = deadline - time.monotonic()
-                if left <= 0:
-                    stats[2] += 1
-                    ok = False
-                    break
-                self.sync.wait(min(left, 0.1))
-        stats[0] += 1
-        stats[1] += time.monotonic() - wall
-        return ok
 
     def close(self):
         if self.synchronous:
-            n, held, timeouts = self.holds
+            h = self.gate.map_holds
             rospy.loginfo('bullet_sim: synchronous: %d holds, %.1f s wall held in all (%.0f ms '
-                          'each), %d timeouts, at sim time %.1f s', n, held,
-                          1000.0 * held / max(n, 1), timeouts, self.sim.time)
-            n, held, timeouts = self.lag_holds
+                          'each), %d timeouts, at sim time %.1f s', h.holds, h.held,
+                          1000.0 * h.held / max(h.holds, 1), h.timeouts, self.sim.time)
+            h = self.gate.lag_holds
             rospy.loginfo('bullet_sim: synchronous: %d holds for late odom or cmd_vel, %.1f s '
-                          'wall held in all, %d timeouts', n, held, timeouts)
+                          'wall held in all, %d timeouts', h.holds, h.held, h.timeouts)
         self.sim.close()
 
 
