@@ -2,7 +2,6 @@
 """ROS wrapper of the Andabata simulator: parameters in, sensor messages and /clock out."""
 import math
 import signal
-import socket
 import threading
 import time
 import warnings
@@ -23,28 +22,20 @@ from visualization_msgs.msg import Marker
 from andabata_bullet_sim import config, messages
 from andabata_bullet_sim.clock_gate import ClockGate
 from andabata_bullet_sim.sim_process import SimulatorProcess
+from andabata_bullet_sim.tcp_nodelay import set_tcp_nodelay
 from andabata_bullet_sim.world import WorldError, load_world
 
 
 class _NoDelay(rospy.SubscribeListener):
-    """Nagle's algorithm off on every subscriber's socket, whatever the subscriber asked for
-    (rospy's own /clock subscriber does not ask for TCP_NODELAY): it holds each small message
-    back until the one before is acknowledged, and delayed ACKs made a node's /clock and
-    joint_states 70-120 ms of wall time (0.5 s of sim time at 4x) later than its imu/data."""
+    """Nagle's algorithm off on each new subscriber's socket (see tcp_nodelay.py)."""
 
     def __init__(self):
         self.publishers = {}  # resolved topic name -> rospy.Publisher
 
     def peer_subscribe(self, topic_name, topic_publish, peer_publish):
         pub = self.publishers.get(topic_name)
-        for c in (pub.impl.connections if pub else ()):  # the new one is among them
-            c = getattr(c, '_connection', c)  # queued (~publish_queue < 0): the transport inside
-            sock = getattr(c, 'socket', None)
-            if sock is not None:
-                try:
-                    sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-                except OSError:  # closing already
-                    pass
+        if pub is not None:  # the new connection is among its connections
+            set_tcp_nodelay(pub)
 
 
 class BulletSimNode:

@@ -1,0 +1,23 @@
+"""Nagle's algorithm off on a rospy publisher's connections, from the publisher's side.
+
+rospy has no public way to do this: only a subscriber can ask for TCP_NODELAY, and rospy's own
+/clock subscriber (in every node) does not. Nagle's algorithm holds each small message back
+until the one before is acknowledged, and delayed ACKs made a node's /clock and joint_states
+70-120 ms of wall time (0.5 s of sim time at 4x) later than its imu/data. So this one function
+reaches into rospy's internals; test_tcp_nodelay.py fails when they change.
+"""
+import socket
+
+
+def set_tcp_nodelay(publisher):
+    """TCP_NODELAY on every subscriber socket of publisher (a rospy.Publisher): its
+    `impl.connections` are TCPROS transports (`.socket`), wrapped in a QueuedConnection
+    (`._connection`) when the publisher has a queue."""
+    for c in publisher.impl.connections:
+        c = getattr(c, '_connection', c)
+        sock = getattr(c, 'socket', None)
+        if sock is not None:
+            try:
+                sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+            except OSError:  # closing already
+                pass
