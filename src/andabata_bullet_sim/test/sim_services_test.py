@@ -130,8 +130,8 @@ class SimServices(unittest.TestCase):
         # test_4's cmd_vel has stopped: the clock holds MAX_LAG after the last one arrived
         # (until sync_timeout, 60 s). One more, received at the held time h, lets it run to
         # h + MAX_LAG.
-        h = self.held()
-        self.assertIsNotNone(h)
+        self.assertTrue(self.wall_wait(lambda: self.held() is not None, 30))  # loaded: not at once
+        h = self.clock[0]
         self.cmd.publish(Twist())
         self.assertTrue(self.wall_wait(lambda: self.held() is not None, 30))
         self.assertAlmostEqual(self.clock[0], h + MAX_LAG, delta=0.015)
