@@ -6,7 +6,7 @@ import pybullet as pb
 import pytest
 from andabata_msgs.msg import ObjectClass, PointLabel
 
-from andabata_bullet_sim import config, simulator, world
+from andabata_bullet_sim import config, raycaster, world
 from andabata_bullet_sim.simulator import Simulator
 
 H = 0.73
@@ -242,7 +242,7 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
                     config.load_robot_config(), config.load_sim_config(), noise=False)
     seen = {'beams': 0, 'cast': 0, 'extra': 0, 'passes': 0, 'calls': 0, 'bodies': set()}
     shortcut = sim._cast_rays
-    ray_test, raw = simulator.ray_test, simulator.raw_ray_test
+    ray_test, raw = raycaster.ray_test, raycaster.raw_ray_test
 
     def counting_ray_test(cid, origins, dirs, rmax, guess=None):
         seen['cast'] += len(origins)
@@ -257,7 +257,7 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
         uid, t, nrm = shortcut(origins, dirs)
         rmax = sim.cfg['laser']['range_max']
         res = pb.rayTestBatch(origins, origins + dirs * rmax,
-                              collisionFilterMask=simulator.SOLID, physicsClientId=sim.cid)
+                              collisionFilterMask=raycaster.SOLID, physicsClientId=sim.cid)
         uid0 = np.array([r[0] for r in res])
         t0 = np.array([r[2] for r in res]) * rmax
         hit0 = uid0 >= 0
@@ -279,8 +279,8 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
         return uid, t, nrm
 
     monkeypatch.setattr(sim, '_cast_rays', checked)
-    monkeypatch.setattr(simulator, 'ray_test', counting_ray_test)
-    monkeypatch.setattr(simulator, 'raw_ray_test', counting_raw)
+    monkeypatch.setattr(raycaster, 'ray_test', counting_ray_test)
+    monkeypatch.setattr(raycaster, 'raw_ray_test', counting_raw)
     for _ in range(4 * sim.rate):
         sim.command(0.3, 0.4)
         sim.step()
