@@ -32,9 +32,9 @@ def to_clock(t):
 
 def to_laser_scan(t, ranges, laser):
     """ranges: numpy array; laser: sim.yaml `laser` (beams, angles, time_increment, rate)."""
-    msg = LaserScan(ranges=ranges.tolist(), angle_min=laser['angle_min'],
-                    angle_max=laser['angle_max'],
-                    angle_increment=(laser['angle_max'] - laser['angle_min']) / (laser['beams'] - 1),
+    lo, hi = laser['angle_min'], laser['angle_max']
+    msg = LaserScan(ranges=ranges.tolist(), angle_min=lo, angle_max=hi,
+                    angle_increment=(hi - lo) / (laser['beams'] - 1),
                     time_increment=laser['time_increment'], scan_time=1.0 / laser['rate'],
                     range_min=laser['range_min'], range_max=laser['range_max'])
     msg.header.stamp = stamp(t)
