@@ -2,7 +2,6 @@
 """ROS wrapper of the Andabata simulator: parameters in, sensor messages and /clock out."""
 import math
 import signal
-import socket
 import threading
 import time
 import warnings
@@ -16,42 +15,27 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import (Imu, JointState, LaserScan, MagneticField, NavSatFix,
-                             NavSatStatus)
+from sensor_msgs.msg import Imu, JointState, LaserScan, MagneticField, NavSatFix
 from std_srvs.srv import SetBool, SetBoolResponse
 from visualization_msgs.msg import Marker
 
-from andabata_bullet_sim import config
+from andabata_bullet_sim import config, messages
+from andabata_bullet_sim.clock_gate import ClockGate
 from andabata_bullet_sim.sim_process import SimulatorProcess
+from andabata_bullet_sim.tcp_nodelay import set_tcp_nodelay
 from andabata_bullet_sim.world import WorldError, load_world
-
-CLASS_NAMES = {2: 'rock', 3: 'trunk', 4: 'canopy', 5: 'grass', 6: 'fence', 7: 'barrier',
-               10: 'box', 11: 'cylinder', 13: 'walker'}
-
-
-def _stamp(t):
-    return rospy.Time.from_sec(t)
 
 
 class _NoDelay(rospy.SubscribeListener):
-    """Nagle's algorithm off on every subscriber's socket, whatever the subscriber asked for
-    (rospy's own /clock subscriber does not ask for TCP_NODELAY): it holds each small message
-    back until the one before is acknowledged, and delayed ACKs made a node's /clock and
-    joint_states 70-120 ms of wall time (0.5 s of sim time at 4x) later than its imu/data."""
+    """Nagle's algorithm off on each new subscriber's socket (see tcp_nodelay.py)."""
 
     def __init__(self):
         self.publishers = {}  # resolved topic name -> rospy.Publisher
 
     def peer_subscribe(self, topic_name, topic_publish, peer_publish):
         pub = self.publishers.get(topic_name)
-        for c in (pub.impl.connections if pub else ()):  # the new one is among them
-            c = getattr(c, '_connection', c)  # queued (~publish_queue < 0): the transport inside
-            sock = getattr(c, 'socket', None)
-            if sock is not None:
-                try:
-                    sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-                except OSError:  # closing already
-                    pass
+        if pub is not None:  # the new connection is among its connections
+            set_tcp_nodelay(pub)
 
 
 class BulletSimNode:
@@ -80,35 +64,18 @@ class BulletSimNode:
         d = world.datum
         rospy.set_param('~datum', {'latitude': d['latitude'], 'longitude': d['longitude'],
                                    'altitude': d['altitude']})
-        lc = self.sim.cfg['laser']
-        self.scan_template = dict(angle_min=lc['angle_min'], angle_max=lc['angle_max'],
-                                  angle_increment=(lc['angle_max'] - lc['angle_min']) / (lc['beams'] - 1),
-                                  time_increment=lc['time_increment'], scan_time=1.0 / lc['rate'],
-                                  range_min=lc['range_min'], range_max=lc['range_max'])
         self.paused = False
         # /clock every few physics steps: each message wakes the timers of every node.
         self.clock_every = int(round(self.sim.rate / self.sim.cfg['clock']['rate']))
         self.clock_sent = None  # sim time [s] last published on /clock
-        # Synchronous mode: after each half turn the clock runs on sync.run_on, then holds until
-        # the first map of that 3D scan (or sync.timeout of wall time); and it never runs more
-        # than sync.max_lag past the odometry's newest odom stamp or the steering's newest
-        # cmd_vel (received at that sim time): their sim-time watchdogs (0.2 s, 0.5 s) must
-        # not trip because the machine is slower than the clock.
+        # Synchronous mode (clock_gate.py): the clock waits for the stack's maps and answers.
         sync = self.sim.cfg['sync']
-        self.sync_run_on = float(sync['run_on'])
-        self.sync_max_lag = float(sync['max_lag'])
-        self.sync_timeout = float(rospy.get_param('~sync_timeout', sync['timeout']))
+        self.gate = ClockGate(float(sync['run_on']), float(sync['max_lag']),
+                              float(rospy.get_param('~sync_timeout', sync['timeout'])),
+                              self.sim.scan_period)
         # Topics the stack must publish before the clock starts (space-separated names).
         self.sync_wait_for = str(rospy.get_param('~sync_wait_for', '')).split()
         self.sync_startup_timeout = float(sync['startup_timeout'])
-        self.sync = threading.Condition()
-        self.mapped = None      # newest scan stamp [s] with a first map; None: no map yet
-        self._turn = None       # (half-turn index, stamp of its first 2D scan [s])
-        self._hold_at = None    # (scan stamp to wait for, sim time to hold at) [s]
-        self.holds = [0, 0.0, 0]  # holds, wall time held [s], timeouts (logged at the end)
-        # Newest sim time [s] each 50 Hz node answered at; None: not heard (again) yet.
-        self.answered = {'odom': None, 'cmd_vel': None}
-        self.lag_holds = [0, 0.0, 0]  # as holds, for late nodes
         self.last_warn = 0.0
         # ~publish_queue 0 (default): no queues, publish() writes to the subscribers' sockets
         # itself: no message is lost, and a subscriber that stops reading slows the simulator
@@ -159,7 +126,8 @@ class BulletSimNode:
 
     def diagnose(self, stat):
         """Real-time factor since the last update; WARN when the sync gate timed out since."""
-        wall, sim, timeouts = time.monotonic(), self.sim.time, self.holds[2] + self.lag_holds[2]
+        holds, lag = self.gate.map_holds, self.gate.lag_holds
+        wall, sim, timeouts = time.monotonic(), self.sim.time, holds.timeouts + lag.timeouts
         wall0, sim0, timeouts0 = self.diag_last
         self.diag_last = (wall, sim, timeouts)
         stat.summary(DiagnosticStatus.WARN if timeouts > timeouts0 else DiagnosticStatus.OK,
@@ -169,8 +137,8 @@ class BulletSimNode:
         stat.add('rtf wanted', '%g' % self.rtf if self.rtf > 0 else 'as fast as possible')
         stat.add('sim time [s]', '%.1f' % sim)
         if self.synchronous:
-            stat.add('sync: holds', self.holds[0] + self.lag_holds[0])
-            stat.add('sync: wall time held [s]', '%.1f' % (self.holds[1] + self.lag_holds[1]))
+            stat.add('sync: holds', holds.holds + lag.holds)
+            stat.add('sync: wall time held [s]', '%.1f' % (holds.held + lag.held))
             stat.add('sync: timeouts', timeouts)
 
     @staticmethod
@@ -191,7 +159,7 @@ class BulletSimNode:
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
         if self.synchronous:
-            self._answer('cmd_vel', self.sim.time)
+            self.gate.answer('cmd_vel', self.sim.time, self.sim.time)
         ok = self.sim.command(msg.linear.x, msg.angular.z)
         if not ok:
             now = time.monotonic()
@@ -201,22 +169,10 @@ class BulletSimNode:
                               msg.linear.x, msg.angular.z)
 
     def _on_map(self, msg):
-        if msg.map_index == 0:
-            with self.sync:
-                self.mapped = max(self.mapped or 0.0, msg.scan_stamp.to_sec())
-                self.sync.notify()
+        self.gate.on_map(msg.map_index, msg.scan_stamp.to_sec())
 
     def _on_odom(self, msg):
-        self._answer('odom', msg.header.stamp.to_sec())
-
-    def _answer(self, name, t):
-        with self.sync:
-            if self.answered[name] is None and t < self.sim.time - self.sync_max_lag:
-                # Given up on (or not yet heard): waited for again only once it keeps up, so that
-                # a node that lags behind (odometry without encoders) is not held for each step.
-                return
-            self.answered[name] = max(self.answered[name] or 0.0, t)
-            self.sync.notify()
+        self.gate.answer('odom', msg.header.stamp.to_sec(), self.sim.time)
 
     def _on_set_pose(self, req):
         ok, text = self.sim.reset_pose(req.x, req.y, req.yaw)
@@ -228,94 +184,36 @@ class BulletSimNode:
 
     # --- publishing -----------------------------------------------------------------------
     def _publish(self, out):
-        t = self.sim.time
-        stamp = _stamp(t)
+        t, cfg = self.sim.time, self.sim.cfg
         if 'joint_states' in out:
-            names, pos, vel, eff = out['joint_states']
-            msg = JointState(name=names, position=pos, velocity=vel, effort=eff)
-            msg.header.stamp = stamp
-            self.pub_js.publish(msg)
+            self.pub_js.publish(messages.to_joint_states(t, *out['joint_states']))
         if 'imu' in out:
             d = out['imu']
-            ic = self.sim.cfg['imu']
-            msg = Imu()
-            msg.header.stamp = stamp
-            msg.header.frame_id = 'imu_link'
-            o = msg.orientation
-            o.x, o.y, o.z, o.w = d['orientation']
-            msg.orientation_covariance = [ic['roll_pitch_noise_std'] ** 2, 0, 0, 0,
-                                          ic['roll_pitch_noise_std'] ** 2, 0, 0, 0,
-                                          ic['yaw_noise_std'] ** 2]
-            a = msg.angular_velocity
-            a.x, a.y, a.z = d['angular_velocity']
-            msg.angular_velocity_covariance = [ic['gyro_noise_std'] ** 2, 0, 0, 0,
-                                               ic['gyro_noise_std'] ** 2, 0, 0, 0,
-                                               ic['gyro_noise_std'] ** 2]
-            la = msg.linear_acceleration
-            la.x, la.y, la.z = d['linear_acceleration']
-            msg.linear_acceleration_covariance = [ic['accel_noise_std'] ** 2, 0, 0, 0,
-                                                  ic['accel_noise_std'] ** 2, 0, 0, 0,
-                                                  ic['accel_noise_std'] ** 2]
-            self.pub_imu.publish(msg)
-            mag = MagneticField()
-            mag.header = msg.header
-            f = mag.magnetic_field
-            f.x, f.y, f.z = d['magnetic_field']
-            var = self.sim.cfg['magnetometer']['noise_std'] ** 2
-            mag.magnetic_field_covariance = [var, 0, 0, 0, var, 0, 0, 0, var]
-            self.pub_mag.publish(mag)
+            imu = messages.to_imu(t, d['orientation'], d['angular_velocity'],
+                                  d['linear_acceleration'], cfg['imu'])
+            self.pub_imu.publish(imu)
+            self.pub_mag.publish(messages.to_mag(imu.header, d['magnetic_field'],
+                                                 cfg['magnetometer']['noise_std']))
         if 'gps' in out:
-            lat, lon, alt, var = out['gps']
-            msg = NavSatFix(latitude=lat, longitude=lon, altitude=alt)
-            msg.header.stamp = stamp
-            msg.header.frame_id = 'gps_link'
-            msg.status.status = NavSatStatus.STATUS_FIX
-            msg.status.service = NavSatStatus.SERVICE_GPS
-            alt_var = self.sim.cfg['gps']['altitude_noise_std'] ** 2 + var
-            msg.position_covariance = [var, 0, 0, 0, var, 0, 0, 0, alt_var]
-            msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
-            self.pub_gps.publish(msg)
+            self.pub_gps.publish(messages.to_navsat_fix(t, *out['gps'],
+                                                        cfg['gps']['altitude_noise_std']))
         if 'ground_truth' in out:
             g = out['ground_truth']
-            msg = Odometry()
-            msg.header.stamp = stamp
-            msg.header.frame_id = 'world'
-            msg.child_frame_id = 'base_link'
-            p = msg.pose.pose.position
-            p.x, p.y, p.z = g['position']
-            q = msg.pose.pose.orientation
-            q.x, q.y, q.z, q.w = g['orientation']
-            tw = msg.twist.twist
-            tw.linear.x, tw.linear.y, tw.linear.z = g['linear']
-            tw.angular.x, tw.angular.y, tw.angular.z = g['angular']
-            self.pub_gt.publish(msg)
-        for name, cls, point, force in out.get('collisions', ()):
-            m = Marker(ns=CLASS_NAMES.get(cls, 'unknown'), text=name, type=Marker.SPHERE,
-                       action=Marker.ADD)
-            m.header.stamp = stamp
-            m.header.frame_id = 'world'
-            m.id = cls
-            m.pose.position.x, m.pose.position.y, m.pose.position.z = point
-            m.pose.orientation.w = 1.0
-            m.scale.x = m.scale.y = m.scale.z = 0.1 + 0.001 * force
-            m.color.r, m.color.a = 1.0, 1.0
-            m.lifetime = rospy.Duration(0.5)
-            self.pub_col.publish(m)
+            self.pub_gt.publish(messages.to_ground_truth_odom(
+                t, g['position'], g['orientation'], g['linear'], g['angular']))
+        for collision in out.get('collisions', ()):
+            self.pub_col.publish(messages.to_collision_marker(t, *collision))
         if 'scan' in out:
             s = out['scan']
-            msg = LaserScan(ranges=s.ranges.tolist(), **self.scan_template)
-            msg.header.stamp = _stamp(s.stamp)
-            msg.header.frame_id = 'laser_link'
-            self.pub_scan.publish(msg)
+            scan = messages.to_laser_scan(s.stamp, s.ranges, cfg['laser'])
+            self.pub_scan.publish(scan)
             if self.pub_labels is not None:
-                lab = ScanLabels(labels=s.labels.tobytes(), object_classes=s.classes.tobytes())
-                lab.header = msg.header
-                self.pub_labels.publish(lab)
+                self.pub_labels.publish(messages.to_scan_labels(scan.header, s.labels, s.classes))
 
     def _publish_clock(self):
         if self.sim.time != self.clock_sent:
             self.clock_sent = self.sim.time
-            self.pub_clock.publish(Clock(clock=_stamp(self.sim.time)))
+            self.pub_clock.publish(messages.to_clock(self.sim.time))
 
     def spin(self):
         self._publish_clock()
@@ -328,12 +226,12 @@ class BulletSimNode:
                 time.sleep(0.01)
                 wall0, sim0 = time.monotonic(), self.sim.time
                 continue
-            out = self.sim.step(until=self._hold_at[1] if self._hold_at else None)
+            out = self.sim.step(until=self.gate.until())
             if self.sim.k % self.clock_every == 0:
                 self._publish_clock()
             self._publish(out)
             if self.synchronous:
-                held = self._sync_step(out.get('scan'))
+                held = self._wait_for_map(out.get('scan'))
                 if self._wait_for_late() or held:
                     wall0, sim0 = time.monotonic(), self.sim.time
             if self.rtf > 0:
@@ -364,82 +262,38 @@ class BulletSimNode:
                 break
             time.sleep(0.2)
 
-    def _sync_step(self, scan):
-        """Synchronous mode, after each step: True when it held the clock.
-
-        The run-on past the half turn lets the scan assembler see the first 2D scan of the next
-        half turn and its TF, which it needs to close the 3D scan. The hold starts with the
-        stack's first map: before it nothing answers (the assembler discards the half turn it
-        wakes up in).
-        """
-        if scan is not None:
-            if self._turn is None or scan.half_turn != self._turn[0]:
-                self._turn = (scan.half_turn, scan.stamp)
-            if scan.completes_half_turn:
-                end = scan.stamp + self.sim.scan_period
-                self._hold_at = (self._turn[1], end + self.sync_run_on)
-        if self._hold_at is None or self.sim.time < self._hold_at[1] - 1e-9:
+    def _wait_for_map(self, scan):
+        """Synchronous mode, after each step: True when it held the clock for a map."""
+        start = self.gate.map_due(scan, self.sim.time)
+        if start is None:
             return False
-        start = self._hold_at[0]
-        self._hold_at = None
-        if self.mapped is None:
-            return False
-        # The assembler may see the half turn begin one 2D scan later than the simulator.
-        if not self._hold(lambda: self.mapped >= start - 1e-4, self.holds):
+        self._publish_clock()  # the stack sees the time it is held at
+        if not self.gate.wait_for_map(start, rospy.is_shutdown):
             rospy.logwarn('bullet_sim: no map of the 3D scan of %.3f s within %.1f s (wall); '
-                          'running on', start, self.sync_timeout)
+                          'running on', start, self.gate.timeout)
         return True
-
-    def _late(self):
-        now = self.sim.time - self.sync_max_lag + 1e-9
-        return [n for n, t in self.answered.items() if t is not None and t < now]
 
     def _wait_for_late(self):
-        """Synchronous mode, after each step: True when it held the clock for a late node.
-
-        A node silent for sync.timeout (wall) is not waited for again until it answers in time.
-        """
-        if not self._late():
+        """Synchronous mode, after each step: True when it held the clock for a late node."""
+        if not self.gate.late(self.sim.time):
             return False
-        if not self._hold(lambda: not self._late(), self.lag_holds):
-            with self.sync:
-                late = self._late()
-                for n in late:
-                    self.answered[n] = None
-            if late:  # (unless one answered just now)
-                rospy.logwarn('bullet_sim: no %s after sim time %.3f s within %.1f s (wall); '
-                              'running on without waiting for it', ' or '.join(late),
-                              self.sim.time - self.sync_max_lag, self.sync_timeout)
+        self._publish_clock()
+        late = self.gate.wait_for_late(self.sim.time, rospy.is_shutdown)
+        if late:
+            rospy.logwarn('bullet_sim: no %s after sim time %.3f s within %.1f s (wall); '
+                          'running on without waiting for it', ' or '.join(late),
+                          self.sim.time - self.gate.max_lag, self.gate.timeout)
         return True
-
-    def _hold(self, done, stats):
-        """Holds the clock until done() (checked under self.sync) or sync_timeout of wall time;
-        counts into stats [holds, wall time held, timeouts]. False when it timed out."""
-        self._publish_clock()  # the stack sees the time it is held at
-        wall = time.monotonic()
-        deadline = wall + self.sync_timeout
-        ok = True
-        with self.sync:
-            while not done() and not rospy.is_shutdown():
-                left = deadline - time.monotonic()
-                if left <= 0:
-                    stats[2] += 1
-                    ok = False
-                    break
-                self.sync.wait(min(left, 0.1))
-        stats[0] += 1
-        stats[1] += time.monotonic() - wall
-        return ok
 
     def close(self):
         if self.synchronous:
-            n, held, timeouts = self.holds
+            h = self.gate.map_holds
             rospy.loginfo('bullet_sim: synchronous: %d holds, %.1f s wall held in all (%.0f ms '
-                          'each), %d timeouts, at sim time %.1f s', n, held,
-                          1000.0 * held / max(n, 1), timeouts, self.sim.time)
-            n, held, timeouts = self.lag_holds
+                          'each), %d timeouts, at sim time %.1f s', h.holds, h.held,
+                          1000.0 * h.held / max(h.holds, 1), h.timeouts, self.sim.time)
+            h = self.gate.lag_holds
             rospy.loginfo('bullet_sim: synchronous: %d holds for late odom or cmd_vel, %.1f s '
-                          'wall held in all, %d timeouts', n, held, timeouts)
+                          'wall held in all, %d timeouts', h.holds, h.held, h.timeouts)
         self.sim.close()
 
 
