@@ -22,10 +22,16 @@
   <!-- One section per node name: each becomes that node's private parameters. -->
   <rosparam command="load" file="$(arg config)"/>
 
-  <node pkg="andabata_navigation" type="odometry_node.py" name="odometry_node" output="screen"/>
+  <!-- respawn (issue 15): a node that dies comes back after 2 s (wall); meanwhile the robot stops
+       (steering: no map / IMU / scans with odom TF; the simulator: cmd_vel timeout). Not the
+       waypoint navigator: it holds the mission's goal, which a new one would not have; its
+       death ends the run (run_mission names it) and the steering stops on goal_timeout. -->
+  <node pkg="andabata_navigation" type="odometry_node.py" name="odometry_node" output="screen"
+        respawn="true" respawn_delay="2"/>
   <node pkg="andabata_navigation" type="reactive_navigator.py" name="reactive_navigator"
-        output="screen"/>
-  <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen">
+        output="screen" respawn="true" respawn_delay="2"/>
+  <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen"
+        respawn="true" respawn_delay="2">
     <remap from="imu/data" to="$(arg steering_imu)"/>
   </node>
   <node if="$(arg views)" pkg="andabata_navigation" type="view_node.py" name="view_node"

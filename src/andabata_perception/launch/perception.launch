@@ -14,19 +14,25 @@
   <rosparam if="$(arg all_features)" file="$(find andabata_perception)/config/all_features.yaml"
             command="load"/>
 
+  <!-- respawn (issue 15): a stage that dies comes back after 2 s (wall); the loaders exit with
+       their manager (bond) and so reload into the new one. Meanwhile the steering stops: no map
+       (map_timeout), and in sync mode the simulator holds its clock until the next map. -->
   <group if="$(arg nodelets)">
-    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen">
+    <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
+          respawn="true" respawn_delay="2">
       <param name="num_worker_threads" value="2"/>
     </node>
     <node pkg="nodelet" type="nodelet" name="scan_assembler"
-          args="load andabata_perception/ScanAssembler $(arg manager)" output="screen"/>
+          args="load andabata_perception/ScanAssembler $(arg manager)" output="screen"
+          respawn="true" respawn_delay="2"/>
     <node pkg="nodelet" type="nodelet" name="feature_extractor"
-          args="load andabata_perception/FeatureExtractor $(arg manager)" output="screen"/>
+          args="load andabata_perception/FeatureExtractor $(arg manager)" output="screen"
+          respawn="true" respawn_delay="2"/>
   </group>
   <group unless="$(arg nodelets)">
     <node pkg="andabata_perception" type="scan_assembler" name="scan_assembler" output="screen"/>
     <node pkg="andabata_perception" type="feature_extractor" name="feature_extractor" output="screen"/>
   </group>
   <node if="$(arg classifier)" pkg="andabata_perception" type="traversability_classifier_node.py"
-        name="traversability_classifier" output="screen" required="true"/>
+        name="traversability_classifier" output="screen" respawn="true" respawn_delay="2"/>
 </launch>
