@@ -10,6 +10,7 @@ startup:
   master_timeout: 20.0        # [s] wall time for the private master to answer
   goal_timeout: 180.0         # [s] wall time for the mission client's goal to be accepted
   clock_stall_timeout: 60.0   # [s] wall time without /clock advancing -> the simulator is stuck
+  respawn_wait: 15.0          # [s] wall time a dead node has to come back (respawn) before the run fails
   playback_drain: 8.0         # [s] wall time after the bag ends for the last scan to come through
 shutdown:
   roslaunch_sigint_timeout: 25.0  # [s] wall time roslaunch gets to stop its nodes after SIGINT

@@ -11,6 +11,8 @@ REQUIRED_DIED = re.compile(r'REQUIRED process \[([^\[\]]+)\] has died')
 # After a REQUIRED line roslaunch prints the exit description without the process name.
 EXIT_CODE = re.compile(r'process has died (?:\[pid \d+, exit code (-?\d+)|without)')
 FINISHED = re.compile(r'\[([^\[\]]+)\] process has finished cleanly')
+# A respawn="true" process: roslaunch prints its death as above, then this after respawn_delay.
+RESTARTED = re.compile(r'\[([^\[\]]+)\] restarting process')
 
 
 def node_name(process):
@@ -25,6 +27,7 @@ class LaunchLog:
         self.started = {}    # process name -> pid
         self.died = []       # (node name, exit code) in order
         self.finished = []   # node names that exited with code 0
+        self.restarted = []  # node names respawned by roslaunch, in order
         self._tail = ''
         self._required = None  # name of a required process whose exit description follows
 
@@ -58,6 +61,10 @@ class LaunchLog:
             m = FINISHED.search(line)
             if m:
                 self.finished.append(node_name(m.group(1)))
+                continue
+            m = RESTARTED.search(line)
+            if m:
+                self.restarted.append(node_name(m.group(1)))
 
     def pids(self):
         return sorted(self.started.values())

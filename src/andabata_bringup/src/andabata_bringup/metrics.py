@@ -166,6 +166,7 @@ def compute_metrics(log, world):
         'points_per_scan_mean': float(np.mean(points)) if len(points) else 0.0,
         'maps': int(len(log.maps)),
         'collisions': collision_events(log.collisions),
+        'respawns': [name for _, name in log.respawns],
         'ditch_time_s': ditch_time(truth, world),
         'min_clearance_m': clearance,
         'min_clearance_class': clearance_cls,

@@ -41,6 +41,7 @@ class MissionLog:
     proximity_radius: float = 3.0
     start: Optional[tuple] = None            # x, y, yaw of the start
     collisions: List[tuple] = field(default_factory=list)  # (t, what it touched)
+    respawns: List[tuple] = field(default_factory=list)    # (t, node) a node died and came back
     scans: List[dict] = field(default_factory=list)        # stamp, points, per-label counts
     # scan stamp -> (N, 4) x y z label
     clouds: Dict[float, np.ndarray] = field(default_factory=dict)
@@ -68,7 +69,7 @@ class MissionLog:
         map_radii = np.stack([m.radii for m in self.maps]) if self.maps else np.zeros((0, 0))
         map_scan_stamps = np.array([m.scan_stamp for m in self.maps], dtype=float)
         meta = {k: getattr(self, k) for k in (
-            'proximity_radius', 'start', 'collisions', 'scans', 'levelled_points',
+            'proximity_radius', 'start', 'collisions', 'respawns', 'scans', 'levelled_points',
             'waypoint_times', 't_start', 't_end', 'wall_duration_s', 'success', 'reason',
             'waypoints_reached', 'world_name', 'mission_name', 'seed')}
         meta['arrivals'] = {topic: [[s, w] for s, w in table.items()]
@@ -91,6 +92,7 @@ class MissionLog:
                     setattr(log, key, value)
             log.start = tuple(log.start) if log.start is not None else None
             log.collisions = [tuple(c) for c in log.collisions]
+            log.respawns = [tuple(r) for r in log.respawns]
             log.arrivals = {topic: {float(s): float(w) for s, w in rows}
                             for topic, rows in meta['arrivals'].items()}
             log.clouds = {float(s): data['cloud_%d' % i]

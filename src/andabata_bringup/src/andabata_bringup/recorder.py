@@ -76,6 +76,7 @@ class MissionRecorder:
         self._truth = []
         self._gps = []
         self._died_seen = 0
+        self._dying = []                 # (wall time, node, exit code, its restarts then)
         self._played = None              # wall time rosbag play finished (playback)
 
     def now(self):
@@ -185,8 +186,18 @@ class MissionRecorder:
         """
         wall = self.wall()
         for name, code in launch.died[self._died_seen:]:
-            self.monitor.on_node_died(name, code)
+            self._dying.append((wall, name, code, launch.restarted.count(name)))
         self._died_seen = len(launch.died)
+        # A death ends the mission unless roslaunch respawns the node within respawn_wait.
+        dying = []
+        for died, name, code, restarts in self._dying:
+            if launch.restarted.count(name) > restarts:
+                self.log.respawns.append((self.now(), name))
+            elif wall - died > startup['respawn_wait'] or launch_code is not None:
+                self.monitor.on_node_died(name, code)
+            else:
+                dying.append((died, name, code, restarts))
+        self._dying = dying
         if self._played is None and 'rosbag_play' in launch.finished:
             self._played = wall
         if interrupted:

@@ -9,6 +9,7 @@ log file: /root/.ros/log/x/traversability_classifier-3*.log
 process[mission_client-4]: started with pid [104]
 [mission_client-4] process has finished cleanly
 [sim-2] process has died without exit code [pid 102, cmd a b].
+[traversability_classifier-3] restarting process
 """
 
 
@@ -18,6 +19,7 @@ def test_started_died_and_finished():
     assert log.pids() == [101, 102, 103, 104]
     assert log.died == [('traversability_classifier', 1), ('sim', None)]
     assert log.finished == ['mission_client']
+    assert log.restarted == ['traversability_classifier']
 
 
 def test_lines_split_across_reads_and_required_nodes():

@@ -13,7 +13,8 @@ from andabata_bringup.mission_log import MissionLog, PolarMap
 from andabata_bringup.outcome import Limits, MissionMonitor
 from andabata_bringup.recorder import MissionRecorder, cloud_header, cloud_points
 
-STARTUP = {'goal_timeout': 60.0, 'clock_stall_timeout': 30.0, 'playback_drain': 5.0}
+STARTUP = {'goal_timeout': 60.0, 'clock_stall_timeout': 30.0, 'playback_drain': 5.0,
+           'respawn_wait': 15.0}
 
 
 class Wall:
@@ -102,10 +103,36 @@ def test_every_nth_cloud_is_kept_and_maps_get_their_directions():
     assert 3.3 in r.log.arrivals['traversability_map']
 
 
+def test_a_respawned_node_is_logged_and_the_mission_goes_on():
+    r, monitor, wall = recorder()
+    r.on_clock(12.5)
+    launch = LaunchLog()
+    launch.feed('[steering_node-7] process has died [pid 42, exit code -9, cmd x].\n')
+    r.watch(launch, since=wall.t, startup=STARTUP)
+    wall.t += 3.0
+    launch.feed('[steering_node-7] restarting process\n')
+    r.watch(launch, since=wall.t, startup=STARTUP)
+    wall.t += 20.0
+    r.watch(launch, since=wall.t, startup=STARTUP)
+    assert monitor.outcome is None
+    assert r.log.respawns == [(12.5, 'steering_node')]
+
+
+def test_a_dead_node_ends_the_mission_when_roslaunch_exits():
+    r, monitor, wall = recorder()
+    launch = LaunchLog()
+    launch.feed('[bullet_sim-2] process has died [pid 42, exit code 1, cmd x].\n')
+    r.watch(launch, since=wall.t, startup=STARTUP, launch_code=1)
+    assert monitor.outcome == (False, 'node died: bullet_sim (exit code 1)')
+
+
 def test_the_watch_ends_runs_that_go_wrong():
     r, monitor, wall = recorder()
     launch = LaunchLog()
     launch.feed('[bullet_sim-2] process has died [pid 42, exit code 1, cmd x].\n')
+    r.watch(launch, since=wall.t, startup=STARTUP)
+    assert monitor.outcome is None   # it may still be respawned
+    wall.t += 16.0
     r.watch(launch, since=wall.t, startup=STARTUP)
     assert monitor.outcome[0] is False and 'bullet_sim' in monitor.outcome[1]
 
