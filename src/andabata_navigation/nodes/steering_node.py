@@ -23,7 +23,7 @@ from andabata_msgs.msg import MotionDirection, NavigationGoal
 from andabata_navigation.cfg import SteeringConfig
 from andabata_navigation.footprint import FootprintError, footprint_param
 from andabata_navigation.near_field import NearField, NearFieldParams, ScanError, scan_points
-from andabata_navigation.odometry import euler_from_quaternion
+from andabata_navigation.odometry import check_unit_quaternion, euler_from_quaternion
 from andabata_navigation.steering import (DRIVING, MODE_DRIVE, MODE_REVERSE, MODE_TURN,
                                           STOP_IMU_SILENT, STOP_NO_MISSION, Steering,
                                           SteeringParams)
@@ -167,6 +167,11 @@ class SteeringNode:
 
     def on_imu(self, msg):
         q = msg.orientation
+        try:
+            check_unit_quaternion(q.x, q.y, q.z, q.w)
+        except ValueError as err:  # dropped: the watchdog stops after imu_timeout
+            rospy.logerr_throttle(5.0, 'steering: imu/data dropped: %s' % err)
+            return
         heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
         now = rospy.Time.now()
         stamp = now if msg.header.stamp.is_zero() else msg.header.stamp

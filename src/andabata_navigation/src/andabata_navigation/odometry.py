@@ -45,6 +45,14 @@ def treads_from_joints(names, velocities, left_joints, right_joints, wheel_radiu
     return speeds[0], speeds[1]
 
 
+def check_unit_quaternion(x, y, z, w):
+    """Raises ValueError unless (x, y, z, w) is a finite unit quaternion: a sensor's orientation
+    that is not one would give a wrong attitude (atan2 does not mind the norm)."""
+    norm2 = x * x + y * y + z * z + w * w
+    if not (math.isfinite(norm2) and abs(norm2 - 1.0) <= 0.01):
+        raise ValueError('orientation is not a unit quaternion (|q|^2 = %r)' % norm2)
+
+
 def euler_from_quaternion(x, y, z, w):
     """(roll, pitch, yaw) [rad] of a unit quaternion, ZYX convention (REP 103)."""
     roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
@@ -277,8 +285,7 @@ class WheelImuOdometry:
         """Takes an attitude update (orientation, and the body rates (wx, wy, wz) [rad/s] for
         the attitude filter; yaw [rad], when given, replaces the orientation's: the compass's);
         returns the Poses of the updates now complete."""
-        if abs(qx * qx + qy * qy + qz * qz + qw * qw - 1.0) > 0.01:
-            raise ValueError('orientation is not a unit quaternion')
+        check_unit_quaternion(qx, qy, qz, qw)
         attitude = euler_from_quaternion(qx, qy, qz, qw)
         if yaw is not None:
             attitude = attitude[:2] + (yaw,)

@@ -2,8 +2,9 @@ import math
 
 import pytest
 
-from andabata_navigation.odometry import (DeadReckoning, body_twist, euler_from_quaternion,
-                                          quaternion_from_euler, treads_from_joints)
+from andabata_navigation.odometry import (DeadReckoning, body_twist, check_unit_quaternion,
+                                          euler_from_quaternion, quaternion_from_euler,
+                                          treads_from_joints)
 
 
 def test_equations_1_and_2(robot):
@@ -120,3 +121,11 @@ def test_imu_updates_wait_for_their_encoders(robot):
     assert [p.stamp for p in poses] == [pytest.approx(k * 0.02) for k in range(1, 21)]
     assert not odo.stale
     assert poses[-1].x == pytest.approx(0.3 * 0.4, rel=1e-6)
+
+
+def test_only_finite_unit_quaternions_are_orientations():
+    check_unit_quaternion(*quaternion_from_euler(0.1, -0.2, 2.0))
+    for q in ((0.0, 0.0, 0.0, 2.0), (0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, math.nan),
+              (math.inf, 0.0, 0.0, 1.0)):
+        with pytest.raises(ValueError, match='not a unit quaternion'):
+            check_unit_quaternion(*q)
