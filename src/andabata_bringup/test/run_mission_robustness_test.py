@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """run_mission on bad input, a node dying mid-mission and Ctrl-C.
 
-Bad input: says which, exits 2, starts nothing. A dead node: the mission fails naming it and
-nothing is left running. Ctrl-C: clean shutdown, exit 130, a partial report.
+Bad input: says which, exits 2, starts nothing. A dead node that is not respawned (the
+waypoint navigator: it holds the mission's goal): the mission fails naming it and nothing is
+left running (respawned nodes: fault_node_kills.test). Ctrl-C: clean shutdown, exit 130, a
+partial report.
 """
 import os
 import signal
@@ -89,14 +91,14 @@ class RunMissionRobustness(unittest.TestCase):
 
     def test_node_dying_fails_the_mission_naming_it(self):
         proc, out = self.start('node_death')
-        pid = mission_runs.wait_for_process(out, 'traversability_classifier', 10)
+        pid = mission_runs.wait_for_process(out, 'waypoint_navigator', 10)
         self.assertIsNotNone(pid)
         time.sleep(3.0)
         os.kill(pid, signal.SIGKILL)
         code = proc.wait(180)
         metrics = mission_runs.metrics_of(out)
         self.assertEqual(code, 1)
-        self.assertIn('node died: traversability_classifier', metrics['reason'])
+        self.assertIn('node died: waypoint_navigator', metrics['reason'])
         self.assertEqual(mission_runs.leftovers(out), [])
 
     def test_ctrl_c_shuts_down_cleanly_with_a_partial_report(self):

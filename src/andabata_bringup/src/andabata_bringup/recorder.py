@@ -188,12 +188,14 @@ class MissionRecorder:
         for name, code in launch.died[self._died_seen:]:
             self._dying.append((wall, name, code, launch.restarted.count(name)))
         self._died_seen = len(launch.died)
+        for name in launch.restarted[len(self.log.respawns):]:
+            self.log.respawns.append((self.now(), name))
         # A death ends the mission unless roslaunch respawns the node within respawn_wait.
         dying = []
         for died, name, code, restarts in self._dying:
             if launch.restarted.count(name) > restarts:
-                self.log.respawns.append((self.now(), name))
-            elif wall - died > startup['respawn_wait'] or launch_code is not None:
+                continue
+            if wall - died > startup['respawn_wait'] or launch_code is not None:
                 self.monitor.on_node_died(name, code)
             else:
                 dying.append((died, name, code, restarts))
