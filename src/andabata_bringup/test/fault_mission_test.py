@@ -8,7 +8,12 @@ for the proximity radius), and
   proximity radius of the last waypoint: a fault must not finish a mission early);
 - stopped: list of [t0, t1] windows of sim time [s] in which the true speed stays under
   stopped_speed [m/s] (default 0.05): the robot is held while its data is missing (and it was
-  driving in the second before each window).
+  driving in the second before each window);
+- stops: list of [t0, t1]: the true speed falls under stopped_speed at some time in [t0, t1]
+  (a node killed at t0 is back after a time the test cannot know: the robot must have stopped,
+  not stayed stopped; driving in the second before t0);
+- respawned: nodes that must have died and come back (metrics.json `respawns`);
+- logged: texts that must be in the nodes' output (roslaunch.log): the errors naming bad input.
 """
 import math
 import os
@@ -53,6 +58,12 @@ class FaultMission(unittest.TestCase):
         self.assertEqual(rospy.get_param('~expect'), 'reached')
         self.assertEqual(code, 0, 'mission failed: %s%s' % (metrics['reason'], where))
         self.assertEqual(metrics['waypoints_reached'], metrics['waypoints_total'], where)
+        for node in rospy.get_param('~respawned', []):
+            self.assertIn(node, metrics['respawns'], 'not killed and respawned' + where)
+        with open(os.path.join(out, 'roslaunch.log'), errors='replace') as f:
+            console = f.read()
+        for text in rospy.get_param('~logged', []):
+            self.assertIn(text, console, 'not logged' + where)
 
         track = truth_track(os.path.join(out, 'mission.bag'))
         self.assertGreater(len(track), 100, 'no ground truth in the bag' + where)
@@ -64,10 +75,14 @@ class FaultMission(unittest.TestCase):
         self.assertLessEqual(math.hypot(x - last['east'], y - last['north']), radius + 0.5,
                              'the mission ended away from its last waypoint' + where)
         slow = float(rospy.get_param('~stopped_speed', 0.05))
-        for t0, t1 in rospy.get_param('~stopped', []):
+        for t0, t1 in rospy.get_param('~stopped', []) + rospy.get_param('~stops', []):
             # driving just before, or the window proves nothing
             self.assertTrue([v for t, _, _, v in track if t0 - 1.5 <= t <= t0 - 0.5 and v > 0.1],
                             'not driving before [%g, %g] s%s' % (t0, t1, where))
+        for t0, t1 in rospy.get_param('~stops', []):
+            self.assertTrue([v for t, _, _, v in track if t0 <= t <= t1 and v <= slow],
+                            'did not stop in [%g, %g] s%s' % (t0, t1, where))
+        for t0, t1 in rospy.get_param('~stopped', []):
             fast = [(round(t, 2), round(v, 2)) for t, _, _, v in track if t0 <= t <= t1 and v > slow]
             self.assertEqual(fast, [], 'moving in [%g, %g] s while its data was missing%s'
                              % (t0, t1, where))
