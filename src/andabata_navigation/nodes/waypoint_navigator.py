@@ -17,7 +17,6 @@ on gps_goal becomes a one-waypoint follow_waypoints goal, as move_base does with
 it preempts the running mission. A goal TF cannot place, or without a recent fix, is refused with
 the reason (logged) and changes nothing.
 """
-import math
 import sys
 import threading
 
@@ -168,11 +167,10 @@ class WaypointNavigator:
             goal=FollowWaypointsGoal(waypoints=[waypoint])))
 
     def on_fix(self, msg):
-        if (msg.status.status < NavSatStatus.STATUS_FIX or not math.isfinite(msg.latitude)
-                or not math.isfinite(msg.longitude)):
+        if msg.status.status < NavSatStatus.STATUS_FIX:
             rospy.logwarn_throttle(10.0, 'gps/fix without a fix (status %d)' % msg.status.status)
             return
-        try:
+        try:  # NaN and impossible values alike: the error names them
             check_geo(msg.latitude, msg.longitude, 'gps/fix')
         except MissionError as err:
             # Kept out: the last good fix goes stale, so the robot stops (fix_timeout) and the
