@@ -1,0 +1,15 @@
+# Malformed values on the real sensor messages during a 10 m mission (sim seconds since the
+# stack's clock started; the robot drives from ~7.3 s), 1 s each, 3 s apart. Expected: no node
+# dies, each dropped with a throttled error naming it, the mission reached, no contact:
+# - imu/data orientation not a unit quaternion: odometry and steering drop it; the steering
+#   stops on imu_timeout 0.2 s (stopped from +0.5 s);
+# - gps/fix latitude NaN (named by the waypoint navigator), joint_states velocities infinite
+#   (the odometry), imu/data orientation NaN (odometry and steering);
+# - scan ranges negative and imu/mag NaN: outcome only, no error names them yet (imu/mag is
+#   unused with yaw_source imu; where negative ranges go is not checked: a gap, issue 15).
+- {action: corrupt, topic: imu/data, start: 9.0, duration: 1.0, field: orientation.w, value: 2.0}
+- {action: corrupt, topic: scan, start: 12.0, duration: 1.0, field: ranges, value: -1.0}
+- {action: corrupt, topic: gps/fix, start: 15.0, duration: 1.0, field: latitude, value: nan}
+- {action: corrupt, topic: joint_states, start: 18.0, duration: 1.0, field: velocity, value: inf}
+- {action: corrupt, topic: imu/mag, start: 21.0, duration: 1.0, field: magnetic_field.x, value: nan}
+- {action: corrupt, topic: imu/data, start: 24.0, duration: 1.0, field: orientation.z, value: nan}
