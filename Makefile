@@ -19,7 +19,7 @@ CATKIN = catkin_make -j$(JOBS) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-Wal
 	-DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) -DCATKIN_ENABLE_TESTING=ON \
 	-DANDABATA_MISSION_TESTS=$(MISSION_TESTS)
 
-.PHONY: setup build test test-missions demo bench bench-scale model lint clean
+.PHONY: setup build test test-missions demo bench bench-scale faults model lint clean
 
 setup:
 	scripts/setup.sh
@@ -54,6 +54,13 @@ bench-scale: build
 	mkdir -p results/bench
 	$(ROS) && source devel/setup.bash && $(PY) src/andabata_evaluate/bench/scale.py \
 		--out results/bench/eval_scale.json --missions $${BENCH_SCALE_MISSIONS:-4}
+
+# Fault schedules of andabata_bringup/test/faults on a test seed (issue 15; ~5-15 min each, so
+# not in make bench; results/bench/reliability.json is merged by the next make bench).
+faults: build
+	mkdir -p results/bench
+	$(ROS) && source devel/setup.bash && $(PY) src/andabata_bringup/bench/faults.py \
+		--out results/bench/reliability.json
 
 # Retrains the traversability forest from the simulator (about 30 min): seeded worlds, recorded
 # clouds of the C++ nodes levelled by the runtime odometry, ablation, sizing, metrics
