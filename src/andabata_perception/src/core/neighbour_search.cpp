@@ -50,8 +50,13 @@ namespace
 constexpr int kLeafSize = 16;
 }  // namespace
 
+// Backends whose radiusSearch(max_nn) gives the max_nn nearest within the radius. Not the octree
+// (the first found), nor PCL 1.15's KdTreeNanoflann: on Debian 13 its radius search with max_nn
+// returned points outside the radius (fresh-machine-test trixie, 17 Dec 2026); the k-NN search
+// followed by the radius cut gives the same set on every backend.
 NeighbourSearch::NeighbourSearch(SearchBackend backend, double octree_resolution)
-  : radius_search_gives_nearest_(backend != SearchBackend::kOctree)
+  : radius_search_gives_nearest_(backend == SearchBackend::kKdTree ||
+                                 (backend == SearchBackend::kNanoflann && !ANDABATA_PCL_KDTREE_NANOFLANN))
 {
   switch (backend)
   {
@@ -65,7 +70,6 @@ NeighbourSearch::NeighbourSearch(SearchBackend backend, double octree_resolution
       break;
     case SearchBackend::kNanoflann:
 #if ANDABATA_PCL_KDTREE_NANOFLANN
-      // radiusSearch with max_nn gives the nearest max_nn (use_rknn, its default).
       search_.reset(new pcl::search::KdTreeNanoflann<pcl::PointXYZ>(false, kLeafSize));
 #else
       search_.reset(new NanoflannSearch<pcl::PointXYZ>(false, kLeafSize));
