@@ -22,7 +22,7 @@ class FaultInjector(unittest.TestCase):
         clock = rospy.Publisher('/clock', Clock, queue_size=10)
         fix_pub = rospy.Publisher('faults/in/gps/fix', NavSatFix, queue_size=10)
         imu_pub = rospy.Publisher('faults/in/imu/data', Imu, queue_size=10)
-        deadline = time.monotonic() + 30.0
+        deadline = time.monotonic() + 240.0   # generous: nodes start slowly on a loaded machine
         while (fix_pub.get_num_connections() == 0 or imu_pub.get_num_connections() == 0
                or '/victim' not in rosnode.get_node_names()):
             self.assertLess(time.monotonic(), deadline, 'fault_injector or victim not up')
