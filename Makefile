@@ -40,7 +40,7 @@ test: build install-check
 	rm -rf build/test_results
 	$(ROS) && source devel/setup.bash && catkin_lint -q -W0 src
 	$(ROS) && source devel/setup.bash && $(CATKIN) run_tests -j1 -l1
-	$(ROS) && source devel/setup.bash && catkin_test_results build/test_results
+	$(ROS) && source devel/setup.bash && catkin_test_results --verbose build/test_results
 
 # The closed-loop mission rostests (and the other rostests of andabata_bringup) alone.
 test-missions: MISSION_TESTS = ON

@@ -3,7 +3,8 @@
 
 A command at every imu/data message (50 Hz); zero when no mission is active, the newest map is
 older than ~map_timeout, the goal is stale, or the direction is invalid. A watchdog timer sends
-zero when the newest imu/data stamp is ~imu_timeout old (the IMU is silent or its data late).
+zero when the newest imu/data stamp is ~imu_timeout old (the IMU is silent or its data late);
+an imu/data message that cannot be used stops at once.
 With ~near_field/enabled, every 2D `scan` (40 Hz) gives the near-field speed factors
 (andabata_navigation.near_field); none usable for ~near_field/scan_timeout stops the robot.
 """
@@ -169,8 +170,11 @@ class SteeringNode:
         q = msg.orientation
         try:
             check_unit_quaternion(q.x, q.y, q.z, q.w)
-        except ValueError as err:  # dropped: the watchdog stops after imu_timeout
+        except ValueError as err:
             rospy.logerr_throttle(5.0, 'steering: imu/data dropped: %s' % err)
+            with self.lock:
+                v, w, reason = self.steering.on_bad_imu(rospy.Time.now().to_sec())
+            self.send(v, w, reason)
             return
         heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
         now = rospy.Time.now()

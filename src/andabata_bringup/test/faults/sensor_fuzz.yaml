@@ -2,7 +2,7 @@
 # stack's clock started; the robot drives from ~7.3 s), 1 s each, 3 s apart. Expected: no node
 # dies, each dropped with a throttled error naming it, the mission reached, no contact:
 # - imu/data orientation not a unit quaternion: odometry and steering drop it; the steering
-#   stops on imu_timeout 0.2 s (stopped from +0.7 s);
+#   sends zero at once (stopped from +0.7 s: braking and the 50 Hz loop, with margin);
 # - gps/fix latitude NaN (named by the waypoint navigator), joint_states velocities infinite
 #   (the odometry), imu/data orientation NaN (odometry and steering);
 # - scan ranges negative and imu/mag NaN: outcome only, no error names them yet (imu/mag is

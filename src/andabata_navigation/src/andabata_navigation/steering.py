@@ -110,6 +110,12 @@ class Steering:
         self.imu_time = float(now if stamp is None else stamp)
         return self.command(now, heading)
 
+    def on_bad_imu(self, now):
+        """An IMU message that cannot be used (e.g. not a unit quaternion): zero at once, and
+        zero until the next good one, instead of driving on the last heading for imu_timeout."""
+        self.imu_time = None
+        return self.command(now, float('nan'))
+
     def command(self, now, heading):
         reason = self.stop_reason(now)
         if reason is not None or not math.isfinite(heading):

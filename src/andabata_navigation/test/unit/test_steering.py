@@ -87,6 +87,14 @@ def test_zero_when_imu_data_arrives_late(robot, params):
     assert s.command(10.0, 1.0)[2] == st.STOP_IMU_SILENT  # and so does the watchdog
 
 
+def test_zero_at_once_on_a_bad_imu_message_until_a_good_one(robot, params):
+    s = driving(robot, params)
+    assert s.on_imu(10.0, 1.0)[2] == st.DRIVING
+    assert s.on_bad_imu(10.02) == (0.0, 0.0, st.STOP_IMU_SILENT)
+    assert s.command(10.04, 1.0)[2] == st.STOP_IMU_SILENT  # the watchdog keeps it at zero
+    assert s.on_imu(10.06, 1.0)[2] == st.DRIVING
+
+
 def test_zero_when_goal_stale_or_direction_invalid(robot, params):
     s = driving(robot, params)
     assert s.on_imu(10.0 + params.goal_timeout + 0.1, 1.0)[2] == st.STOP_STALE_GOAL
