@@ -10,6 +10,7 @@ andabata_install_python(PROGRAMS
   nodes/frame_aliases.py
   scripts/play_when_ready
   scripts/run_mission
+  scripts/urdf_for_drivers
   scripts/world_datum
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch missions rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

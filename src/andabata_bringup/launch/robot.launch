@@ -16,7 +16,7 @@
   <arg name="imu_frame" default="imu_link"/>
   <arg name="gps_frame" default="gps_link"/>
   <!-- Joint names in the drivers' joint_states: the scanner's rotating mount (the URDF's
-       continuous joint of that name gives laser_link its angle) and the wheel encoders. -->
+       laser_rotation is renamed to it for robot_state_publisher) and the wheel encoders. -->
   <arg name="rotation_joint" default="laser_rotation"/>
   <arg name="left_wheel_joints" default="[front_left_wheel, rear_left_wheel]"/>
   <arg name="right_wheel_joints" default="[front_right_wheel, rear_right_wheel]"/>
@@ -34,7 +34,8 @@
   <arg name="robot_config" default="$(find andabata_description)/config/robot.yaml"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
-  <param name="robot_description" textfile="$(arg urdf)"/>
+  <param name="robot_description"
+         command="rosrun andabata_bringup urdf_for_drivers $(arg urdf) laser_rotation:=$(arg rotation_joint)"/>
   <rosparam command="load" file="$(arg robot_config)"/>
 
   <group>

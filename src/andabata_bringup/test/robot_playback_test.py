@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """robot.launch without hardware: a live simulated mission is recorded, its sensor topics and
 frames re-written to what real drivers publish (/hokuyo/scan in `hokuyo`, /android/imu and
-/android/mag in `android`, /fix, /motor/joint_states), and the bag played through robot.launch
+/android/mag in `android`, /fix, /motor/joint_states with the motor controller's joint names), and the bag played through robot.launch
 (robot_playback.test remaps them by its arguments; heading from the magnetometer).
 
 Before the bag plays there is no datum and no fix: a mission with a local waypoint waits and
@@ -41,6 +41,9 @@ MISSION = os.path.join(HERE, 'missions', 'straight_10m.yaml')
 TOPICS = {'scan': '/hokuyo/scan', 'imu/data': '/android/imu', 'imu/mag': '/android/mag',
           'gps/fix': '/fix', 'joint_states': '/motor/joint_states'}
 FRAMES = {'laser_link': 'hokuyo', 'imu_link': 'android'}
+JOINTS = {'laser_rotation': 'hokuyo_motor', 'front_left_wheel': 'motor_left_front',
+          'rear_left_wheel': 'motor_left_rear', 'front_right_wheel': 'motor_right_front',
+          'rear_right_wheel': 'motor_right_rear'}
 
 
 def driver_bag(src, dst):
@@ -57,6 +60,8 @@ def driver_bag(src, dst):
                 continue
             if topic in TOPICS:
                 msg.header.frame_id = FRAMES.get(msg.header.frame_id, msg.header.frame_id)
+                if topic == 'joint_states':
+                    msg.name = [JOINTS.get(n, n) for n in msg.name]
                 bag_out.write(TOPICS[topic], msg, t)
     return truth
 
