@@ -11,15 +11,11 @@ import pybullet as pb
 from andabata_msgs.msg import ObjectClass, PointLabel
 
 from andabata_bullet_sim import drive, geodesy, lidar, raycaster
-from andabata_bullet_sim.raycaster import GRASS, RAY_GROUP, ROBOT, SOLID, TOP_MARGIN
-from andabata_bullet_sim.world import build_terrain, inside_rect, walker_position
+from andabata_bullet_sim.raycaster import GRASS, ROBOT, SOLID
+from andabata_bullet_sim.scene import Scene
+from andabata_bullet_sim.world import inside_rect
 
 
-CLASS_IDS = {'rock': ObjectClass.ROCK, 'trunk': ObjectClass.TRUNK, 'canopy': ObjectClass.CANOPY,
-             'grass': ObjectClass.GRASS, 'fence': ObjectClass.FENCE,
-             'barrier': ObjectClass.BARRIER, 'puddle': ObjectClass.PUDDLE,
-             'ditch': ObjectClass.DITCH, 'box': ObjectClass.BOX,
-             'cylinder': ObjectClass.CYLINDER, 'walker': ObjectClass.WALKER}
 WHEELS = ('front_left', 'front_right', 'rear_left', 'rear_right')
 
 
@@ -39,238 +35,7 @@ class Scan:
         self.completes_half_turn = completes_half_turn
 
 
-class SceneBuilder:
-    """The static world (terrain tiles, objects, porous volumes) in pybullet client self.cid."""
-
-    def _build_scene(self, world, sim_cfg):
-        self.world = world
-        self.cfg = sim_cfg
-        # No cliff into the void at the world's edge: the stack would see open ground there.
-        self.terrain = build_terrain(world).padded(sim_cfg['physics']['terrain_skirt'])
-        self.body_info = {}  # body uid -> (ObjectClass, name)
-        self.grass_bodies = set()
-        self._build_terrain_body()
-        self._build_objects()
-        self._build_tops()
-
-    # --- world ------------------------------------------------------------------------
-    def _static(self, shape, pos, quat=(0, 0, 0, 1), group=SOLID):
-        uid = pb.createMultiBody(0, shape, basePosition=pos, baseOrientation=quat,
-                                 physicsClientId=self.cid)
-        mask = (RAY_GROUP | ROBOT) if group == SOLID else ROBOT
-        pb.setCollisionFilterGroupMask(uid, -1, group, mask, physicsClientId=self.cid)
-        pb.changeDynamics(uid, -1, lateralFriction=self.cfg['physics']['friction'],
-                          physicsClientId=self.cid)
-        return uid
-
-    def _build_terrain_body(self):
-        """The terrain as a plane or as tiles of height field.
-
-        Tiles have their own bounding boxes, so the broadphase drops the ones a ray passes
-        above: rays get much cheaper than against one world-sized height field.
-        """
-        t = self.terrain
-        c = self.cid
-        self.terrain_uids = set()
-        if t.is_plane:
-            shape = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
-            uid = self._static(shape, (0, 0, 0))
-            self.terrain_uids.add(uid)
-            self.body_info[uid] = (ObjectClass.GROUND, 'terrain')
-            return
-        ny, nx = t.heights.shape
-        n = max(2, int(round(self.cfg['physics']['terrain_tile'] / t.res)))
-        for j0 in range(0, ny - 1, n):
-            for i0 in range(0, nx - 1, n):
-                h = t.heights[j0:min(j0 + n, ny - 1) + 1, i0:min(i0 + n, nx - 1) + 1]
-                th, tw = h.shape
-                shape = pb.createCollisionShape(
-                    pb.GEOM_HEIGHTFIELD, meshScale=[t.res, t.res, 1.0],
-                    heightfieldData=h.ravel().tolist(), numHeightfieldRows=tw,
-                    numHeightfieldColumns=th, physicsClientId=c)
-                zmin, zmax = float(h.min()), float(h.max())
-                if zmax - zmin < 1e-6:  # Bullet needs some height range
-                    zmax = zmin + 1e-6
-                centre = (t.x0 + (i0 + (tw - 1) / 2) * t.res, t.y0 + (j0 + (th - 1) / 2) * t.res,
-                          (zmin + zmax) / 2)
-                uid = self._static(shape, centre)
-                self.terrain_uids.add(uid)
-                self.body_info[uid] = (ObjectClass.GROUND, 'terrain')
-
-    def _ground_min(self, x, y, radius):
-        a = np.linspace(0, 2 * math.pi, 9)[:-1]
-        xs = np.concatenate([[x], x + radius * np.cos(a)])
-        ys = np.concatenate([[y], y + radius * np.sin(a)])
-        return float(np.min(self.terrain.height_at(xs, ys)))
-
-    def _build_objects(self):
-        c = self.cid
-        self.cylinders = []  # porous vertical cylinders for the lidar: (x, y, r, z_lo, z_hi, density, class, h)
-        self.spheres = []    # porous spheres: (x, y, z, r, density, class)
-        self.puddles = []
-        self.ditches = []
-        self.walkers = []   # (body uid, object): moved along their polylines by move_walkers()
-        self.walker_tops = {}  # walker uid -> its row of object_tops (from _build_tops())
-        for o in self.world.objects:
-            cls = o['class']
-            name = o['name']
-            if cls == 'rock':
-                rs = np.random.RandomState(o['seed'])
-                v = rs.normal(size=(48, 3))
-                v /= np.linalg.norm(v, axis=1, keepdims=True)
-                v *= rs.uniform(0.8, 1.1, size=(48, 1))
-                v[:, 2] = np.maximum(v[:, 2], -0.6)
-                v *= np.asarray(o['size']) / 2.0
-                shape = pb.createCollisionShape(pb.GEOM_MESH, vertices=v.tolist(), physicsClientId=c)
-                z = self._ground_min(o['x'], o['y'], max(o['size'][:2]) / 2) + 0.2 * o['size'][2]
-                uid = self._static(shape, (o['x'], o['y'], z),
-                                   pb.getQuaternionFromEuler((0, 0, o['yaw'])))
-                self.body_info[uid] = (ObjectClass.ROCK, name)
-            elif cls == 'tree':
-                g = float(self.terrain.height_at(o['x'], o['y']))
-                r = o['trunk_radius']
-                z_lo = self._ground_min(o['x'], o['y'], r) - 0.3
-                z_hi = g + o['trunk_height']
-                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=z_hi - z_lo,
-                                                physicsClientId=c)
-                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
-                self.body_info[uid] = (ObjectClass.TRUNK, name)
-                cz = g + o['canopy_height']
-                self.spheres.append((o['x'], o['y'], cz, o['canopy_radius'], o['canopy_density'],
-                                     ObjectClass.CANOPY))
-            elif cls == 'grass':
-                g = float(self.terrain.height_at(o['x'], o['y']))
-                z_lo = self._ground_min(o['x'], o['y'], o['radius']) - 0.3
-                z_hi = g + o['height']
-                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=o['radius'],
-                                                height=z_hi - z_lo, physicsClientId=c)
-                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2), group=GRASS)
-                self.body_info[uid] = (ObjectClass.GRASS, name)
-                self.grass_bodies.add(uid)
-                # the lidar volume reaches the local grass top (checked per return)
-                zmax = max(z_hi, float(np.max(self.terrain.height_at(
-                    o['x'] + o['radius'] * np.cos(np.linspace(0, 6.3, 8)),
-                    o['y'] + o['radius'] * np.sin(np.linspace(0, 6.3, 8))))) + o['height'])
-                self.cylinders.append((o['x'], o['y'], o['radius'], z_lo, zmax, o['density'],
-                                       ObjectClass.GRASS, o['height']))
-            elif cls in ('fence', 'barrier'):
-                cid = ObjectClass.FENCE if cls == 'fence' else ObjectClass.BARRIER
-                pts = np.asarray(o['points'])
-                for a, b in zip(pts[:-1], pts[1:]):
-                    length = float(np.linalg.norm(b - a))
-                    if length < 1e-6:
-                        continue
-                    n = max(1, int(math.ceil(length / 2.0)))
-                    yaw = math.atan2(b[1] - a[1], b[0] - a[0])
-                    for k in range(n):
-                        m = a + (b - a) * (k + 0.5) / n
-                        half = length / n / 2
-                        ends_x = m[0] + np.array([-1, 1]) * half * math.cos(yaw)
-                        ends_y = m[1] + np.array([-1, 1]) * half * math.sin(yaw)
-                        g = float(self.terrain.height_at(m[0], m[1]))
-                        z_lo = float(min(g, np.min(self.terrain.height_at(ends_x, ends_y)))) - 0.3
-                        z_hi = g + o['height']
-                        shape = pb.createCollisionShape(
-                            pb.GEOM_BOX, halfExtents=[half + o['thickness'] / 2, o['thickness'] / 2,
-                                                      (z_hi - z_lo) / 2], physicsClientId=c)
-                        uid = self._static(shape, (m[0], m[1], (z_lo + z_hi) / 2),
-                                           pb.getQuaternionFromEuler((0, 0, yaw)))
-                        self.body_info[uid] = (cid, name)
-            elif cls == 'box':
-                sx, sy, sz = o['size']
-                g = self._ground_min(o['x'], o['y'], math.hypot(sx, sy) / 2)
-                z_lo = g + o['z'] - (0.3 if o['z'] <= 0 else 0.0)
-                z_hi = float(self.terrain.height_at(o['x'], o['y'])) + o['z'] + sz
-                shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[sx / 2, sy / 2, (z_hi - z_lo) / 2],
-                                                physicsClientId=c)
-                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2),
-                                   pb.getQuaternionFromEuler((0, 0, o['yaw'])))
-                self.body_info[uid] = (ObjectClass.BOX, name)
-            elif cls == 'cylinder':
-                g = self._ground_min(o['x'], o['y'], o['radius'])
-                z_lo = g + o['z'] - (0.3 if o['z'] <= 0 else 0.0)
-                z_hi = float(self.terrain.height_at(o['x'], o['y'])) + o['z'] + o['height']
-                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=o['radius'],
-                                                height=z_hi - z_lo, physicsClientId=c)
-                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
-                self.body_info[uid] = (ObjectClass.CYLINDER, name)
-            elif cls == 'walker':
-                shape = pb.createCollisionShape(pb.GEOM_CAPSULE, radius=o['radius'],
-                                                height=o['height'] - 2 * o['radius'],
-                                                physicsClientId=c)
-                uid = self._static(shape, (0, 0, 0))
-                self.body_info[uid] = (ObjectClass.WALKER, name)
-                self.walkers.append((uid, o))
-            elif cls == 'puddle':
-                self.puddles.append((o['x'], o['y'], o['radius']))
-            elif cls == 'ditch':
-                self.ditches.append(o)
-        cyl = np.array([c_[:6] for c_ in self.cylinders]).reshape(-1, 6)
-        self.cyl_arr = cyl
-        self.cyl_class = np.array([c_[6] for c_ in self.cylinders], dtype=np.uint8)
-        self.cyl_height = np.array([c_[7] for c_ in self.cylinders])
-        sph = np.array([s[:5] for s in self.spheres]).reshape(-1, 5)
-        self.sph_arr = sph
-        self.sph_class = np.array([s[5] for s in self.spheres], dtype=np.uint8)
-        self.puddle_arr = np.array(self.puddles).reshape(-1, 3)
-        self.ditch_arr = np.array([(d['x'], d['y'], math.hypot(d['length'], d['width']) / 2)
-                                   for d in self.ditches]).reshape(-1, 3)
-        # centres and radii of them all, for one _near() test per scan
-        parts = [(self.puddle_arr[:, :2], self.puddle_arr[:, 2]),
-                 (self.ditch_arr[:, :2], self.ditch_arr[:, 2]),
-                 (self.cyl_arr[:, :2], self.cyl_arr[:, 2]), (self.sph_arr[:, :2], self.sph_arr[:, 3])]
-        self.thing_xy = np.concatenate([c for c, _ in parts])
-        self.thing_r = np.concatenate([r for _, r in parts])
-        self.thing_split = np.cumsum([len(r) for _, r in parts])[:-1]
-        self.move_walkers(0.0)
-
-    def move_walkers(self, t):
-        """Put every walker where it is at sim time t: kinematic (mass 0), so it goes its way
-        whatever it touches and the robot is pushed off it. Its column for
-        raycaster.sky_beams() goes with it."""
-        for uid, o in self.walkers:
-            x, y = walker_position(o, t)
-            g = float(self.terrain.height_at(x, y))
-            pb.resetBasePositionAndOrientation(uid, (x, y, g + o['height'] / 2), (0, 0, 0, 1),
-                                               physicsClientId=self.cid)
-            row = self.walker_tops.get(uid)
-            if row is not None:
-                self.object_tops[row] = (x, y, math.hypot(o['radius'], o['radius']) + TOP_MARGIN,
-                                         g + o['height'] + TOP_MARGIN)
-
-    def _build_tops(self):
-        """Upper bounds of what rays can hit, for raycaster.sky_beams(): the terrain's highest
-        vertex per block of about 1 m (its triangles lie below it) and each solid object's AABB."""
-        t = self.terrain
-        self.top_grid = None
-        if not t.is_plane:
-            ny, nx = t.heights.shape
-            b = max(1, int(round(1.0 / t.res)))
-            j0s, i0s = np.arange(0, ny - 1, b), np.arange(0, nx - 1, b)
-            j1s, i1s = np.minimum(j0s + b, ny - 1), np.minimum(i0s + b, nx - 1)
-            top = np.maximum.reduceat(np.maximum.reduceat(t.heights, j0s, axis=0), i0s, axis=1)
-            # reduceat blocks end where the next begins: add the shared far edge row/column
-            top = np.maximum(top, np.maximum.reduceat(t.heights[j1s], i0s, axis=1))
-            top = np.maximum(top, np.maximum.reduceat(t.heights[:, i1s], j0s, axis=0))
-            top = np.maximum(top, t.heights[np.ix_(j1s, i1s)])
-            self.top_grid = top + TOP_MARGIN
-            self.top_x = t.x0 + (i0s + i1s) / 2 * t.res
-            self.top_y = t.y0 + (j0s + j1s) / 2 * t.res
-            self.top_hd = math.hypot(b, b) / 2 * t.res + TOP_MARGIN
-        tops = []
-        for uid in self.body_info:
-            if uid in self.terrain_uids or uid in self.grass_bodies:  # rays pass through grass
-                continue
-            if any(uid == w for w, _ in self.walkers):
-                self.walker_tops[uid] = len(tops)
-            lo, hi = pb.getAABB(uid, physicsClientId=self.cid)
-            tops.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
-                         math.hypot(hi[0] - lo[0], hi[1] - lo[1]) / 2 + TOP_MARGIN,
-                         hi[2] + TOP_MARGIN))
-        self.object_tops = np.array(tops).reshape(-1, 4)
-
-
-class Simulator(SceneBuilder):
+class Simulator:
     def __init__(self, world, urdf_path, robot_cfg, sim_cfg, seed=0, labels=True, noise=True,
                  start=None):
         """start: (x, y, yaw) overriding the world's start pose."""
@@ -295,7 +60,7 @@ class Simulator(SceneBuilder):
         pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=ph['solver_iterations'],
                                      numSubSteps=0, deterministicOverlappingPairs=1,
                                      physicsClientId=c)
-        self._build_scene(world, sim_cfg)
+        self.scene = Scene(c, world, sim_cfg)
         self._guess = None  # the last scan's hit distances per beam, see ray_test()
         self._load_robot(urdf_path)
         self._setup_sensors()
@@ -386,8 +151,8 @@ class Simulator(SceneBuilder):
             return False, 'pose (%g, %g) is outside the world extent %r' % (x, y, self.world.extent)
         c, r = self.cid, self.robot
         a = np.linspace(0, 2 * math.pi, 13)
-        g = float(np.max(self.terrain.height_at(np.concatenate([[x], x + 0.45 * np.cos(a)]),
-                                                np.concatenate([[y], y + 0.45 * np.sin(a)]))))
+        g = float(np.max(self.scene.terrain.height_at(
+            np.concatenate([[x], x + 0.45 * np.cos(a)]), np.concatenate([[y], y + 0.45 * np.sin(a)]))))
         q = pb.getQuaternionFromEuler((0, 0, yaw))
         rm = quat_to_matrix(q)
         pb.resetBasePositionAndOrientation(
@@ -467,8 +232,8 @@ class Simulator(SceneBuilder):
                                   physicsClientId=c)
         if not parked:
             self._tyre_forces()
-        if self.walkers:  # where they are at the end of this step
-            self.move_walkers(self.time + self.dt)
+        if self.scene.walkers:  # where they are at the end of this step
+            self.scene.move_walkers(self.time + self.dt)
         pb.stepSimulation(physicsClientId=c)
         self._pose = None
 
@@ -482,7 +247,7 @@ class Simulator(SceneBuilder):
         """
         c, r = self.cid, self.robot
         cps = [cp for cp in pb.getContactPoints(bodyA=r, physicsClientId=c)
-               if cp[2] in self.terrain_uids]
+               if cp[2] in self.scene.terrain_uids]
         if not cps:
             return
         mu = self.cfg['physics']['friction']
@@ -526,8 +291,8 @@ class Simulator(SceneBuilder):
                                     gc['altitude_noise_std'] if self.noise else 0.0, self.rng)
         self.cos_max_slope = math.cos(self.cfg['ground_truth']['max_traversable_slope'])
         # indexed by body uid; the last entry (index -1: no hit) stays NONE
-        self.class_lut = np.full(max(self.body_info) + 2, ObjectClass.NONE, dtype=np.uint8)
-        for uid, (cls, _) in self.body_info.items():
+        self.class_lut = np.full(max(self.scene.body_info) + 2, ObjectClass.NONE, dtype=np.uint8)
+        for uid, (cls, _) in self.scene.body_info.items():
             self.class_lut[uid] = cls
 
     def spin_angle(self):
@@ -620,9 +385,9 @@ class Simulator(SceneBuilder):
         out = {}
         for cp in pb.getContactPoints(bodyA=self.robot, physicsClientId=self.cid):
             other = cp[2]
-            if other in self.terrain_uids or other == self.robot:
+            if other in self.scene.terrain_uids or other == self.robot:
                 continue
-            cls, name = self.body_info.get(other, (ObjectClass.NONE, 'unknown'))
+            cls, name = self.scene.body_info.get(other, (ObjectClass.NONE, 'unknown'))
             prev = out.get(name)
             if prev is None or cp[9] > prev[3]:
                 out[name] = (name, cls, np.array(cp[6]), cp[9])
@@ -656,9 +421,8 @@ class Simulator(SceneBuilder):
         n = len(origins)
         rmax = self.cfg['laser']['range_max']
         guess = self._guess if self._guess is not None and len(self._guess) == n else None
-        terrain_tops = (None if self.top_grid is None else
-                        (self.top_grid, self.top_x, self.top_y, self.top_hd))
-        cast = ~raycaster.sky_beams(origins, dirs, rmax, self.object_tops, terrain_tops)
+        cast = ~raycaster.sky_beams(origins, dirs, rmax, self.scene.object_tops,
+                                    self.scene.terrain_tops())
         uid = np.full(n, -1, np.int64)
         t = np.full(n, np.inf)
         nrm = np.zeros((n, 3))
@@ -693,47 +457,48 @@ class Simulator(SceneBuilder):
         # puddles swallow the beam; ditches relabel the ground
         puddle = ditch = None
         near_p, near_d, near_c, near_s = np.split(
-            self._near(self._plane(origins, dirs), self.thing_xy, self.thing_r), self.thing_split)
+            self._near(self._plane(origins, dirs), self.scene.thing_xy, self.scene.thing_r),
+            self.scene.thing_split)
         if near_p.any() or near_d.any():
             g = np.nonzero(cls == ObjectClass.GROUND)[0]
             hp = origins[g] + dirs[g] * t_hit[g, None]
-            for x, y, rad in self.puddle_arr[near_p]:
+            for x, y, rad in self.scene.puddle_arr[near_p]:
                 if puddle is None:
                     puddle = np.zeros(n, bool)
                 puddle[g[(hp[:, 0] - x) ** 2 + (hp[:, 1] - y) ** 2 <= rad * rad]] = True
-            for d in (d for d, ok in zip(self.ditches, near_d) if ok):
+            for d in (d for d, ok in zip(self.scene.ditches, near_d) if ok):
                 if ditch is None:
                     ditch = np.zeros(n, bool)
-                ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.terrain.res)]] = True
+                ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.scene.terrain.res)]] = True
         # porous volumes: tall grass and foliage
         limit = np.minimum(t_hit, rmax)
         if near_c.any():
-            ca = self.cyl_arr[near_c]
-            cyl_height = self.cyl_height[near_c]
+            ca = self.scene.cyl_arr[near_c]
+            cyl_height = self.scene.cyl_height[near_c]
             t_in, t_out = lidar.cylinder_interval(origins, dirs, ca[:, 0], ca[:, 1], ca[:, 2],
                                                   ca[:, 3], ca[:, 4])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, ca[:, 5], limit, self.rng)
             got = np.nonzero(kv >= 0)[0]
             if len(got):  # the grass top follows the terrain
                 hp = origins[got] + dirs[got] * tv[got, None]
-                top = self.terrain.height_at(hp[:, 0], hp[:, 1]) + cyl_height[kv[got]]
+                top = self.scene.terrain.height_at(hp[:, 0], hp[:, 1]) + cyl_height[kv[got]]
                 bad = got[hp[:, 2] > top]
                 kv[bad] = -1
                 tv[bad] = np.inf
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = self.cyl_class[near_c][kv[take]]
+            cls[take] = self.scene.cyl_class[near_c][kv[take]]
             for m in (puddle, ditch):
                 if m is not None:
                     m[take] = False
             np.minimum(limit, tv, out=limit)
         if near_s.any():
-            sa = self.sph_arr[near_s]
+            sa = self.scene.sph_arr[near_s]
             t_in, t_out = lidar.sphere_interval(origins, dirs, sa[:, 0:3], sa[:, 3])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, sa[:, 4], limit, self.rng)
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = self.sph_class[near_s][kv[take]]
+            cls[take] = self.scene.sph_class[near_s][kv[take]]
             for m in (puddle, ditch):
                 if m is not None:
                     m[take] = False

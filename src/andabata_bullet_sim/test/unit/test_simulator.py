@@ -163,7 +163,7 @@ def test_robot_falls_into_a_ditch():
 def test_terrain_goes_on_beyond_the_world_extent():
     sim = make_sim([], start=(2.0, 0.0, 0.0), extent=(10, 10),
                    terrain={'type': 'procedural', 'seed': 3, 'relief': 0.5, 'resolution': 0.2})
-    edge = sim.terrain.height_at(5.0, 0.0)
+    edge = sim.scene.terrain.height_at(5.0, 0.0)
     g = drive_for(sim, 12)  # 4.8 m: 1.8 m past the edge
     assert g['position'][0] > 6.0
     assert abs(g['position'][2] - H / 2 - edge) < 0.5  # on the ground, not falling
@@ -262,7 +262,7 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
         t0 = np.array([r[2] for r in res]) * rmax
         hit0 = uid0 >= 0
         assert (uid[hit0] == uid0[hit0]).all()
-        ground = hit0 & np.isin(uid0, list(sim.terrain_uids))
+        ground = hit0 & np.isin(uid0, list(sim.scene.terrain_uids))
         np.testing.assert_allclose(t[ground], t0[ground], atol=1e-4)
         np.testing.assert_allclose(nrm[ground], np.array([r[4] for r in res])[ground], atol=0.01)
         # against convex shapes (trunk, rock) Bullet's ray cast is iterative: it stops within
@@ -272,7 +272,7 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
         # the ground there
         extra = (uid >= 0) & ~hit0
         p = origins[extra] + dirs[extra] * t[extra, None]
-        assert np.all(np.abs(p[:, 2] - sim.terrain.height_at(p[:, 0], p[:, 1])) < 0.02)
+        assert np.all(np.abs(p[:, 2] - sim.scene.terrain.height_at(p[:, 0], p[:, 1])) < 0.02)
         seen['beams'] += len(uid)
         seen['extra'] += int(extra.sum())
         seen['bodies'] |= set(uid0[hit0].tolist())
@@ -290,4 +290,4 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
     assert seen['cast'] < 0.7 * seen['beams']  # the sky test dropped beams
     assert seen['passes'] > seen['calls']  # some beams went past their guess: both passes ran
     assert len(seen['bodies']) >= 4  # terrain and objects
-    assert sim.walkers[0][0] in seen['bodies']
+    assert sim.scene.walkers[0][0] in seen['bodies']

@@ -73,7 +73,7 @@ def make_sim(objects, start=(-3.0, 0.0, 0.0)):
 def test_the_capsule_is_where_the_walker_is_and_the_lidar_sees_it():
     sim = make_sim([WALK])
     obj = sim.world.objects[0]
-    uid = sim.walkers[0][0]
+    uid = sim.scene.walkers[0][0]
     rays = {}
     cast = sim.cast
 
