@@ -4,23 +4,15 @@ Simulator.step() advances one fixed physics step and returns the sensor readings
 due at that step, as plain Python/numpy data; the ROS node only converts them to messages.
 """
 import math
-import os
 
 import numpy as np
 import pybullet as pb
 from andabata_msgs.msg import ObjectClass, PointLabel
 
 from andabata_bullet_sim import drive, geodesy, lidar, raycaster
-from andabata_bullet_sim.raycaster import GRASS, ROBOT, SOLID
+from andabata_bullet_sim.robot import Robot
 from andabata_bullet_sim.scene import Scene
 from andabata_bullet_sim.world import inside_rect
-
-
-WHEELS = ('front_left', 'front_right', 'rear_left', 'rear_right')
-
-
-def quat_to_matrix(q):
-    return np.array(pb.getMatrixFromQuaternion(q)).reshape(3, 3)
 
 
 class Scan:
@@ -62,81 +54,11 @@ class Simulator:
                                      physicsClientId=c)
         self.scene = Scene(c, world, sim_cfg)
         self._guess = None  # the last scan's hit distances per beam, see ray_test()
-        self._load_robot(urdf_path)
+        self.robot = Robot(c, urdf_path, robot_cfg, sim_cfg, self.scene.terrain_uids)
         self._setup_sensors()
-        self.k = 0
-        self.susp_force = [0.0] * 4
-        self._susp_qd_prev = [0.0] * 4
-        self._motors = None  # the wheel and spin motor targets last sent to Bullet
-        self._pose = None  # base_pose() of the current step
-        self._parked = False
         ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
         if not ok:
             raise ValueError('start %s' % msg)
-
-    # --- robot ------------------------------------------------------------------------
-    def _load_robot(self, urdf_path):
-        c = self.cid
-        if not os.path.isfile(urdf_path):
-            raise FileNotFoundError('URDF not found: %s' % urdf_path)
-        self.robot = pb.loadURDF(urdf_path, [0, 0, 1], flags=pb.URDF_USE_INERTIA_FROM_FILE,
-                                 physicsClientId=c)
-        r = self.robot
-        self.joint = {}
-        self.link = {}
-        for j in range(pb.getNumJoints(r, physicsClientId=c)):
-            info = pb.getJointInfo(r, j, physicsClientId=c)
-            self.joint[info[1].decode()] = j
-            self.link[info[12].decode()] = j
-        self.link['base_link'] = -1
-        for j in range(-1, pb.getNumJoints(r, physicsClientId=c)):
-            pb.setCollisionFilterGroupMask(r, j, ROBOT, SOLID | GRASS, physicsClientId=c)
-        self.wheel_j = [self.joint[w + '_wheel'] for w in WHEELS]
-        self.susp_j = [self.joint[w + '_suspension'] for w in WHEELS]
-        self.spin_j = self.joint['laser_rotation']
-        self.left_j = [self.joint['front_left_wheel'], self.joint['rear_left_wheel']]
-        self.right_j = [self.joint['front_right_wheel'], self.joint['rear_right_wheel']]
-        ph = self.cfg['physics']
-        self.wheel_index = {j: k for k, j in enumerate(self.wheel_j)}
-        for j in self.wheel_j:  # their friction on the terrain is _tyre_forces()
-            pb.changeDynamics(r, j, lateralFriction=0.0, rollingFriction=0.0,
-                              spinningFriction=0.0, physicsClientId=c)
-        # joint forces replace the default motors of the suspension
-        pb.setJointMotorControlArray(r, self.susp_j, pb.VELOCITY_CONTROL, forces=[0.0] * 4,
-                                     physicsClientId=c)
-        for j in range(pb.getNumJoints(r, physicsClientId=c)):
-            pb.changeDynamics(r, j, jointDamping=0.0, linearDamping=0.0, angularDamping=0.0,
-                              physicsClientId=c)
-        masses = {name: pb.getDynamicsInfo(r, j, physicsClientId=c)[0] for name, j in self.link.items()}
-        self.total_mass = sum(masses.values())
-        unsprung = sum(masses[w + '_wheel_link'] + masses[w + '_suspension_link'] for w in WHEELS)
-        self.preload = (self.total_mass - unsprung) * ph['gravity'] / 4.0
-        self.base_inertial = np.array(pb.getDynamicsInfo(r, -1, physicsClientId=c)[3])
-        # the scanner's pose on the base, read from the URDF at phi = 0
-        pb.resetBasePositionAndOrientation(r, [0, 0, 0], [0, 0, 0, 1], physicsClientId=c)
-        pb.resetJointState(r, self.spin_j, 0.0, physicsClientId=c)
-        ls = pb.getLinkState(r, self.link['laser_link'], computeForwardKinematics=1, physicsClientId=c)
-        com = np.array(pb.getBasePositionAndOrientation(r, physicsClientId=c)[0])
-        self.p_base_laser = np.array(ls[4]) - (com - self.base_inertial)
-        self.r_mount_laser = quat_to_matrix(ls[5])
-        jinfo = pb.getJointInfo(r, self.spin_j, physicsClientId=c)
-        if np.linalg.norm(np.array(jinfo[13]) - [0, 0, 1]) > 1e-6 or \
-                np.linalg.norm(self.p_base_laser[:2]) > 1e-6:
-            raise ValueError('laser_rotation must spin about base z through the optical centre')
-        gi = pb.getLinkState(r, self.link['imu_link'], computeForwardKinematics=1, physicsClientId=c)
-        if np.linalg.norm(np.array(gi[5]) - [0, 0, 0, 1]) > 1e-6:
-            raise ValueError('imu_link must be aligned with base_link')
-        self.wheel_radius = self.robot_cfg['wheel_radius']
-        self.treads = drive.FirstOrderTreads(self.robot_cfg['tread_time_constant'], self.dt)
-        self.spin_rate = math.pi / self.cfg['laser']['half_turn_period']
-
-    def base_pose(self):
-        """Position (3,), rotation matrix and quaternion of the base_link frame in the world."""
-        if self._pose is None:  # kept until the next physics step or teleport
-            p, q = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
-            r = quat_to_matrix(q)
-            self._pose = (np.array(p) - r @ self.base_inertial, r, q)
-        return self._pose
 
     def reset_pose(self, x, y, yaw, settle=False):
         """Put the robot at rest on the terrain at (x, y, yaw). Returns (ok, message).
@@ -149,20 +71,10 @@ class Simulator:
             return False, 'pose (%r, %r, %r) is not finite' % (x, y, yaw)
         if not (abs(x) <= hx and abs(y) <= hy):
             return False, 'pose (%g, %g) is outside the world extent %r' % (x, y, self.world.extent)
-        c, r = self.cid, self.robot
         a = np.linspace(0, 2 * math.pi, 13)
         g = float(np.max(self.scene.terrain.height_at(
             np.concatenate([[x], x + 0.45 * np.cos(a)]), np.concatenate([[y], y + 0.45 * np.sin(a)]))))
-        q = pb.getQuaternionFromEuler((0, 0, yaw))
-        rm = quat_to_matrix(q)
-        pb.resetBasePositionAndOrientation(
-            r, (np.array([x, y, g + 0.02]) + rm @ self.base_inertial).tolist(), q, physicsClientId=c)
-        pb.resetBaseVelocity(r, [0, 0, 0], [0, 0, 0], physicsClientId=c)
-        self._pose = None
-        for j in self.wheel_j + self.susp_j:
-            pb.resetJointState(r, j, 0.0, 0.0, physicsClientId=c)
-        self.treads.reset()
-        self._motors = None
+        self.robot.place(x, y, g + 0.02, yaw)
         self.cmd = (0.0, 0.0)
         self.cmd_time = -math.inf
         self._prev_vel = None
@@ -170,7 +82,7 @@ class Simulator:
         if settle:
             for _ in range(int(round(self.cfg['physics']['settle_time'] * self.rate))):
                 self._physics_step(spin=False)
-            pb.resetJointState(r, self.spin_j, 0.0, 0.0, physicsClientId=c)
+            self.robot.stop_spin()
             self.k = 0
             self._hist = []
             self.cmd_time = -math.inf
@@ -199,85 +111,17 @@ class Simulator:
         return drive.tread_setpoints(self.cmd[0], self.cmd[1], rc['y_icr'], rc['v_max'])
 
     def _physics_step(self, spin=True):
-        c, r = self.cid, self.robot
-        ph = self.cfg['physics']
-        sl, sr = self.tread_setpoints()
-        vl, vr = self.treads.step(sl, sr)
-        wl, wr = vl / self.wheel_radius, vr / self.wheel_radius
-        if (wl, wr, spin) != self._motors:  # Bullet keeps motor targets from step to step
-            self._motors = (wl, wr, spin)
-            pb.setJointMotorControlArray(r, self.left_j + self.right_j, pb.VELOCITY_CONTROL,
-                                         targetVelocities=[wl, wl, wr, wr],
-                                         forces=[ph['wheel_max_torque']] * 4, physicsClientId=c)
-            pb.setJointMotorControl2(r, self.spin_j, pb.VELOCITY_CONTROL,
-                                     targetVelocity=self.spin_rate if spin else 0.0, force=50.0,
-                                     physicsClientId=c)
-        k, d, pre = ph['suspension_stiffness'], ph['suspension_damping'], self.preload
-        js = pb.getJointStates(r, self.susp_j, physicsClientId=c)
-        qd = [st[1] for st in js]
-        # explicit damping on the raw joint speed chatters at the step rate against the
-        # wheel contact; the mean of the last two speeds has no gain at that frequency
-        self.susp_force = [-(pre + k * st[0]) - d * (0.5 * (v + v_prev))
-                           for st, v, v_prev in zip(js, qd, self._susp_qd_prev)]
-        self._susp_qd_prev = qd
-        pb.setJointMotorControlArray(r, self.susp_j, pb.TORQUE_CONTROL, forces=self.susp_force,
-                                     physicsClientId=c)
-        parked = sl == 0.0 and sr == 0.0 and abs(vl) < 1e-3 and abs(vr) < 1e-3
-        if parked != self._parked:
-            # stopped treads hold the robot with Bullet's static friction: the regularised
-            # law alone would let a parked robot creep down a slope
-            self._parked = parked
-            for j in self.wheel_j:
-                pb.changeDynamics(r, j, lateralFriction=ph['friction'] if parked else 0.0,
-                                  physicsClientId=c)
-        if not parked:
-            self._tyre_forces()
+        self.robot.actuate(*self.tread_setpoints(), spin=spin)
         if self.scene.walkers:  # where they are at the end of this step
             self.scene.move_walkers(self.time + self.dt)
-        pb.stepSimulation(physicsClientId=c)
-        self._pose = None
-
-    def _tyre_forces(self):
-        """Isotropic, regularised Coulomb friction of the wheels on the terrain.
-
-        Bullet's multibody friction clamps two directions separately (a pyramid), which makes
-        skid steering turn erratically; an isotropic law F = -mu N s / sqrt(|s|^2 + eps^2) on
-        the slip velocity s gives the ICR of a square skid-steer base at (a^2 + b^2) / b.
-        The normal forces are those of the previous step.
-        """
-        c, r = self.cid, self.robot
-        cps = [cp for cp in pb.getContactPoints(bodyA=r, physicsClientId=c)
-               if cp[2] in self.scene.terrain_uids]
-        if not cps:
-            return
-        mu = self.cfg['physics']['friction']
-        eps2 = self.cfg['physics']['slip_regularisation'] ** 2
-        states = pb.getLinkStates(r, self.wheel_j, computeLinkVelocity=1, physicsClientId=c)
-        for cp in cps:  # scalar arithmetic: numpy is slower than Python on 3-vectors
-            k = self.wheel_index.get(cp[3])
-            if k is None or cp[9] <= 0.0:
-                continue
-            st = states[k]
-            px, py, pz = cp[5]
-            nx, ny, nz = cp[7]
-            cx, cy, cz = st[0]
-            vx, vy, vz = st[6]
-            wx, wy, wz = st[7]
-            rx, ry, rz = px - cx, py - cy, pz - cz
-            vx += wy * rz - wz * ry
-            vy += wz * rx - wx * rz
-            vz += wx * ry - wy * rx
-            vn = vx * nx + vy * ny + vz * nz
-            sx, sy, sz = vx - vn * nx, vy - vn * ny, vz - vn * nz
-            g = -mu * cp[9] / math.sqrt(sx * sx + sy * sy + sz * sz + eps2)
-            pb.applyExternalForce(r, cp[3], (g * sx, g * sy, g * sz), cp[5], pb.WORLD_FRAME,
-                                  physicsClientId=c)
+        pb.stepSimulation(physicsClientId=self.cid)
 
     # --- sensors ----------------------------------------------------------------------
     def _setup_sensors(self):
         lc = self.cfg['laser']
         self.angles = lidar.beam_angles(lc['angle_min'], lc['angle_max'], lc['beams'])
-        self.geom = lidar.BeamGeometry(self.angles, self.r_mount_laser, self.p_base_laser)
+        self.geom = lidar.BeamGeometry(self.angles, self.robot.r_mount_laser,
+                                       self.robot.p_base_laser)
         self.every = {s: int(round(self.rate / self.cfg[s]['rate']))
                       for s in ('joint_states', 'imu', 'gps', 'ground_truth')}
         self.every['collisions'] = int(round(self.rate / self.cfg['ground_truth']['collision_rate']))
@@ -295,13 +139,10 @@ class Simulator:
         for uid, (cls, _) in self.scene.body_info.items():
             self.class_lut[uid] = cls
 
-    def spin_angle(self):
-        return pb.getJointState(self.robot, self.spin_j, physicsClientId=self.cid)[0]
-
     def _record(self):
         """Keep the last few (time, base position, rotation, spin angle) for the scanner."""
-        p, r, _ = self.base_pose()
-        self._hist.append((self.time, p, r, self.spin_angle()))
+        p, r, _ = self.robot.base_pose()
+        self._hist.append((self.time, p, r, self.robot.spin_angle()))
         del self._hist[:-6]
 
     def step(self):
@@ -319,11 +160,11 @@ class Simulator:
             scan.ranges, scan.labels, scan.classes = self.cast(origins, dirs)
             out['scan'] = scan
         if self.k % e['joint_states'] == 0:
-            out['joint_states'] = self.joint_states()
+            out['joint_states'] = self.robot.joint_states()
         if self.k % e['imu'] == 0:
             out['imu'] = self._imu()
         if self.k % e['gps'] == 0:
-            p, _, _ = self.base_pose()
+            p, _, _ = self.robot.base_pose()
             out['gps'] = self.gps.measure(*p)
         if self.k % e['ground_truth'] == 0:
             out['ground_truth'] = self.ground_truth()
@@ -331,18 +172,9 @@ class Simulator:
             out['collisions'] = self.collisions()
         return out
 
-    def joint_states(self):
-        c, r = self.cid, self.robot
-        names = ['laser_rotation'] + [w + '_wheel' for w in WHEELS] + [w + '_suspension' for w in WHEELS]
-        js = pb.getJointStates(r, [self.spin_j] + self.wheel_j + self.susp_j, physicsClientId=c)
-        pos = [s[0] for s in js]
-        vel = [s[1] for s in js]
-        eff = [0.0] + [s[3] for s in js[1:5]] + list(self.susp_force)
-        return names, pos, vel, eff
-
     def _imu(self):
-        p, rm, q = self.base_pose()
-        lin, ang = pb.getBaseVelocity(self.robot, physicsClientId=self.cid)
+        p, rm, q = self.robot.base_pose()
+        lin, ang = self.robot.velocity()
         lin = np.array(lin)
         roll, pitch, yaw = pb.getEulerFromQuaternion(q)
         n = self.noise
@@ -372,20 +204,20 @@ class Simulator:
 
     def ground_truth(self):
         """Base pose (position, quaternion xyzw) and twist in the base frame."""
-        p, rm, q = self.base_pose()
-        lin, ang = pb.getBaseVelocity(self.robot, physicsClientId=self.cid)
+        p, rm, q = self.robot.base_pose()
+        lin, ang = self.robot.velocity()
         ang = np.array(ang)
         wx, wy, wz = ang
-        bx, by, bz = rm @ self.base_inertial  # from the centre of mass to base_link
+        bx, by, bz = rm @ self.robot.base_inertial  # from the centre of mass to base_link
         v_base = np.array(lin) - (wy * bz - wz * by, wz * bx - wx * bz, wx * by - wy * bx)
         return {'position': p, 'orientation': q, 'linear': rm.T @ v_base, 'angular': rm.T @ ang}
 
     def collisions(self):
         """[(name, ObjectClass, contact point (3,), normal force [N])] for non-ground contacts."""
         out = {}
-        for cp in pb.getContactPoints(bodyA=self.robot, physicsClientId=self.cid):
+        for cp in pb.getContactPoints(bodyA=self.robot.uid, physicsClientId=self.cid):
             other = cp[2]
-            if other in self.scene.terrain_uids or other == self.robot:
+            if other in self.scene.terrain_uids or other == self.robot.uid:
                 continue
             cls, name = self.scene.body_info.get(other, (ObjectClass.NONE, 'unknown'))
             prev = out.get(name)

@@ -95,9 +95,9 @@ def test_watchdog_and_bad_commands_stop_the_robot(flat_sim):
 
 def test_robot_rests_with_laser_at_0_73_m(flat_sim):
     sim = flat_sim(noise=False)
-    p, r, _ = sim.base_pose()
-    assert (p + r @ sim.p_base_laser)[2] == pytest.approx(H, abs=0.005)
-    assert sim.total_mass == pytest.approx(41.0)
+    p, r, _ = sim.robot.base_pose()
+    assert (p + r @ sim.robot.p_base_laser)[2] == pytest.approx(H, abs=0.005)
+    assert sim.robot.total_mass == pytest.approx(41.0)
 
 
 def test_magnetometer_reads_the_earth_field_in_the_body_and_imu_yaw_is_magnetic():
@@ -111,7 +111,7 @@ def test_magnetometer_reads_the_earth_field_in_the_body_and_imu_yaw_is_magnetic(
         while 'imu' not in out:
             out = sim.step()
         mc = cfg['magnetometer']
-        _, rm, q = sim.base_pose()
+        _, rm, q = sim.robot.base_pose()
         world_field = np.array([mc['field_horizontal'] * math.sin(d),
                                 mc['field_horizontal'] * math.cos(d), mc['field_up']])
         assert np.allclose(out['imu']['magnetic_field'], rm.T @ world_field, atol=1e-9)
