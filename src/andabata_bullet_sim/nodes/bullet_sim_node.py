@@ -8,7 +8,6 @@ import warnings
 
 import diagnostic_updater
 import rospy
-import yaml
 from andabata_msgs.msg import PolarTraversabilityMap, ScanLabels
 from andabata_msgs.srv import SetPose, SetPoseResponse
 from diagnostic_msgs.msg import DiagnosticStatus
@@ -22,20 +21,14 @@ from visualization_msgs.msg import Marker
 from andabata_bullet_sim import config, messages
 from andabata_bullet_sim.clock_gate import ClockGate
 from andabata_bullet_sim.sim_process import SimulatorProcess
-from andabata_bullet_sim.tcp_nodelay import set_tcp_nodelay
+from andabata_bullet_sim.tcp_nodelay import NoDelayListener
 from andabata_bullet_sim.world import WorldError, load_world
 
-
-class _NoDelay(rospy.SubscribeListener):
-    """Nagle's algorithm off on each new subscriber's socket (see tcp_nodelay.py)."""
-
-    def __init__(self):
-        self.publishers = {}  # resolved topic name -> rospy.Publisher
-
-    def peer_subscribe(self, topic_name, topic_publish, peer_publish):
-        pub = self.publishers.get(topic_name)
-        if pub is not None:  # the new connection is among its connections
-            set_tcp_nodelay(pub)
+# topic, type, queue size when rospy's queues are asked for (~publish_queue < 0)
+TOPICS = [('/clock', Clock, 10), ('scan', LaserScan, 50), ('joint_states', JointState, 50),
+          ('imu/data', Imu, 50), ('imu/mag', MagneticField, 50), ('gps/fix', NavSatFix, 10),
+          ('ground_truth/odom', Odometry, 50), ('ground_truth/collisions', Marker, 50),
+          ('ground_truth/scan_labels', ScanLabels, 50)]
 
 
 class BulletSimNode:
@@ -53,9 +46,7 @@ class BulletSimNode:
         if not (self.rtf >= 0 and math.isfinite(self.rtf)):
             raise ValueError('~real_time_factor must be >= 0, got %r' % self.rtf)
         world = load_world(world_path)
-        start = None
-        if mission:
-            start = self._mission_start(mission)
+        start = config.load_mission_start(mission) if mission else None
         sim_cfg = config.load_sim_config(sim_cfg)
         # The core steps in a process of its own while this one publishes.
         self.sim = SimulatorProcess(world, urdf, config.load_robot_config(robot_cfg), sim_cfg,
@@ -79,30 +70,22 @@ class BulletSimNode:
         self.last_warn = 0.0
         # ~publish_queue 0 (default): no queues, publish() writes to the subscribers' sockets
         # itself: no message is lost, and a subscriber that stops reading slows the simulator
-        # down. < 0: rospy's queue per connection, sized below (N > 0: N for all): a slow
+        # down. < 0: rospy's queue per connection, sized in TOPICS (N > 0: N for all): a slow
         # subscriber loses the oldest messages instead, but every message then costs a thread
         # hand-off per connection, ~50 us of CPU (half the simulator's time in a mission).
         pq = int(rospy.get_param('~publish_queue', 0))
 
-        nodelay = _NoDelay()
-
-        def publisher(topic, msg_type, queue_size):
+        nodelay = NoDelayListener()
+        self.pubs = {}
+        for topic, msg_type, queue_size in TOPICS:
+            if topic == 'ground_truth/scan_labels' and not self.labels:
+                continue
             with warnings.catch_warnings():  # rospy warns of queue_size None, wanted with 0
                 warnings.simplefilter('ignore', SyntaxWarning)
                 pub = rospy.Publisher(topic, msg_type, subscriber_listener=nodelay,
                                       queue_size=queue_size if pq < 0 else (pq or None))
             nodelay.publishers[pub.resolved_name] = pub
-            return pub
-        self.pub_clock = publisher('/clock', Clock, 10)
-        self.pub_scan = publisher('scan', LaserScan, 50)
-        self.pub_js = publisher('joint_states', JointState, 50)
-        self.pub_imu = publisher('imu/data', Imu, 50)
-        self.pub_mag = publisher('imu/mag', MagneticField, 50)
-        self.pub_gps = publisher('gps/fix', NavSatFix, 10)
-        self.pub_gt = publisher('ground_truth/odom', Odometry, 50)
-        self.pub_col = publisher('ground_truth/collisions', Marker, 50)
-        self.pub_labels = (publisher('ground_truth/scan_labels', ScanLabels, 50)
-                           if self.labels else None)
+            self.pubs[topic] = pub
         rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1, tcp_nodelay=True)
         if self.synchronous:
             rospy.Subscriber('traversability_map', PolarTraversabilityMap, self._on_map,
@@ -141,21 +124,6 @@ class BulletSimNode:
             stat.add('sync: wall time held [s]', '%.1f' % (holds.held + lag.held))
             stat.add('sync: timeouts', timeouts)
 
-    @staticmethod
-    def _mission_start(path):
-        try:
-            with open(path) as f:
-                m = yaml.safe_load(f) or {}
-        except (OSError, yaml.YAMLError) as e:
-            raise ValueError('~mission %s: %s' % (path, e))
-        s = m.get('start') if isinstance(m, dict) else None
-        if s is None:
-            return None
-        try:
-            return float(s['x']), float(s['y']), float(s.get('yaw', 0.0))
-        except (KeyError, TypeError, ValueError):
-            raise ValueError('%s: start: must be {x, y, yaw} in metres/radians' % path)
-
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
         if self.synchronous:
@@ -183,37 +151,10 @@ class BulletSimNode:
         return SetBoolResponse(success=True, message='paused' if self.paused else 'running')
 
     # --- publishing -----------------------------------------------------------------------
-    def _publish(self, out):
-        t, cfg = self.sim.time, self.sim.cfg
-        if 'joint_states' in out:
-            self.pub_js.publish(messages.to_joint_states(t, *out['joint_states']))
-        if 'imu' in out:
-            d = out['imu']
-            imu = messages.to_imu(t, d['orientation'], d['angular_velocity'],
-                                  d['linear_acceleration'], cfg['imu'])
-            self.pub_imu.publish(imu)
-            self.pub_mag.publish(messages.to_mag(imu.header, d['magnetic_field'],
-                                                 cfg['magnetometer']['noise_std']))
-        if 'gps' in out:
-            self.pub_gps.publish(messages.to_navsat_fix(t, *out['gps'],
-                                                        cfg['gps']['altitude_noise_std']))
-        if 'ground_truth' in out:
-            g = out['ground_truth']
-            self.pub_gt.publish(messages.to_ground_truth_odom(
-                t, g['position'], g['orientation'], g['linear'], g['angular']))
-        for collision in out.get('collisions', ()):
-            self.pub_col.publish(messages.to_collision_marker(t, *collision))
-        if 'scan' in out:
-            s = out['scan']
-            scan = messages.to_laser_scan(s.stamp, s.ranges, cfg['laser'])
-            self.pub_scan.publish(scan)
-            if self.pub_labels is not None:
-                self.pub_labels.publish(messages.to_scan_labels(scan.header, s.labels, s.classes))
-
     def _publish_clock(self):
         if self.sim.time != self.clock_sent:
             self.clock_sent = self.sim.time
-            self.pub_clock.publish(messages.to_clock(self.sim.time))
+            self.pubs['/clock'].publish(messages.to_clock(self.sim.time))
 
     def spin(self):
         self._publish_clock()
@@ -229,11 +170,12 @@ class BulletSimNode:
             out = self.sim.step(until=self.gate.until())
             if self.sim.k % self.clock_every == 0:
                 self._publish_clock()
-            self._publish(out)
-            if self.synchronous:
-                held = self._wait_for_map(out.get('scan'))
-                if self._wait_for_late() or held:
-                    wall0, sim0 = time.monotonic(), self.sim.time
+            for topic, msg in messages.to_messages(self.sim.time, out, self.sim.cfg, self.labels):
+                self.pubs[topic].publish(msg)
+            if self.synchronous and self.gate.hold_after_step(
+                    out.get('scan'), self.sim.time, self._publish_clock, rospy.is_shutdown,
+                    lambda text: rospy.logwarn('bullet_sim: %s', text)):
+                wall0, sim0 = time.monotonic(), self.sim.time
             if self.rtf > 0:
                 ahead = wall0 + (self.sim.time - sim0) / self.rtf - time.monotonic()
                 if ahead > 0:
@@ -261,29 +203,6 @@ class BulletSimNode:
                               'clock anyway', ' '.join(sorted(wanted)), self.sync_startup_timeout)
                 break
             time.sleep(0.2)
-
-    def _wait_for_map(self, scan):
-        """Synchronous mode, after each step: True when it held the clock for a map."""
-        start = self.gate.map_due(scan, self.sim.time)
-        if start is None:
-            return False
-        self._publish_clock()  # the stack sees the time it is held at
-        if not self.gate.wait_for_map(start, rospy.is_shutdown):
-            rospy.logwarn('bullet_sim: no map of the 3D scan of %.3f s within %.1f s (wall); '
-                          'running on', start, self.gate.timeout)
-        return True
-
-    def _wait_for_late(self):
-        """Synchronous mode, after each step: True when it held the clock for a late node."""
-        if not self.gate.late(self.sim.time):
-            return False
-        self._publish_clock()
-        late = self.gate.wait_for_late(self.sim.time, rospy.is_shutdown)
-        if late:
-            rospy.logwarn('bullet_sim: no %s after sim time %.3f s within %.1f s (wall); '
-                          'running on without waiting for it', ' or '.join(late),
-                          self.sim.time - self.gate.max_lag, self.gate.timeout)
-        return True
 
     def close(self):
         if self.synchronous:

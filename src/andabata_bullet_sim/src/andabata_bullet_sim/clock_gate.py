@@ -96,6 +96,28 @@ class ClockGate:
             return late  # (empty if one answered just now)
         return []
 
+    def hold_after_step(self, scan, now, on_hold, stop, warn):
+        """After each step (that read `scan` or None, clock at sim time now): holds for the
+        first map of a finished 3D scan, then for late nodes. on_hold() is called as a hold
+        begins (the stack must see the time it is held at), warn(text) when one timed out.
+        True when it held the clock."""
+        held = False
+        start = self.map_due(scan, now)
+        if start is not None:
+            on_hold()
+            if not self.wait_for_map(start, stop):
+                warn('no map of the 3D scan of %.3f s within %.1f s (wall); running on'
+                     % (start, self.timeout))
+            held = True
+        if self.late(now):
+            on_hold()
+            late = self.wait_for_late(now, stop)
+            if late:
+                warn('no %s after sim time %.3f s within %.1f s (wall); running on without '
+                     'waiting for it' % (' or '.join(late), now - self.max_lag, self.timeout))
+            held = True
+        return held
+
     def _hold(self, done, stats, stop):
         """Waits until done() (checked under the lock), stop() or `timeout` of wall time;
         counts into stats. False when it timed out."""

@@ -81,3 +81,19 @@ def load_robot_config(path=None):
         if not isinstance(robot.get(k), (int, float)) or not math.isfinite(robot[k]):
             raise ValueError('%s: robot.%s must be a number' % (path, k))
     return robot
+
+
+def load_mission_start(path):
+    """The `start: {x, y, yaw}` of a mission file (metres, radians) or None without one."""
+    try:
+        with open(path) as f:
+            m = yaml.safe_load(f) or {}
+    except (OSError, yaml.YAMLError) as e:
+        raise ValueError('~mission %s: %s' % (path, e))
+    s = m.get('start') if isinstance(m, dict) else None
+    if s is None:
+        return None
+    try:
+        return float(s['x']), float(s['y']), float(s.get('yaw', 0.0))
+    except (KeyError, TypeError, ValueError):
+        raise ValueError('%s: start: must be {x, y, yaw} in metres/radians' % path)

@@ -124,3 +124,35 @@ def to_collision_marker(t, name, object_class, point, force):
     m.color.r, m.color.a = 1.0, 1.0
     m.lifetime = genpy.Duration.from_sec(0.5)
     return m
+
+
+def to_messages(t, readings, cfg, labels=False):
+    """[(topic, message)] of one step's readings (Simulator.step()) at sim time t, in the order
+    they are published; cfg: sim.yaml; labels: with ground_truth/scan_labels."""
+    out = []
+    if 'joint_states' in readings:
+        out.append(('joint_states', to_joint_states(t, *readings['joint_states'])))
+    if 'imu' in readings:
+        d = readings['imu']
+        imu = to_imu(t, d['orientation'], d['angular_velocity'], d['linear_acceleration'],
+                     cfg['imu'])
+        out.append(('imu/data', imu))
+        out.append(('imu/mag', to_mag(imu.header, d['magnetic_field'],
+                                      cfg['magnetometer']['noise_std'])))
+    if 'gps' in readings:
+        out.append(('gps/fix', to_navsat_fix(t, *readings['gps'],
+                                             cfg['gps']['altitude_noise_std'])))
+    if 'ground_truth' in readings:
+        g = readings['ground_truth']
+        out.append(('ground_truth/odom', to_ground_truth_odom(
+            t, g['position'], g['orientation'], g['linear'], g['angular'])))
+    for collision in readings.get('collisions', ()):
+        out.append(('ground_truth/collisions', to_collision_marker(t, *collision)))
+    if 'scan' in readings:
+        s = readings['scan']
+        scan = to_laser_scan(s.stamp, s.ranges, cfg['laser'])
+        out.append(('scan', scan))
+        if labels:
+            out.append(('ground_truth/scan_labels', to_scan_labels(scan.header, s.labels,
+                                                                   s.classes)))
+    return out

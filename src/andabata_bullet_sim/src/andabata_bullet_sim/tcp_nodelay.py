@@ -8,6 +8,8 @@ reaches into rospy's internals; test_tcp_nodelay.py fails when they change.
 """
 import socket
 
+import rospy
+
 
 def set_tcp_nodelay(publisher):
     """TCP_NODELAY on every subscriber socket of publisher (a rospy.Publisher): its
@@ -21,3 +23,16 @@ def set_tcp_nodelay(publisher):
                 sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
             except OSError:  # closing already
                 pass
+
+
+class NoDelayListener(rospy.SubscribeListener):
+    """The subscriber_listener of publishers (registered in `publishers`, by resolved name) that
+    want Nagle's algorithm off on each new subscriber's socket."""
+
+    def __init__(self):
+        self.publishers = {}  # resolved topic name -> rospy.Publisher
+
+    def peer_subscribe(self, topic_name, topic_publish, peer_publish):
+        pub = self.publishers.get(topic_name)
+        if pub is not None:  # the new connection is among its connections
+            set_tcp_nodelay(pub)

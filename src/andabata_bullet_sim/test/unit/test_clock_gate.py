@@ -94,3 +94,22 @@ def test_answers_never_go_back_in_time():
     g.answer('cmd_vel', 3.0, now=3.0)
     g.answer('cmd_vel', 2.95, now=3.0)
     assert g.answered['cmd_vel'] == 3.0
+
+
+def test_hold_after_step_holds_for_the_map_then_for_late_nodes_and_warns_of_timeouts():
+    g = gate()
+    events = []
+    g.on_map(0, 0.5)
+    g.answer('odom', 4.3, now=4.3)
+    finish_half_turn(g)
+    end = g.until()
+
+    def step(now):
+        return g.hold_after_step(None, now, lambda: events.append('hold'), never, events.append)
+    assert not step(end - 0.01) and events == []        # running on, nobody late
+    assert step(end)                                    # no map (nor odom) within the timeout
+    assert events[0] == 'hold' and events[1].startswith('no map of the 3D scan of 1.000 s')
+    assert events[2] == 'hold' and events[3].startswith('no odom after sim time')
+    assert (g.map_holds.timeouts, g.lag_holds.timeouts) == (1, 1)
+    events.clear()
+    assert not step(end + 0.1) and events == []         # odom given up on: no hold

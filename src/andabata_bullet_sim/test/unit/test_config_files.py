@@ -24,3 +24,15 @@ def test_a_package_that_is_not_found_says_what_to_do():
 def test_other_names_are_still_missing_attributes():
     with pytest.raises(AttributeError):
         config.NO_SUCH_FILE  # noqa: B018
+
+
+def test_a_mission_start_is_read_or_named_as_wrong(tmp_world):
+    assert config.load_mission_start(tmp_world('start: {x: 1, y: -2.5, yaw: 0.5}\n')) == \
+        (1.0, -2.5, 0.5)
+    assert config.load_mission_start(tmp_world('waypoints: []\n')) is None
+    with pytest.raises(ValueError, match='start: must be'):
+        config.load_mission_start(tmp_world('start: {x: 1}\n'))
+    with pytest.raises(ValueError, match='~mission'):
+        config.load_mission_start(tmp_world('start: [\n'))
+    with pytest.raises(ValueError, match='~mission'):
+        config.load_mission_start('/nonexistent/mission.yaml')

@@ -107,3 +107,24 @@ def test_collision_marker_named_after_the_object_class():
     assert msg.lifetime.to_sec() == pytest.approx(0.5)
     assert messages.CLASS_NAMES[ObjectClass.WALKER] == 'walker'
     assert messages.to_collision_marker(0.0, 'x', 250, (0, 0, 0), 0.0).ns == 'unknown'
+
+
+def test_one_step_of_readings_becomes_the_messages_of_each_topic(flat_sim):
+    sim = flat_sim(seed=1)
+    topics = []
+    for _ in range(int(sim.rate)):  # one second: every sensor falls due
+        out = sim.step()
+        msgs = messages.to_messages(sim.time, out, CFG, labels=True)
+        topics.extend(t for t, _ in msgs)
+        for topic, msg in msgs:
+            round_trip(msg)
+            if topic == 'ground_truth/scan_labels':
+                assert msg.header == dict(msgs)['scan'].header
+            elif topic != 'scan':
+                assert msg.header.stamp.to_sec() == pytest.approx(sim.time)
+        assert ('ground_truth/scan_labels' in dict(msgs)) == ('scan' in out)
+        assert not any(t == 'ground_truth/scan_labels'
+                       for t, _ in messages.to_messages(sim.time, out, CFG))
+    assert set(topics) == {'joint_states', 'imu/data', 'imu/mag', 'gps/fix', 'ground_truth/odom',
+                           'scan', 'ground_truth/scan_labels'}
+    assert topics.count('gps/fix') == 1 and topics.count('imu/data') == topics.count('imu/mag')
