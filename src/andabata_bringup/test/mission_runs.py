@@ -5,7 +5,7 @@ import signal
 import subprocess
 import time
 
-from andabata_bringup.launch_log import LaunchLog
+from andabata_bringup.launch_log import EVENTS_FILE, LaunchLog
 
 
 def command(args):
@@ -36,7 +36,7 @@ def start_mission(args):
 def launch_log(out):
     log = LaunchLog()
     try:
-        with open(os.path.join(out, 'roslaunch.log')) as f:
+        with open(os.path.join(out, EVENTS_FILE)) as f:
             log.feed(f.read() + '\n')
     except FileNotFoundError:
         pass

@@ -1,14 +1,15 @@
 """The processes one mission starts: its private master and roslaunch, and every node roslaunch
-reported (read from its log), stopped politely then firmly. No rospy inside.
+reported (launch_supervisor's events), stopped politely then firmly. No rospy inside.
 """
 import os
 import signal
 import socket
 import subprocess
+import sys
 import time
 import uuid
 
-from andabata_bringup.launch_log import LogFollower
+from andabata_bringup.launch_log import EVENTS_FILE, LogFollower
 
 
 def free_port():
@@ -58,7 +59,7 @@ class Processes:
         self.env.pop('ROS_IP', None)
         self.master = None
         self.launch = None
-        self.follower = LogFollower(os.path.join(out_dir, 'roslaunch.log'))
+        self.follower = LogFollower(os.path.join(out_dir, EVENTS_FILE))
         self._logs = []
 
     def _log(self, name):
@@ -88,7 +89,9 @@ class Processes:
         raise RuntimeError('rosmaster did not answer on port %d' % self.port)
 
     def start_launch(self, launch_file, launch_args):
-        cmd = ['roslaunch', launch_file] + launch_args
+        # roslaunch through its Python API in a child of its own (launch_supervisor.py)
+        cmd = [sys.executable, '-m', 'andabata_bringup.launch_supervisor',
+               os.path.join(self.out_dir, EVENTS_FILE), launch_file] + launch_args
         with open(os.path.join(self.out_dir, 'roslaunch.cmd'), 'w') as f:
             f.write(' '.join(cmd) + '\n')
         log = self._log('roslaunch.log')

@@ -1,48 +1,43 @@
 from andabata_bringup.launch_log import LaunchLog, LogFollower, node_name
+from andabata_bringup.launch_supervisor import EventWriter
 
-OUTPUT = """started roslaunch server http://localhost:40000/
-process[robot_state_publisher-1]: started with pid [101]
-process[sim-2]: started with pid [102]
-process[traversability_classifier-3]: started with pid [103]
-[traversability_classifier-3] process has died [pid 103, exit code 1, cmd /x/y __name:=c].
-log file: /root/.ros/log/x/traversability_classifier-3*.log
-process[mission_client-4]: started with pid [104]
-[mission_client-4] process has finished cleanly
-[sim-2] process has died without exit code [pid 102, cmd a b].
-[traversability_classifier-3] restarting process
+EVENTS = """started robot_state_publisher-1 101
+started sim-2 102
+started traversability_classifier-3 103
+died traversability_classifier-3 1
+started mission_client-4 104
+finished mission_client-4
+died sim-2 None
+restarted traversability_classifier-3
+started traversability_classifier-3 105
 """
 
 
 def test_started_died_and_finished():
     log = LaunchLog()
-    log.feed(OUTPUT)
-    assert log.pids() == [101, 102, 103, 104]
+    log.feed(EVENTS)
+    assert log.pids() == [101, 102, 104, 105]
     assert log.died == [('traversability_classifier', 1), ('sim', None)]
     assert log.finished == ['mission_client']
     assert log.restarted == ['traversability_classifier']
 
 
-def test_lines_split_across_reads_and_required_nodes():
+def test_lines_split_across_reads():
     log = LaunchLog()
-    text = ('process[a-1]: started with pid [7]\n' + '=' * 20 +
-            'REQUIRED process [bullet_sim-2] has died!\nprocess has died [pid 8, exit code 3, '
-            'cmd x].\n' + '=' * 20 + 'REQUIRED process [rosbag_play-3] has died!\n'
-            'process has finished cleanly\nlog file: x\n')
-    for i in range(0, len(text), 5):
-        log.feed(text[i:i + 5])
-    assert log.started == {'a-1': 7}
-    assert log.died == [('bullet_sim', 3)]
-    assert log.finished == ['rosbag_play']
+    for i in range(0, len(EVENTS), 5):
+        log.feed(EVENTS[i:i + 5])
+    assert log.died == [('traversability_classifier', 1), ('sim', None)]
+    assert log.started['traversability_classifier-3'] == 105
 
 
 def test_follower_reads_only_new_text(tmp_path):
-    path = tmp_path / 'roslaunch.log'
+    path = tmp_path / 'launch_events.log'
     follower = LogFollower(str(path))
     assert follower.poll().pids() == []
-    path.write_text('process[a-1]: started with pid [7]\n')
+    path.write_text('started a-1 7\n')
     assert follower.poll().pids() == [7]
     with open(path, 'a') as f:
-        f.write('[a-1] process has died [pid 7, exit code -9, cmd a].\n')
+        f.write('died a-1 -9\n')
     assert follower.poll().died == [('a', -9)]
     assert follower.poll().died == [('a', -9)]
 
@@ -52,13 +47,24 @@ def test_node_name_strips_the_counter():
     assert node_name('ns/odometry-3') == 'ns/odometry'
 
 
-def test_coloured_lines():
+def test_the_supervisors_events_read_back_as_what_happened():
+    """EventWriter fed as roslaunch's process monitor calls it: a respawn="true" process is
+    reported dead at every poll until it restarts, a required one once."""
+    lines, pids = [], {}
+    writer = EventWriter(lines.append, pids.get)
+    pids.update({'sim-1': 10, 'classifier-2': 11, 'client-3': 12})
+    writer.poll(['sim-1', 'classifier-2', 'client-3'])
+    writer.poll(['sim-1', 'classifier-2', 'client-3'])        # nothing new
+    for _ in range(3):                                          # waiting for respawn_delay
+        writer.process_died('classifier-2', -9)
+    pids['classifier-2'] = 13
+    writer.poll(['sim-1', 'classifier-2', 'client-3'])
+    writer.process_died('classifier-2', 1)                     # the new process dies too
+    writer.process_died('client-3', 0)
+    del pids['client-3']
+    writer.process_died('sim-1', None)
     log = LaunchLog()
-    log.feed('\x1b[1mprocess[sim-1]: started with pid [5]\x1b[0m\n'
-             '\x1b[1m[rosbag_play-11] process has finished cleanly\n'
-             '\x1b[31m[odometry_node-4] process has died [pid 9, exit code 1, cmd x].\x1b[0m\n'
-             '\x1b[31m' + '=' * 10 + 'REQUIRED process [traversability_classifier-6] has died!\n'
-             'process has died [pid 10, exit code -9, cmd y].\n')
-    assert log.started == {'sim-1': 5}
-    assert log.finished == ['rosbag_play']
-    assert log.died == [('odometry_node', 1), ('traversability_classifier', -9)]
+    log.feed(''.join(line + '\n' for line in lines))
+    assert log.pids() == [10, 12, 13]
+    assert log.died == [('classifier', -9), ('classifier', 1), ('sim', None)]
+    assert log.restarted == ['classifier'] and log.finished == ['client']

@@ -107,10 +107,10 @@ def test_a_respawned_node_is_logged_and_the_mission_goes_on():
     r, monitor, wall = recorder()
     r.on_clock(12.5)
     launch = LaunchLog()
-    launch.feed('[steering_node-7] process has died [pid 42, exit code -9, cmd x].\n')
+    launch.feed('died steering_node-7 -9\n')
     r.watch(launch, since=wall.t, startup=STARTUP)
     wall.t += 3.0
-    launch.feed('[steering_node-7] restarting process\n')
+    launch.feed('restarted steering_node-7\n')
     r.watch(launch, since=wall.t, startup=STARTUP)
     wall.t += 20.0
     r.watch(launch, since=wall.t, startup=STARTUP)
@@ -121,7 +121,7 @@ def test_a_respawned_node_is_logged_and_the_mission_goes_on():
 def test_a_dead_node_ends_the_mission_when_roslaunch_exits():
     r, monitor, wall = recorder()
     launch = LaunchLog()
-    launch.feed('[bullet_sim-2] process has died [pid 42, exit code 1, cmd x].\n')
+    launch.feed('died bullet_sim-2 1\n')
     r.watch(launch, since=wall.t, startup=STARTUP, launch_code=1)
     assert monitor.outcome == (False, 'node died: bullet_sim (exit code 1)')
 
@@ -129,7 +129,7 @@ def test_a_dead_node_ends_the_mission_when_roslaunch_exits():
 def test_the_watch_ends_runs_that_go_wrong():
     r, monitor, wall = recorder()
     launch = LaunchLog()
-    launch.feed('[bullet_sim-2] process has died [pid 42, exit code 1, cmd x].\n')
+    launch.feed('died bullet_sim-2 1\n')
     r.watch(launch, since=wall.t, startup=STARTUP)
     assert monitor.outcome is None   # it may still be respawned
     wall.t += 16.0
@@ -158,7 +158,7 @@ def test_the_watch_ends_runs_that_go_wrong():
 
     r, monitor, wall = recorder()
     launch = LaunchLog()
-    launch.feed('[rosbag_play-9] process has finished cleanly\n')
+    launch.feed('finished rosbag_play-9\n')
     r.watch(launch, since=wall.t, startup=STARTUP, playback=True)
     assert monitor.running
     wall.t += 6.0
