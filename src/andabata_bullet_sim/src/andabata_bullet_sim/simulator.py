@@ -4,27 +4,15 @@ Simulator.step() advances one fixed physics step and returns the sensor readings
 due at that step, as plain Python/numpy data; the ROS node only converts them to messages.
 """
 import math
-import os
 
 import numpy as np
 import pybullet as pb
 from andabata_msgs.msg import ObjectClass, PointLabel
 
 from andabata_bullet_sim import drive, geodesy, lidar, raycaster
-from andabata_bullet_sim.raycaster import GRASS, RAY_GROUP, ROBOT, SOLID, TOP_MARGIN
-from andabata_bullet_sim.world import build_terrain, inside_rect, walker_position
-
-
-CLASS_IDS = {'rock': ObjectClass.ROCK, 'trunk': ObjectClass.TRUNK, 'canopy': ObjectClass.CANOPY,
-             'grass': ObjectClass.GRASS, 'fence': ObjectClass.FENCE,
-             'barrier': ObjectClass.BARRIER, 'puddle': ObjectClass.PUDDLE,
-             'ditch': ObjectClass.DITCH, 'box': ObjectClass.BOX,
-             'cylinder': ObjectClass.CYLINDER, 'walker': ObjectClass.WALKER}
-WHEELS = ('front_left', 'front_right', 'rear_left', 'rear_right')
-
-
-def quat_to_matrix(q):
-    return np.array(pb.getMatrixFromQuaternion(q)).reshape(3, 3)
+from andabata_bullet_sim.robot import Robot
+from andabata_bullet_sim.scene import Scene
+from andabata_bullet_sim.world import inside_rect
 
 
 class Scan:
@@ -39,238 +27,7 @@ class Scan:
         self.completes_half_turn = completes_half_turn
 
 
-class SceneBuilder:
-    """The static world (terrain tiles, objects, porous volumes) in pybullet client self.cid."""
-
-    def _build_scene(self, world, sim_cfg):
-        self.world = world
-        self.cfg = sim_cfg
-        # No cliff into the void at the world's edge: the stack would see open ground there.
-        self.terrain = build_terrain(world).padded(sim_cfg['physics']['terrain_skirt'])
-        self.body_info = {}  # body uid -> (ObjectClass, name)
-        self.grass_bodies = set()
-        self._build_terrain_body()
-        self._build_objects()
-        self._build_tops()
-
-    # --- world ------------------------------------------------------------------------
-    def _static(self, shape, pos, quat=(0, 0, 0, 1), group=SOLID):
-        uid = pb.createMultiBody(0, shape, basePosition=pos, baseOrientation=quat,
-                                 physicsClientId=self.cid)
-        mask = (RAY_GROUP | ROBOT) if group == SOLID else ROBOT
-        pb.setCollisionFilterGroupMask(uid, -1, group, mask, physicsClientId=self.cid)
-        pb.changeDynamics(uid, -1, lateralFriction=self.cfg['physics']['friction'],
-                          physicsClientId=self.cid)
-        return uid
-
-    def _build_terrain_body(self):
-        """The terrain as a plane or as tiles of height field.
-
-        Tiles have their own bounding boxes, so the broadphase drops the ones a ray passes
-        above: rays get much cheaper than against one world-sized height field.
-        """
-        t = self.terrain
-        c = self.cid
-        self.terrain_uids = set()
-        if t.is_plane:
-            shape = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=c)
-            uid = self._static(shape, (0, 0, 0))
-            self.terrain_uids.add(uid)
-            self.body_info[uid] = (ObjectClass.GROUND, 'terrain')
-            return
-        ny, nx = t.heights.shape
-        n = max(2, int(round(self.cfg['physics']['terrain_tile'] / t.res)))
-        for j0 in range(0, ny - 1, n):
-            for i0 in range(0, nx - 1, n):
-                h = t.heights[j0:min(j0 + n, ny - 1) + 1, i0:min(i0 + n, nx - 1) + 1]
-                th, tw = h.shape
-                shape = pb.createCollisionShape(
-                    pb.GEOM_HEIGHTFIELD, meshScale=[t.res, t.res, 1.0],
-                    heightfieldData=h.ravel().tolist(), numHeightfieldRows=tw,
-                    numHeightfieldColumns=th, physicsClientId=c)
-                zmin, zmax = float(h.min()), float(h.max())
-                if zmax - zmin < 1e-6:  # Bullet needs some height range
-                    zmax = zmin + 1e-6
-                centre = (t.x0 + (i0 + (tw - 1) / 2) * t.res, t.y0 + (j0 + (th - 1) / 2) * t.res,
-                          (zmin + zmax) / 2)
-                uid = self._static(shape, centre)
-                self.terrain_uids.add(uid)
-                self.body_info[uid] = (ObjectClass.GROUND, 'terrain')
-
-    def _ground_min(self, x, y, radius):
-        a = np.linspace(0, 2 * math.pi, 9)[:-1]
-        xs = np.concatenate([[x], x + radius * np.cos(a)])
-        ys = np.concatenate([[y], y + radius * np.sin(a)])
-        return float(np.min(self.terrain.height_at(xs, ys)))
-
-    def _build_objects(self):
-        c = self.cid
-        self.cylinders = []  # porous vertical cylinders for the lidar: (x, y, r, z_lo, z_hi, density, class, h)
-        self.spheres = []    # porous spheres: (x, y, z, r, density, class)
-        self.puddles = []
-        self.ditches = []
-        self.walkers = []   # (body uid, object): moved along their polylines by move_walkers()
-        self.walker_tops = {}  # walker uid -> its row of object_tops (from _build_tops())
-        for o in self.world.objects:
-            cls = o['class']
-            name = o['name']
-            if cls == 'rock':
-                rs = np.random.RandomState(o['seed'])
-                v = rs.normal(size=(48, 3))
-                v /= np.linalg.norm(v, axis=1, keepdims=True)
-                v *= rs.uniform(0.8, 1.1, size=(48, 1))
-                v[:, 2] = np.maximum(v[:, 2], -0.6)
-                v *= np.asarray(o['size']) / 2.0
-                shape = pb.createCollisionShape(pb.GEOM_MESH, vertices=v.tolist(), physicsClientId=c)
-                z = self._ground_min(o['x'], o['y'], max(o['size'][:2]) / 2) + 0.2 * o['size'][2]
-                uid = self._static(shape, (o['x'], o['y'], z),
-                                   pb.getQuaternionFromEuler((0, 0, o['yaw'])))
-                self.body_info[uid] = (ObjectClass.ROCK, name)
-            elif cls == 'tree':
-                g = float(self.terrain.height_at(o['x'], o['y']))
-                r = o['trunk_radius']
-                z_lo = self._ground_min(o['x'], o['y'], r) - 0.3
-                z_hi = g + o['trunk_height']
-                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=r, height=z_hi - z_lo,
-                                                physicsClientId=c)
-                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
-                self.body_info[uid] = (ObjectClass.TRUNK, name)
-                cz = g + o['canopy_height']
-                self.spheres.append((o['x'], o['y'], cz, o['canopy_radius'], o['canopy_density'],
-                                     ObjectClass.CANOPY))
-            elif cls == 'grass':
-                g = float(self.terrain.height_at(o['x'], o['y']))
-                z_lo = self._ground_min(o['x'], o['y'], o['radius']) - 0.3
-                z_hi = g + o['height']
-                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=o['radius'],
-                                                height=z_hi - z_lo, physicsClientId=c)
-                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2), group=GRASS)
-                self.body_info[uid] = (ObjectClass.GRASS, name)
-                self.grass_bodies.add(uid)
-                # the lidar volume reaches the local grass top (checked per return)
-                zmax = max(z_hi, float(np.max(self.terrain.height_at(
-                    o['x'] + o['radius'] * np.cos(np.linspace(0, 6.3, 8)),
-                    o['y'] + o['radius'] * np.sin(np.linspace(0, 6.3, 8))))) + o['height'])
-                self.cylinders.append((o['x'], o['y'], o['radius'], z_lo, zmax, o['density'],
-                                       ObjectClass.GRASS, o['height']))
-            elif cls in ('fence', 'barrier'):
-                cid = ObjectClass.FENCE if cls == 'fence' else ObjectClass.BARRIER
-                pts = np.asarray(o['points'])
-                for a, b in zip(pts[:-1], pts[1:]):
-                    length = float(np.linalg.norm(b - a))
-                    if length < 1e-6:
-                        continue
-                    n = max(1, int(math.ceil(length / 2.0)))
-                    yaw = math.atan2(b[1] - a[1], b[0] - a[0])
-                    for k in range(n):
-                        m = a + (b - a) * (k + 0.5) / n
-                        half = length / n / 2
-                        ends_x = m[0] + np.array([-1, 1]) * half * math.cos(yaw)
-                        ends_y = m[1] + np.array([-1, 1]) * half * math.sin(yaw)
-                        g = float(self.terrain.height_at(m[0], m[1]))
-                        z_lo = float(min(g, np.min(self.terrain.height_at(ends_x, ends_y)))) - 0.3
-                        z_hi = g + o['height']
-                        shape = pb.createCollisionShape(
-                            pb.GEOM_BOX, halfExtents=[half + o['thickness'] / 2, o['thickness'] / 2,
-                                                      (z_hi - z_lo) / 2], physicsClientId=c)
-                        uid = self._static(shape, (m[0], m[1], (z_lo + z_hi) / 2),
-                                           pb.getQuaternionFromEuler((0, 0, yaw)))
-                        self.body_info[uid] = (cid, name)
-            elif cls == 'box':
-                sx, sy, sz = o['size']
-                g = self._ground_min(o['x'], o['y'], math.hypot(sx, sy) / 2)
-                z_lo = g + o['z'] - (0.3 if o['z'] <= 0 else 0.0)
-                z_hi = float(self.terrain.height_at(o['x'], o['y'])) + o['z'] + sz
-                shape = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[sx / 2, sy / 2, (z_hi - z_lo) / 2],
-                                                physicsClientId=c)
-                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2),
-                                   pb.getQuaternionFromEuler((0, 0, o['yaw'])))
-                self.body_info[uid] = (ObjectClass.BOX, name)
-            elif cls == 'cylinder':
-                g = self._ground_min(o['x'], o['y'], o['radius'])
-                z_lo = g + o['z'] - (0.3 if o['z'] <= 0 else 0.0)
-                z_hi = float(self.terrain.height_at(o['x'], o['y'])) + o['z'] + o['height']
-                shape = pb.createCollisionShape(pb.GEOM_CYLINDER, radius=o['radius'],
-                                                height=z_hi - z_lo, physicsClientId=c)
-                uid = self._static(shape, (o['x'], o['y'], (z_lo + z_hi) / 2))
-                self.body_info[uid] = (ObjectClass.CYLINDER, name)
-            elif cls == 'walker':
-                shape = pb.createCollisionShape(pb.GEOM_CAPSULE, radius=o['radius'],
-                                                height=o['height'] - 2 * o['radius'],
-                                                physicsClientId=c)
-                uid = self._static(shape, (0, 0, 0))
-                self.body_info[uid] = (ObjectClass.WALKER, name)
-                self.walkers.append((uid, o))
-            elif cls == 'puddle':
-                self.puddles.append((o['x'], o['y'], o['radius']))
-            elif cls == 'ditch':
-                self.ditches.append(o)
-        cyl = np.array([c_[:6] for c_ in self.cylinders]).reshape(-1, 6)
-        self.cyl_arr = cyl
-        self.cyl_class = np.array([c_[6] for c_ in self.cylinders], dtype=np.uint8)
-        self.cyl_height = np.array([c_[7] for c_ in self.cylinders])
-        sph = np.array([s[:5] for s in self.spheres]).reshape(-1, 5)
-        self.sph_arr = sph
-        self.sph_class = np.array([s[5] for s in self.spheres], dtype=np.uint8)
-        self.puddle_arr = np.array(self.puddles).reshape(-1, 3)
-        self.ditch_arr = np.array([(d['x'], d['y'], math.hypot(d['length'], d['width']) / 2)
-                                   for d in self.ditches]).reshape(-1, 3)
-        # centres and radii of them all, for one _near() test per scan
-        parts = [(self.puddle_arr[:, :2], self.puddle_arr[:, 2]),
-                 (self.ditch_arr[:, :2], self.ditch_arr[:, 2]),
-                 (self.cyl_arr[:, :2], self.cyl_arr[:, 2]), (self.sph_arr[:, :2], self.sph_arr[:, 3])]
-        self.thing_xy = np.concatenate([c for c, _ in parts])
-        self.thing_r = np.concatenate([r for _, r in parts])
-        self.thing_split = np.cumsum([len(r) for _, r in parts])[:-1]
-        self.move_walkers(0.0)
-
-    def move_walkers(self, t):
-        """Put every walker where it is at sim time t: kinematic (mass 0), so it goes its way
-        whatever it touches and the robot is pushed off it. Its column for
-        raycaster.sky_beams() goes with it."""
-        for uid, o in self.walkers:
-            x, y = walker_position(o, t)
-            g = float(self.terrain.height_at(x, y))
-            pb.resetBasePositionAndOrientation(uid, (x, y, g + o['height'] / 2), (0, 0, 0, 1),
-                                               physicsClientId=self.cid)
-            row = self.walker_tops.get(uid)
-            if row is not None:
-                self.object_tops[row] = (x, y, math.hypot(o['radius'], o['radius']) + TOP_MARGIN,
-                                         g + o['height'] + TOP_MARGIN)
-
-    def _build_tops(self):
-        """Upper bounds of what rays can hit, for raycaster.sky_beams(): the terrain's highest
-        vertex per block of about 1 m (its triangles lie below it) and each solid object's AABB."""
-        t = self.terrain
-        self.top_grid = None
-        if not t.is_plane:
-            ny, nx = t.heights.shape
-            b = max(1, int(round(1.0 / t.res)))
-            j0s, i0s = np.arange(0, ny - 1, b), np.arange(0, nx - 1, b)
-            j1s, i1s = np.minimum(j0s + b, ny - 1), np.minimum(i0s + b, nx - 1)
-            top = np.maximum.reduceat(np.maximum.reduceat(t.heights, j0s, axis=0), i0s, axis=1)
-            # reduceat blocks end where the next begins: add the shared far edge row/column
-            top = np.maximum(top, np.maximum.reduceat(t.heights[j1s], i0s, axis=1))
-            top = np.maximum(top, np.maximum.reduceat(t.heights[:, i1s], j0s, axis=0))
-            top = np.maximum(top, t.heights[np.ix_(j1s, i1s)])
-            self.top_grid = top + TOP_MARGIN
-            self.top_x = t.x0 + (i0s + i1s) / 2 * t.res
-            self.top_y = t.y0 + (j0s + j1s) / 2 * t.res
-            self.top_hd = math.hypot(b, b) / 2 * t.res + TOP_MARGIN
-        tops = []
-        for uid in self.body_info:
-            if uid in self.terrain_uids or uid in self.grass_bodies:  # rays pass through grass
-                continue
-            if any(uid == w for w, _ in self.walkers):
-                self.walker_tops[uid] = len(tops)
-            lo, hi = pb.getAABB(uid, physicsClientId=self.cid)
-            tops.append(((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2,
-                         math.hypot(hi[0] - lo[0], hi[1] - lo[1]) / 2 + TOP_MARGIN,
-                         hi[2] + TOP_MARGIN))
-        self.object_tops = np.array(tops).reshape(-1, 4)
-
-
-class Simulator(SceneBuilder):
+class Simulator:
     def __init__(self, world, urdf_path, robot_cfg, sim_cfg, seed=0, labels=True, noise=True,
                  start=None):
         """start: (x, y, yaw) overriding the world's start pose."""
@@ -295,83 +52,13 @@ class Simulator(SceneBuilder):
         pb.setPhysicsEngineParameter(fixedTimeStep=self.dt, numSolverIterations=ph['solver_iterations'],
                                      numSubSteps=0, deterministicOverlappingPairs=1,
                                      physicsClientId=c)
-        self._build_scene(world, sim_cfg)
+        self.scene = Scene(c, world, sim_cfg)
         self._guess = None  # the last scan's hit distances per beam, see ray_test()
-        self._load_robot(urdf_path)
+        self.robot = Robot(c, urdf_path, robot_cfg, sim_cfg, self.scene.terrain_uids)
         self._setup_sensors()
-        self.k = 0
-        self.susp_force = [0.0] * 4
-        self._susp_qd_prev = [0.0] * 4
-        self._motors = None  # the wheel and spin motor targets last sent to Bullet
-        self._pose = None  # base_pose() of the current step
-        self._parked = False
         ok, msg = self.reset_pose(start[0], start[1], start[2], settle=True)
         if not ok:
             raise ValueError('start %s' % msg)
-
-    # --- robot ------------------------------------------------------------------------
-    def _load_robot(self, urdf_path):
-        c = self.cid
-        if not os.path.isfile(urdf_path):
-            raise FileNotFoundError('URDF not found: %s' % urdf_path)
-        self.robot = pb.loadURDF(urdf_path, [0, 0, 1], flags=pb.URDF_USE_INERTIA_FROM_FILE,
-                                 physicsClientId=c)
-        r = self.robot
-        self.joint = {}
-        self.link = {}
-        for j in range(pb.getNumJoints(r, physicsClientId=c)):
-            info = pb.getJointInfo(r, j, physicsClientId=c)
-            self.joint[info[1].decode()] = j
-            self.link[info[12].decode()] = j
-        self.link['base_link'] = -1
-        for j in range(-1, pb.getNumJoints(r, physicsClientId=c)):
-            pb.setCollisionFilterGroupMask(r, j, ROBOT, SOLID | GRASS, physicsClientId=c)
-        self.wheel_j = [self.joint[w + '_wheel'] for w in WHEELS]
-        self.susp_j = [self.joint[w + '_suspension'] for w in WHEELS]
-        self.spin_j = self.joint['laser_rotation']
-        self.left_j = [self.joint['front_left_wheel'], self.joint['rear_left_wheel']]
-        self.right_j = [self.joint['front_right_wheel'], self.joint['rear_right_wheel']]
-        ph = self.cfg['physics']
-        self.wheel_index = {j: k for k, j in enumerate(self.wheel_j)}
-        for j in self.wheel_j:  # their friction on the terrain is _tyre_forces()
-            pb.changeDynamics(r, j, lateralFriction=0.0, rollingFriction=0.0,
-                              spinningFriction=0.0, physicsClientId=c)
-        # joint forces replace the default motors of the suspension
-        pb.setJointMotorControlArray(r, self.susp_j, pb.VELOCITY_CONTROL, forces=[0.0] * 4,
-                                     physicsClientId=c)
-        for j in range(pb.getNumJoints(r, physicsClientId=c)):
-            pb.changeDynamics(r, j, jointDamping=0.0, linearDamping=0.0, angularDamping=0.0,
-                              physicsClientId=c)
-        masses = {name: pb.getDynamicsInfo(r, j, physicsClientId=c)[0] for name, j in self.link.items()}
-        self.total_mass = sum(masses.values())
-        unsprung = sum(masses[w + '_wheel_link'] + masses[w + '_suspension_link'] for w in WHEELS)
-        self.preload = (self.total_mass - unsprung) * ph['gravity'] / 4.0
-        self.base_inertial = np.array(pb.getDynamicsInfo(r, -1, physicsClientId=c)[3])
-        # the scanner's pose on the base, read from the URDF at phi = 0
-        pb.resetBasePositionAndOrientation(r, [0, 0, 0], [0, 0, 0, 1], physicsClientId=c)
-        pb.resetJointState(r, self.spin_j, 0.0, physicsClientId=c)
-        ls = pb.getLinkState(r, self.link['laser_link'], computeForwardKinematics=1, physicsClientId=c)
-        com = np.array(pb.getBasePositionAndOrientation(r, physicsClientId=c)[0])
-        self.p_base_laser = np.array(ls[4]) - (com - self.base_inertial)
-        self.r_mount_laser = quat_to_matrix(ls[5])
-        jinfo = pb.getJointInfo(r, self.spin_j, physicsClientId=c)
-        if np.linalg.norm(np.array(jinfo[13]) - [0, 0, 1]) > 1e-6 or \
-                np.linalg.norm(self.p_base_laser[:2]) > 1e-6:
-            raise ValueError('laser_rotation must spin about base z through the optical centre')
-        gi = pb.getLinkState(r, self.link['imu_link'], computeForwardKinematics=1, physicsClientId=c)
-        if np.linalg.norm(np.array(gi[5]) - [0, 0, 0, 1]) > 1e-6:
-            raise ValueError('imu_link must be aligned with base_link')
-        self.wheel_radius = self.robot_cfg['wheel_radius']
-        self.treads = drive.FirstOrderTreads(self.robot_cfg['tread_time_constant'], self.dt)
-        self.spin_rate = math.pi / self.cfg['laser']['half_turn_period']
-
-    def base_pose(self):
-        """Position (3,), rotation matrix and quaternion of the base_link frame in the world."""
-        if self._pose is None:  # kept until the next physics step or teleport
-            p, q = pb.getBasePositionAndOrientation(self.robot, physicsClientId=self.cid)
-            r = quat_to_matrix(q)
-            self._pose = (np.array(p) - r @ self.base_inertial, r, q)
-        return self._pose
 
     def reset_pose(self, x, y, yaw, settle=False):
         """Put the robot at rest on the terrain at (x, y, yaw). Returns (ok, message).
@@ -384,20 +71,10 @@ class Simulator(SceneBuilder):
             return False, 'pose (%r, %r, %r) is not finite' % (x, y, yaw)
         if not (abs(x) <= hx and abs(y) <= hy):
             return False, 'pose (%g, %g) is outside the world extent %r' % (x, y, self.world.extent)
-        c, r = self.cid, self.robot
         a = np.linspace(0, 2 * math.pi, 13)
-        g = float(np.max(self.terrain.height_at(np.concatenate([[x], x + 0.45 * np.cos(a)]),
-                                                np.concatenate([[y], y + 0.45 * np.sin(a)]))))
-        q = pb.getQuaternionFromEuler((0, 0, yaw))
-        rm = quat_to_matrix(q)
-        pb.resetBasePositionAndOrientation(
-            r, (np.array([x, y, g + 0.02]) + rm @ self.base_inertial).tolist(), q, physicsClientId=c)
-        pb.resetBaseVelocity(r, [0, 0, 0], [0, 0, 0], physicsClientId=c)
-        self._pose = None
-        for j in self.wheel_j + self.susp_j:
-            pb.resetJointState(r, j, 0.0, 0.0, physicsClientId=c)
-        self.treads.reset()
-        self._motors = None
+        g = float(np.max(self.scene.terrain.height_at(
+            np.concatenate([[x], x + 0.45 * np.cos(a)]), np.concatenate([[y], y + 0.45 * np.sin(a)]))))
+        self.robot.place(x, y, g + 0.02, yaw)
         self.cmd = (0.0, 0.0)
         self.cmd_time = -math.inf
         self._prev_vel = None
@@ -405,7 +82,7 @@ class Simulator(SceneBuilder):
         if settle:
             for _ in range(int(round(self.cfg['physics']['settle_time'] * self.rate))):
                 self._physics_step(spin=False)
-            pb.resetJointState(r, self.spin_j, 0.0, 0.0, physicsClientId=c)
+            self.robot.stop_spin()
             self.k = 0
             self._hist = []
             self.cmd_time = -math.inf
@@ -434,85 +111,17 @@ class Simulator(SceneBuilder):
         return drive.tread_setpoints(self.cmd[0], self.cmd[1], rc['y_icr'], rc['v_max'])
 
     def _physics_step(self, spin=True):
-        c, r = self.cid, self.robot
-        ph = self.cfg['physics']
-        sl, sr = self.tread_setpoints()
-        vl, vr = self.treads.step(sl, sr)
-        wl, wr = vl / self.wheel_radius, vr / self.wheel_radius
-        if (wl, wr, spin) != self._motors:  # Bullet keeps motor targets from step to step
-            self._motors = (wl, wr, spin)
-            pb.setJointMotorControlArray(r, self.left_j + self.right_j, pb.VELOCITY_CONTROL,
-                                         targetVelocities=[wl, wl, wr, wr],
-                                         forces=[ph['wheel_max_torque']] * 4, physicsClientId=c)
-            pb.setJointMotorControl2(r, self.spin_j, pb.VELOCITY_CONTROL,
-                                     targetVelocity=self.spin_rate if spin else 0.0, force=50.0,
-                                     physicsClientId=c)
-        k, d, pre = ph['suspension_stiffness'], ph['suspension_damping'], self.preload
-        js = pb.getJointStates(r, self.susp_j, physicsClientId=c)
-        qd = [st[1] for st in js]
-        # explicit damping on the raw joint speed chatters at the step rate against the
-        # wheel contact; the mean of the last two speeds has no gain at that frequency
-        self.susp_force = [-(pre + k * st[0]) - d * (0.5 * (v + v_prev))
-                           for st, v, v_prev in zip(js, qd, self._susp_qd_prev)]
-        self._susp_qd_prev = qd
-        pb.setJointMotorControlArray(r, self.susp_j, pb.TORQUE_CONTROL, forces=self.susp_force,
-                                     physicsClientId=c)
-        parked = sl == 0.0 and sr == 0.0 and abs(vl) < 1e-3 and abs(vr) < 1e-3
-        if parked != self._parked:
-            # stopped treads hold the robot with Bullet's static friction: the regularised
-            # law alone would let a parked robot creep down a slope
-            self._parked = parked
-            for j in self.wheel_j:
-                pb.changeDynamics(r, j, lateralFriction=ph['friction'] if parked else 0.0,
-                                  physicsClientId=c)
-        if not parked:
-            self._tyre_forces()
-        if self.walkers:  # where they are at the end of this step
-            self.move_walkers(self.time + self.dt)
-        pb.stepSimulation(physicsClientId=c)
-        self._pose = None
-
-    def _tyre_forces(self):
-        """Isotropic, regularised Coulomb friction of the wheels on the terrain.
-
-        Bullet's multibody friction clamps two directions separately (a pyramid), which makes
-        skid steering turn erratically; an isotropic law F = -mu N s / sqrt(|s|^2 + eps^2) on
-        the slip velocity s gives the ICR of a square skid-steer base at (a^2 + b^2) / b.
-        The normal forces are those of the previous step.
-        """
-        c, r = self.cid, self.robot
-        cps = [cp for cp in pb.getContactPoints(bodyA=r, physicsClientId=c)
-               if cp[2] in self.terrain_uids]
-        if not cps:
-            return
-        mu = self.cfg['physics']['friction']
-        eps2 = self.cfg['physics']['slip_regularisation'] ** 2
-        states = pb.getLinkStates(r, self.wheel_j, computeLinkVelocity=1, physicsClientId=c)
-        for cp in cps:  # scalar arithmetic: numpy is slower than Python on 3-vectors
-            k = self.wheel_index.get(cp[3])
-            if k is None or cp[9] <= 0.0:
-                continue
-            st = states[k]
-            px, py, pz = cp[5]
-            nx, ny, nz = cp[7]
-            cx, cy, cz = st[0]
-            vx, vy, vz = st[6]
-            wx, wy, wz = st[7]
-            rx, ry, rz = px - cx, py - cy, pz - cz
-            vx += wy * rz - wz * ry
-            vy += wz * rx - wx * rz
-            vz += wx * ry - wy * rx
-            vn = vx * nx + vy * ny + vz * nz
-            sx, sy, sz = vx - vn * nx, vy - vn * ny, vz - vn * nz
-            g = -mu * cp[9] / math.sqrt(sx * sx + sy * sy + sz * sz + eps2)
-            pb.applyExternalForce(r, cp[3], (g * sx, g * sy, g * sz), cp[5], pb.WORLD_FRAME,
-                                  physicsClientId=c)
+        self.robot.actuate(*self.tread_setpoints(), spin=spin)
+        if self.scene.walkers:  # where they are at the end of this step
+            self.scene.move_walkers(self.time + self.dt)
+        pb.stepSimulation(physicsClientId=self.cid)
 
     # --- sensors ----------------------------------------------------------------------
     def _setup_sensors(self):
         lc = self.cfg['laser']
         self.angles = lidar.beam_angles(lc['angle_min'], lc['angle_max'], lc['beams'])
-        self.geom = lidar.BeamGeometry(self.angles, self.r_mount_laser, self.p_base_laser)
+        self.geom = lidar.BeamGeometry(self.angles, self.robot.r_mount_laser,
+                                       self.robot.p_base_laser)
         self.every = {s: int(round(self.rate / self.cfg[s]['rate']))
                       for s in ('joint_states', 'imu', 'gps', 'ground_truth')}
         self.every['collisions'] = int(round(self.rate / self.cfg['ground_truth']['collision_rate']))
@@ -526,17 +135,14 @@ class Simulator(SceneBuilder):
                                     gc['altitude_noise_std'] if self.noise else 0.0, self.rng)
         self.cos_max_slope = math.cos(self.cfg['ground_truth']['max_traversable_slope'])
         # indexed by body uid; the last entry (index -1: no hit) stays NONE
-        self.class_lut = np.full(max(self.body_info) + 2, ObjectClass.NONE, dtype=np.uint8)
-        for uid, (cls, _) in self.body_info.items():
+        self.class_lut = np.full(max(self.scene.body_info) + 2, ObjectClass.NONE, dtype=np.uint8)
+        for uid, (cls, _) in self.scene.body_info.items():
             self.class_lut[uid] = cls
-
-    def spin_angle(self):
-        return pb.getJointState(self.robot, self.spin_j, physicsClientId=self.cid)[0]
 
     def _record(self):
         """Keep the last few (time, base position, rotation, spin angle) for the scanner."""
-        p, r, _ = self.base_pose()
-        self._hist.append((self.time, p, r, self.spin_angle()))
+        p, r, _ = self.robot.base_pose()
+        self._hist.append((self.time, p, r, self.robot.spin_angle()))
         del self._hist[:-6]
 
     def step(self):
@@ -554,11 +160,11 @@ class Simulator(SceneBuilder):
             scan.ranges, scan.labels, scan.classes = self.cast(origins, dirs)
             out['scan'] = scan
         if self.k % e['joint_states'] == 0:
-            out['joint_states'] = self.joint_states()
+            out['joint_states'] = self.robot.joint_states()
         if self.k % e['imu'] == 0:
             out['imu'] = self._imu()
         if self.k % e['gps'] == 0:
-            p, _, _ = self.base_pose()
+            p, _, _ = self.robot.base_pose()
             out['gps'] = self.gps.measure(*p)
         if self.k % e['ground_truth'] == 0:
             out['ground_truth'] = self.ground_truth()
@@ -566,18 +172,9 @@ class Simulator(SceneBuilder):
             out['collisions'] = self.collisions()
         return out
 
-    def joint_states(self):
-        c, r = self.cid, self.robot
-        names = ['laser_rotation'] + [w + '_wheel' for w in WHEELS] + [w + '_suspension' for w in WHEELS]
-        js = pb.getJointStates(r, [self.spin_j] + self.wheel_j + self.susp_j, physicsClientId=c)
-        pos = [s[0] for s in js]
-        vel = [s[1] for s in js]
-        eff = [0.0] + [s[3] for s in js[1:5]] + list(self.susp_force)
-        return names, pos, vel, eff
-
     def _imu(self):
-        p, rm, q = self.base_pose()
-        lin, ang = pb.getBaseVelocity(self.robot, physicsClientId=self.cid)
+        p, rm, q = self.robot.base_pose()
+        lin, ang = self.robot.velocity()
         lin = np.array(lin)
         roll, pitch, yaw = pb.getEulerFromQuaternion(q)
         n = self.noise
@@ -607,22 +204,22 @@ class Simulator(SceneBuilder):
 
     def ground_truth(self):
         """Base pose (position, quaternion xyzw) and twist in the base frame."""
-        p, rm, q = self.base_pose()
-        lin, ang = pb.getBaseVelocity(self.robot, physicsClientId=self.cid)
+        p, rm, q = self.robot.base_pose()
+        lin, ang = self.robot.velocity()
         ang = np.array(ang)
         wx, wy, wz = ang
-        bx, by, bz = rm @ self.base_inertial  # from the centre of mass to base_link
+        bx, by, bz = rm @ self.robot.base_inertial  # from the centre of mass to base_link
         v_base = np.array(lin) - (wy * bz - wz * by, wz * bx - wx * bz, wx * by - wy * bx)
         return {'position': p, 'orientation': q, 'linear': rm.T @ v_base, 'angular': rm.T @ ang}
 
     def collisions(self):
         """[(name, ObjectClass, contact point (3,), normal force [N])] for non-ground contacts."""
         out = {}
-        for cp in pb.getContactPoints(bodyA=self.robot, physicsClientId=self.cid):
+        for cp in pb.getContactPoints(bodyA=self.robot.uid, physicsClientId=self.cid):
             other = cp[2]
-            if other in self.terrain_uids or other == self.robot:
+            if other in self.scene.terrain_uids or other == self.robot.uid:
                 continue
-            cls, name = self.body_info.get(other, (ObjectClass.NONE, 'unknown'))
+            cls, name = self.scene.body_info.get(other, (ObjectClass.NONE, 'unknown'))
             prev = out.get(name)
             if prev is None or cp[9] > prev[3]:
                 out[name] = (name, cls, np.array(cp[6]), cp[9])
@@ -656,9 +253,8 @@ class Simulator(SceneBuilder):
         n = len(origins)
         rmax = self.cfg['laser']['range_max']
         guess = self._guess if self._guess is not None and len(self._guess) == n else None
-        terrain_tops = (None if self.top_grid is None else
-                        (self.top_grid, self.top_x, self.top_y, self.top_hd))
-        cast = ~raycaster.sky_beams(origins, dirs, rmax, self.object_tops, terrain_tops)
+        cast = ~raycaster.sky_beams(origins, dirs, rmax, self.scene.object_tops,
+                                    self.scene.terrain_tops())
         uid = np.full(n, -1, np.int64)
         t = np.full(n, np.inf)
         nrm = np.zeros((n, 3))
@@ -693,47 +289,48 @@ class Simulator(SceneBuilder):
         # puddles swallow the beam; ditches relabel the ground
         puddle = ditch = None
         near_p, near_d, near_c, near_s = np.split(
-            self._near(self._plane(origins, dirs), self.thing_xy, self.thing_r), self.thing_split)
+            self._near(self._plane(origins, dirs), self.scene.thing_xy, self.scene.thing_r),
+            self.scene.thing_split)
         if near_p.any() or near_d.any():
             g = np.nonzero(cls == ObjectClass.GROUND)[0]
             hp = origins[g] + dirs[g] * t_hit[g, None]
-            for x, y, rad in self.puddle_arr[near_p]:
+            for x, y, rad in self.scene.puddle_arr[near_p]:
                 if puddle is None:
                     puddle = np.zeros(n, bool)
                 puddle[g[(hp[:, 0] - x) ** 2 + (hp[:, 1] - y) ** 2 <= rad * rad]] = True
-            for d in (d for d, ok in zip(self.ditches, near_d) if ok):
+            for d in (d for d, ok in zip(self.scene.ditches, near_d) if ok):
                 if ditch is None:
                     ditch = np.zeros(n, bool)
-                ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.terrain.res)]] = True
+                ditch[g[inside_rect(hp[:, 0], hp[:, 1], d, self.scene.terrain.res)]] = True
         # porous volumes: tall grass and foliage
         limit = np.minimum(t_hit, rmax)
         if near_c.any():
-            ca = self.cyl_arr[near_c]
-            cyl_height = self.cyl_height[near_c]
+            ca = self.scene.cyl_arr[near_c]
+            cyl_height = self.scene.cyl_height[near_c]
             t_in, t_out = lidar.cylinder_interval(origins, dirs, ca[:, 0], ca[:, 1], ca[:, 2],
                                                   ca[:, 3], ca[:, 4])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, ca[:, 5], limit, self.rng)
             got = np.nonzero(kv >= 0)[0]
             if len(got):  # the grass top follows the terrain
                 hp = origins[got] + dirs[got] * tv[got, None]
-                top = self.terrain.height_at(hp[:, 0], hp[:, 1]) + cyl_height[kv[got]]
+                top = self.scene.terrain.height_at(hp[:, 0], hp[:, 1]) + cyl_height[kv[got]]
                 bad = got[hp[:, 2] > top]
                 kv[bad] = -1
                 tv[bad] = np.inf
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = self.cyl_class[near_c][kv[take]]
+            cls[take] = self.scene.cyl_class[near_c][kv[take]]
             for m in (puddle, ditch):
                 if m is not None:
                     m[take] = False
             np.minimum(limit, tv, out=limit)
         if near_s.any():
-            sa = self.sph_arr[near_s]
+            sa = self.scene.sph_arr[near_s]
             t_in, t_out = lidar.sphere_interval(origins, dirs, sa[:, 0:3], sa[:, 3])
             tv, kv = lidar.sample_volume_returns(t_in, t_out, sa[:, 4], limit, self.rng)
             take = tv < limit
             t_hit[take] = tv[take]
-            cls[take] = self.sph_class[near_s][kv[take]]
+            cls[take] = self.scene.sph_class[near_s][kv[take]]
             for m in (puddle, ditch):
                 if m is not None:
                     m[take] = False
