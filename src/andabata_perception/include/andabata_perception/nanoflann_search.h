@@ -151,14 +151,18 @@ private:
     k_sqr_distances.resize(k);
     nanoflann::KNNResultSet<float, pcl::index_t> found(k);
     found.init(k_indices.data(), k_sqr_distances.data());
-    // Seeding the worst distance prunes the walk to the radius (nanoflann only adds points closer).
+    // Seeding the worst distance prunes the walk to the radius in nanoflann 1.4 (Debian 12);
+    // 1.7 (Debian 13) resets it and returns the k nearest at any distance, hence the cut below
+    // (results come nearest first).
     k_sqr_distances[k - 1] = radius_sq;
 #if NANOFLANN_VERSION < 0x150
     tree_->findNeighbors(found, query, nanoflann::SearchParams());
 #else
     tree_->findNeighbors(found, query, nanoflann::SearchParameters());
 #endif
-    const int n = static_cast<int>(found.size());
+    const int n = static_cast<int>(
+        std::lower_bound(k_sqr_distances.begin(), k_sqr_distances.begin() + found.size(), radius_sq) -
+        k_sqr_distances.begin());
     k_sqr_distances.resize(n);
     k_indices.resize(n);
     if (!identity_)

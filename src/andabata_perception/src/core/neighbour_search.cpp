@@ -51,9 +51,8 @@ constexpr int kLeafSize = 16;
 }  // namespace
 
 // Backends whose radiusSearch(max_nn) gives the max_nn nearest within the radius. Not the octree
-// (the first found), nor PCL 1.15's KdTreeNanoflann: on Debian 13 its radius search with max_nn
-// returned points outside the radius (fresh-machine-test trixie, 17 Dec 2026); the k-NN search
-// followed by the radius cut gives the same set on every backend.
+// (the first found), nor PCL's own KdTreeNanoflann (where PCL has it: not Debian 12's or 13's),
+// which is not known to; for those the k-NN search followed by the radius cut gives the same set.
 NeighbourSearch::NeighbourSearch(SearchBackend backend, double octree_resolution)
   : radius_search_gives_nearest_(backend == SearchBackend::kKdTree ||
                                  (backend == SearchBackend::kNanoflann && !ANDABATA_PCL_KDTREE_NANOFLANN))
