@@ -5,8 +5,10 @@
 #   sends zero at once (stopped from +0.7 s: braking and the 50 Hz loop, with margin);
 # - gps/fix latitude NaN (named by the waypoint navigator), joint_states velocities infinite
 #   (the odometry), imu/data orientation NaN (odometry and steering);
-# - scan ranges negative and imu/mag NaN: outcome only, no error names them yet (imu/mag is
-#   unused with yaw_source imu; where negative ranges go is not checked: a gap, issue 15).
+# - scan ranges negative: the scan assembler and the steering's near field drop each such scan
+#   naming the negative ranges (before: below range_min they read as "too close", no points, a
+#   clear view); without a usable scan for scan_timeout 0.2 s the steering stops;
+# - imu/mag NaN: outcome only (unused with yaw_source imu).
 - {action: corrupt, topic: imu/data, start: 9.0, duration: 1.0, field: orientation.w, value: 2.0}
 - {action: corrupt, topic: scan, start: 12.0, duration: 1.0, field: ranges, value: -1.0}
 - {action: corrupt, topic: gps/fix, start: 15.0, duration: 1.0, field: latitude, value: nan}

@@ -39,7 +39,8 @@ class ScanError(ValueError):
 def scan_points(angle_min, angle_increment, ranges, range_min, range_max):
     """Points (N, 3) [m] of a 2D scan in its own frame (the xy plane; returns outside
     [range_min, range_max], +-inf and NaN are no points) and their beam indices (N,).
-    ScanError on a malformed scan."""
+    ScanError on a malformed scan, and on finite negative ranges: a range is a distance, so the
+    driver is broken (below range_min they would be "too close", no points: a clear view)."""
     r = np.asarray(ranges, dtype=float)
     if r.ndim != 1 or len(r) == 0:
         raise ScanError('scan has no ranges')
@@ -49,6 +50,10 @@ def scan_points(angle_min, angle_increment, ranges, range_min, range_max):
     if not (np.isfinite(range_max) and 0.0 <= range_min < range_max):
         raise ScanError('scan range limits are not usable: range_min %r, range_max %r'
                         % (range_min, range_max))
+    negative = np.nonzero(np.isfinite(r) & (r < 0.0))[0]
+    if len(negative):
+        raise ScanError('%d of %d ranges are negative (beam %d: %r m)'
+                        % (len(negative), len(r), negative[0], float(r[negative[0]])))
     ok = np.isfinite(r) & (r >= range_min) & (r <= range_max)
     index = np.nonzero(ok)[0]
     a = angle_min + angle_increment * index

@@ -133,14 +133,17 @@ def test_bad_params_are_refused(footprint, change, words):
 
 
 def test_scan_points_and_malformed_scans():
-    p, index = scan_points(0.0, math.pi / 2, [1.0, 2.0, math.inf, math.nan, 0.05, 3.0], 0.1, 15.0)
+    p, index = scan_points(0.0, math.pi / 2, [1.0, 2.0, math.inf, math.nan, 0.05, 3.0,
+                                              -math.inf], 0.1, 15.0)
     np.testing.assert_allclose(p, [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 3.0, 0.0]],
                                atol=1e-12)
     assert index.tolist() == [0, 1, 5]
     for args, words in [((0.0, 0.0, [1.0], 0.1, 15.0), 'angle_increment'),
                         ((math.nan, 0.01, [1.0], 0.1, 15.0), 'angle_min'),
                         ((0.0, 0.01, [], 0.1, 15.0), 'no ranges'),
-                        ((0.0, 0.01, [1.0], 0.1, math.nan), 'range_max')]:
+                        ((0.0, 0.01, [1.0], 0.1, math.nan), 'range_max'),
+                        ((0.0, 0.01, [1.0, -1.0, -0.5], 0.1, 15.0),
+                         r'2 of 3 ranges are negative \(beam 1: -1.0 m\)')]:
         with pytest.raises(ScanError, match=words):
             scan_points(*args)
 

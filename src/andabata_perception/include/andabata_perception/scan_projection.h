@@ -34,9 +34,11 @@ double scanDuration(const LaserScanData& scan);
 // zero angle_increment, non-finite angles, times or range limits, a negative time_increment,
 // range_min >= range_max, or a ranges array whose size differs from the number of beams
 // between angle_min and angle_max ((angle_max - angle_min) / angle_increment + 1, to within
-// half a beam). NaN ranges are not an error here (REP 117: an erroneous measurement of one beam).
+// half a beam), or finite negative ranges (a range is a distance; -Inf is REP 117's "too
+// close"). NaN ranges are not an error here (REP 117: an erroneous measurement of one beam).
 // `kind`, if given, gets the field at fault ("angles", "angle_increment", "time_increment",
-// "range_limits", "size") so that a node can throttle each kind of error on its own.
+// "range_limits", "size", "negative_ranges") so that a node can throttle each kind of error on
+// its own.
 std::string checkScan(const LaserScanData& scan, std::string* kind = nullptr);
 
 // Number of NaN ranges (REP 117: erroneous measurements).

@@ -34,6 +34,20 @@ std::string checkScan(const LaserScanData& scan, std::string* kind)
       why << scan.ranges.size() << " ranges, but angle_min " << scan.angle_min << " to angle_max " << scan.angle_max
           << " at angle_increment " << scan.angle_increment << " make " << beams << " beams",
           what = "size";
+    else
+    {
+      // A range is a distance: a negative one is a broken driver, not a beam that saw nothing
+      // (below range_min alone it would drop as "too close" and the blind scan read as clear).
+      int negative = 0;
+      size_t first = 0;
+      for (size_t i = 0; i < scan.ranges.size(); ++i)
+        if (std::isfinite(scan.ranges[i]) && scan.ranges[i] < 0.0f && negative++ == 0)
+          first = i;
+      if (negative > 0)
+        why << negative << " of " << scan.ranges.size() << " ranges are negative (beam " << first << ": "
+            << scan.ranges[first] << " m)",
+            what = "negative_ranges";
+    }
   }
   if (kind)
     *kind = what;

@@ -215,6 +215,14 @@ TEST(ScanCheck, NamesWrongSizesAndBadFields)
   scan.ranges[4] = kNan;
   EXPECT_EQ(checkScan(scan), "");  // NaN ranges are per-beam errors, the scan itself is usable
   EXPECT_EQ(countNanRanges(scan), 2);
+  scan = emptyScan();
+  scan.ranges[5] = -std::numeric_limits<float>::infinity();  // REP 117: too close, usable
+  EXPECT_EQ(checkScan(scan), "");
+  scan.ranges[7] = -1.0f;
+  scan.ranges[9] = -0.5f;
+  EXPECT_NE(checkScan(scan, &kind).find("2 of 1081 ranges are negative (beam 7: -1 m)"), std::string::npos)
+      << checkScan(scan);
+  EXPECT_EQ(kind, "negative_ranges");
 }
 
 TEST(NoReturnRegions, FindsThePuddleNotDropoutsSkyOrFarBeams)
