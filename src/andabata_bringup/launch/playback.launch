@@ -10,6 +10,7 @@
   <arg name="rate" default="1"/>
   <arg name="delay" default="3"/>
   <arg name="client" default="true"/>
+  <arg name="play_args" default=""/>  <!-- more rosbag play options, e.g. -\-loop -->
 
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find andabata_description)/urdf/andabata.urdf"/>
@@ -26,7 +27,7 @@
   <!-- rosbag play once the classifier and the navigator publish (the forest may take 30 s) -->
   <node pkg="andabata_bringup" type="play_when_ready" name="rosbag_play"
         args="points/classified traversability_map --
-              --clock --delay=$(arg delay) --rate=$(arg rate) $(arg bag)
+              --clock --delay=$(arg delay) --rate=$(arg rate) $(arg play_args) $(arg bag)
               --topics scan joint_states imu/data imu/mag gps/fix ground_truth/odom
                      ground_truth/scan_labels"/>
 </launch>

@@ -38,7 +38,7 @@ class FaultInjector:
         self.order = itertools.count()
         self.subs = [rospy.Subscriber('faults/in/' + t, rospy.AnyMsg, self.on_message,
                                       callback_args=t, queue_size=50) for t in topics]
-        self.timer = rospy.Timer(rospy.Duration(0.005), self.on_timer)
+        self.timer = rospy.Timer(rospy.Duration(0.005), self.on_timer, reset=True)
         rospy.loginfo('fault_injector: %d faults on %s' % (len(self.schedule.faults), topics))
 
     def elapsed(self):

@@ -14,6 +14,7 @@ odometry_node:
   mag_timeout: 0.1              # [s] (mag) newest imu/mag further than this from imu/data -> no update
   encoder_timeout: 0.5          # [s] joint_states older than this -> the treads count as stopped
   max_step: 0.5                 # [s] an IMU gap longer than this is not integrated
+  max_ahead: 1.0                # [s] imu/data, joint_states stamped further ahead of the clock are dropped (a message from before the clock jumped back)
   # Attitude filter (gyro rates + inclinometers / compass): time constants of the pull towards
   # the readings; ~ reading noise / gyro noise (0.5 deg, 1 deg vs 0.005 rad/s); 0 = readings only.
   attitude_tau_roll_pitch: 1.7  # [s]

@@ -35,15 +35,18 @@ POSE_COVARIANCE = [_VARIANCES[i // 7] if i % 7 == 0 else 0.0 for i in range(36)]
 class OdometryNode:
 
     def __init__(self):
-        self.odo = WheelImuOdometry(float(rospy.get_param('robot/y_icr')),
-                                    float(rospy.get_param('robot/wheel_radius')),
-                                    list(rospy.get_param('~left_wheel_joints')),
-                                    list(rospy.get_param('~right_wheel_joints')),
-                                    float(rospy.get_param('~encoder_timeout', 0.5)),
-                                    float(rospy.get_param('~max_step', 0.5)),
-                                    float(rospy.get_param('~attitude_tau_roll_pitch')),
-                                    float(rospy.get_param('~attitude_tau_yaw')),
-                                    float(rospy.get_param('~attitude_gate')))
+        self.odo_args = (float(rospy.get_param('robot/y_icr')),
+                         float(rospy.get_param('robot/wheel_radius')),
+                         list(rospy.get_param('~left_wheel_joints')),
+                         list(rospy.get_param('~right_wheel_joints')),
+                         float(rospy.get_param('~encoder_timeout', 0.5)),
+                         float(rospy.get_param('~max_step', 0.5)),
+                         float(rospy.get_param('~attitude_tau_roll_pitch')),
+                         float(rospy.get_param('~attitude_tau_yaw')),
+                         float(rospy.get_param('~attitude_gate')))
+        self.odo = WheelImuOdometry(*self.odo_args)
+        self.max_ahead = rospy.Duration(float(rospy.get_param('~max_ahead')))
+        self.last_now = rospy.Time.now()
         self.compass = Compass(rospy.get_param('~yaw_source'),
                                float(rospy.get_param('~magnetic_declination')),
                                float(rospy.get_param('~mag_timeout')))
@@ -72,7 +75,29 @@ class OdometryNode:
         rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=20, tcp_nodelay=True)
         self.diag.add('odometry', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
+                                      reset=True)
+
+    def start_over_if_time_went_back(self):
+        """A clock that jumped back (a bag played with --loop, a restarted simulation) starts the
+        odometry over at the origin: else every IMU update would be refused as going back."""
+        now = rospy.Time.now()
+        if now < self.last_now:
+            rospy.logwarn('odometry: the clock went back by %.3f s (a bag played again, a '
+                          'restarted simulation): starting over' % (self.last_now - now).to_sec())
+            self.odo = WheelImuOdometry(*self.odo_args)
+            self.stamps.clear()
+        self.last_now = now
+
+    def ahead_of_clock(self, topic, stamp):
+        """A message stamped further ahead of the clock than ~max_ahead (one from before the
+        clock went back, or a driver's wrong stamp) would make every later one go back."""
+        if stamp - self.last_now <= self.max_ahead:
+            return False
+        rospy.logerr_throttle(5.0, '%s dropped: stamped %.3f s ahead of the clock (~max_ahead '
+                              '%.1f s)' % (topic, (stamp - self.last_now).to_sec(),
+                                           self.max_ahead.to_sec()))
+        return True
 
     def diagnose(self, stat):
         with self.lock:
@@ -84,6 +109,9 @@ class OdometryNode:
     def on_joints(self, msg):
         stamp = msg.header.stamp if not msg.header.stamp.is_zero() else rospy.Time.now()
         with self.lock:
+            self.start_over_if_time_went_back()
+            if self.ahead_of_clock('joint_states', stamp):
+                return
             try:
                 poses = self.odo.on_joints(stamp.to_sec(), msg.name, msg.velocity)
             except ValueError as err:
@@ -117,6 +145,9 @@ class OdometryNode:
         q, w = msg.orientation, msg.angular_velocity
         stamp = msg.header.stamp.to_sec()
         with self.lock:
+            self.start_over_if_time_went_back()
+            if self.ahead_of_clock('imu/data', msg.header.stamp):
+                return
             try:
                 roll, pitch, yaw = euler_from_quaternion(q.x, q.y, q.z, q.w)
                 yaw = self.compass.yaw(stamp, roll, pitch, yaw)

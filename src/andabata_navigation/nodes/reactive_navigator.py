@@ -99,10 +99,11 @@ class ReactiveNavigator:
         rospy.Subscriber('navigation_goal', NavigationGoal, self.on_goal, queue_size=5)
         rospy.Subscriber('points/classified', PointCloud2, self.on_cloud, queue_size=1,
                          buff_size=2 ** 24)
-        self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer)
+        self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer, reset=True)
         self.diag.add('direction', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
+                                      reset=True)
 
     def diagnose(self, stat):
         with self.lock:

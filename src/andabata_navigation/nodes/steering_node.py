@@ -87,10 +87,11 @@ class SteeringNode:
             self.blocked = False
             rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1, tcp_nodelay=True)
         rate = float(rospy.get_param('~watchdog_rate', 10.0))
-        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_watchdog)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_watchdog, reset=True)
         self.diag.add('watchdogs', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
+                                      reset=True)
 
     def diagnose(self, stat):
         """The watchdogs' state: OK while driving or idle, ERROR with the IMU silent, else WARN

@@ -77,7 +77,8 @@ class ViewNode:
         self.diag.setHardwareID('andabata')
         self.diag.add('views', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
+                                      reset=True)
 
     def error(self, text):
         rospy.logerr_throttle(5.0, 'view_node: %s' % text)

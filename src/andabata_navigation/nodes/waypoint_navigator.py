@@ -80,11 +80,19 @@ class WaypointNavigator:
                                         queue_size=1)
         rospy.Subscriber('move_base_simple/goal', PoseStamped, self.on_pose_goal, queue_size=1)
         rospy.Subscriber('gps_goal', NavSatFix, self.on_geo_goal, queue_size=1)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer)
+        self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer, reset=True)
         self.diag.add('mission', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
+                                      reset=True)
         self.server.start()
+        # actionlib's status timer (made by start()) dies when the clock jumps back (a bag
+        # played with --loop): the same one, reset on such a jump
+        status = self.server.action_server
+        if status.status_timer is not None:
+            status.status_timer.shutdown()
+            status.status_timer = rospy.Timer(rospy.Duration(1.0 / status.status_frequency),
+                                              status.publish_status_async, reset=True)
 
     def diagnose(self, stat):
         """OK idle or with a fresh fix; WARN in a mission without one (the robot stands)."""
@@ -215,7 +223,7 @@ class WaypointNavigator:
     def wait_first_fix(self, speed):
         """Before any good fix has come: waits (robot still), saying so. False: preempted or
         shut down."""
-        rate = rospy.Rate(self.rate)
+        rate = rospy.Rate(self.rate, reset=True)
         while not rospy.is_shutdown():
             with self.lock:
                 if self.fix is not None:
@@ -261,7 +269,7 @@ class WaypointNavigator:
         last_fix_seen = start
         progress = ProgressMonitor(self.no_progress_timeout, self.no_progress_distance)
         self.set_state(active=True, valid=False, waypoint_index=0, speed=speed)
-        rate = rospy.Rate(self.rate)
+        rate = rospy.Rate(self.rate, reset=True)
         total = len(mission.waypoints)
         while not rospy.is_shutdown():
             now = rospy.Time.now()

@@ -64,7 +64,8 @@ class TraversabilityClassifier(object):
         self.expiry.start()
         self.diag.add('model', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update())
+        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
+                                      reset=True)
 
     def diagnose(self, stat):
         """The model is loaded (or the node would not run); WARN for a period with dropped clouds."""

@@ -36,6 +36,12 @@ def saturate(v, omega, y_icr, v_max):
     return v, omega
 
 
+def stale(now, stamp, timeout):
+    """No stamp [s], older than timeout [s] at now, or as far ahead of now: data from before
+    the clock went back (a bag played with --loop, a restarted simulation) is not fresh."""
+    return stamp is None or abs(now - stamp) > timeout
+
+
 def wrap_angle(a):
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
@@ -89,18 +95,17 @@ class Steering:
     def stop_reason(self, now):
         """Why the robot must stand still at time now, or None."""
         p = self.params
-        if self.imu_time is None or now - self.imu_time > p.imu_timeout:
+        if stale(now, self.imu_time, p.imu_timeout):
             return STOP_IMU_SILENT
-        if self.goal_time is None or now - self.goal_time > p.goal_timeout:
+        if stale(now, self.goal_time, p.goal_timeout):
             return STOP_STALE_GOAL
         if not self.mission_active:
             return STOP_NO_MISSION
-        if self.map_stamp is None or now - self.map_stamp > p.map_timeout:
+        if stale(now, self.map_stamp, p.map_timeout):
             return STOP_STALE_MAP
         if self.direction is None:
             return STOP_NO_DIRECTION
-        if p.near_field and (self.near_field_stamp is None
-                             or now - self.near_field_stamp > p.scan_timeout):
+        if p.near_field and stale(now, self.near_field_stamp, p.scan_timeout):
             return STOP_STALE_SCAN
         return None
 

@@ -71,6 +71,19 @@ def test_zero_when_map_is_stale(robot, params):
     assert s.on_imu(10.0 + params.map_timeout + 0.1, 1.0)[2] == st.DRIVING
 
 
+def test_zero_on_data_from_before_the_clock_went_back(robot, params):
+    # a bag played with --loop: the map, goal, heading and scan of t = 10 s are no use at 1 s
+    s = driving(robot, params)
+    assert s.on_imu(10.02, 1.0)[2] == st.DRIVING
+    assert s.stop_reason(1.0) == st.STOP_IMU_SILENT
+    s.on_imu(1.0, 1.0)
+    assert s.stop_reason(1.0) == st.STOP_STALE_GOAL
+    s.set_goal(True, 0.0, 1.0)
+    assert s.on_imu(1.02, 1.0) == (0.0, 0.0, st.STOP_STALE_MAP)
+    s.set_direction(True, 1.0, 1.0)
+    assert s.on_imu(1.04, 1.0)[2] == (st.STOP_STALE_SCAN if params.near_field else st.DRIVING)
+
+
 def test_zero_when_imu_silent(robot, params):
     s = driving(robot, params)
     assert s.on_imu(10.0, 1.0)[2] == st.DRIVING
