@@ -102,7 +102,7 @@ class SimContract(unittest.TestCase):
             pub.publish(msg)
             rate.sleep()
         self.assertGreater(max(speed[-20:]), 0.2)
-        rospy.sleep(2.0)  # no cmd_vel: the driver's watchdog (0.5 s) stops the robot
+        rospy.sleep(2.0)  # no cmd_vel: the driver's watchdog (sim.yaml cmd_timeout) stops the robot
         self.assertLess(abs(speed[-1]), 0.03)
 
 

@@ -1,8 +1,8 @@
 # Each respawned node of the stack killed once during a 25 m mission (sim seconds since the
 # stack's clock started; the robot drives from ~7.3 s), 10 s apart so it drives again before the
 # next. roslaunch brings each back after respawn_delay 2 s (wall). Expected:
-# - steering_node: the simulator's motor driver stops on cmd_timeout 0.5 s (sim), so stopped
-#   by +0.8 s (observed: 0.03 m/s at +0.4 s, 0 until the new steering drives at +1.1 s);
+# - steering_node: the simulator's motor driver stops on cmd_timeout 0.2 s (sim), so stopped
+#   by +0.5 s (with cmd_timeout 0.5 s it was +0.8 s: 0.03 m/s at +0.4 s, 0 until +1.1 s);
 # - odometry_node: in sync mode the simulator holds its clock (it waits for odom, up to 10 s
 #   wall) until the new odometry publishes: no sim time passes without it (else the steering's
 #   near field has no TF for its scans: stale_scan after 0.2 s);
