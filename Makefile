@@ -62,7 +62,7 @@ bench-scale: build
 	$(ROS) && source devel/setup.bash && $(PY) src/andabata_evaluate/bench/scale.py \
 		--out results/bench/eval_scale.json --missions $${BENCH_SCALE_MISSIONS:-4}
 
-# Fault schedules of andabata_bringup/test/faults on a test seed (issue 15; ~5-15 min each, so
+# Fault schedules of andabata_bringup/test/faults on a test seed (issue 15; ~5-10 min each, so
 # not in make bench; results/bench/reliability.json is merged by the next make bench).
 faults: build
 	mkdir -p results/bench

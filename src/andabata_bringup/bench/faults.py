@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """Benchmark (issue 15): the fault schedules of test/faults, each on its mission, on a test seed.
 
-    make faults            # ~5-15 min per fault on this shared machine, so not in make bench;
+    make faults            # ~5-10 min per fault on this shared machine, so not in make bench;
                            # results/bench/reliability.json is merged by the next make bench
-    .venv/bin/python3 src/andabata_bringup/bench/faults.py --out FILE [--seed 301] [--only S...]
+    .venv/bin/python3 src/andabata_bringup/bench/faults.py --out FILE [--seed 399] [--only S...]
 
 Each schedule runs once with run_mission (synchronous, as fast as the machine allows) in the
-rock world with the same mission as its rostest, but on test seed --seed (301: sensor noise
-nothing was tuned on; the rostests use seed 1). A fault is survived when the mission is
-reached with no contact. Writes reliability.faults_total, reliability.faults_survived and
+rock world with the same mission as its rostest, but on test seed --seed (399: sensor noise
+nothing was tuned on nor looked at, away from the mission bench's seeds, which count up from
+its --first-seed; the rostests use seed 1). A fault is survived when the mission is reached
+with no contact. Writes reliability.faults_total, reliability.faults_survived and
 reliability.seed.
 """
 import argparse
@@ -44,7 +45,7 @@ def run_fault(test, schedule, mission, seed, out):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--out', required=True)
-    parser.add_argument('--seed', type=int, default=301)
+    parser.add_argument('--seed', type=int, default=399)
     parser.add_argument('--only', nargs='+', metavar='SCHEDULE',
                         help='these schedules of the table alone (e.g. gps_lies.yaml)')
     args = parser.parse_args(argv)
