@@ -135,6 +135,8 @@ class SteeringNode:
                                      msg.range_min, msg.range_max)
         except ScanError as err:
             rospy.logerr_throttle(5.0, 'steering: near field: bad scan (%s): no factors' % err)
+            with self.lock:
+                self.steering.bad_scan()
             return
         n = len(msg.ranges)
         first = msg.header.stamp

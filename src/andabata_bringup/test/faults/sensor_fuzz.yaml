@@ -7,7 +7,7 @@
 #   (the odometry), imu/data orientation NaN (odometry and steering);
 # - scan ranges negative: the scan assembler and the steering's near field drop each such scan
 #   naming the negative ranges (before: below range_min they read as "too close", no points, a
-#   clear view); without a usable scan for scan_timeout 0.2 s the steering stops;
+#   clear view); the steering stops at its next command (stopped from +0.7 s, with margin);
 # - imu/mag NaN: outcome only (unused with yaw_source imu).
 - {action: corrupt, topic: imu/data, start: 9.0, duration: 1.0, field: orientation.w, value: 2.0}
 - {action: corrupt, topic: scan, start: 12.0, duration: 1.0, field: ranges, value: -1.0}

@@ -82,6 +82,12 @@ class Steering:
         self.near_field_limits = tuple(min(1.0, max(0.0, float(f))) if math.isfinite(f) else 0.0
                                        for f in (forward, backward))
 
+    def bad_scan(self):
+        """A 2D scan that cannot be used (negative ranges, wrong sizes): no near-field factors
+        from now on, so with the near field on the robot stops at the next command instead of
+        driving on the last factors for scan_timeout."""
+        self.near_field_stamp = None
+
     def set_direction(self, valid, direction, map_stamp, mode=MODE_DRIVE):
         self.direction = float(direction) if valid and math.isfinite(direction) else None
         self.map_stamp = float(map_stamp)

@@ -108,6 +108,17 @@ def test_zero_at_once_on_a_bad_imu_message_until_a_good_one(robot, params):
     assert s.on_imu(10.06, 1.0)[2] == st.DRIVING
 
 
+def test_zero_at_once_on_a_bad_scan_with_the_near_field(robot, params):
+    params.near_field = True
+    s = driving(robot, params)
+    s.set_near_field(10.0, 1.0, 1.0)
+    assert s.on_imu(10.02, 1.0)[2] == st.DRIVING
+    s.bad_scan()
+    assert s.on_imu(10.04, 1.0) == (0.0, 0.0, st.STOP_STALE_SCAN)
+    s.set_near_field(10.05, 1.0, 1.0)
+    assert s.on_imu(10.06, 1.0)[2] == st.DRIVING
+
+
 def test_zero_when_goal_stale_or_direction_invalid(robot, params):
     s = driving(robot, params)
     assert s.on_imu(10.0 + params.goal_timeout + 0.1, 1.0)[2] == st.STOP_STALE_GOAL
