@@ -52,6 +52,9 @@ RUNTIME_SEEDS = '303-305'
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.9 MB with 4 features)
 THRESHOLDS = (0.8, 0.75, 0.7, 0.65, 0.6, 0.55, 0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares
 MAX_FALSE_RED = 0.02  # worst band within 8 m on the validation seeds: the runtime goal
+# --per-world: the limit on the median validation world's false red. Half the goal: the pooled
+# rate of three test worlds came out at up to 1.8x the median validation world (README).
+MEDIAN_FALSE_RED = 0.01
 # A feature is added only if it cuts the missed share within 4 m on the validation seeds by this
 # much: the runtime bench's missed share moves by about +-0.01 between runs (README).
 MIN_MISSED_GAIN = 0.01
@@ -172,7 +175,7 @@ def evaluate(args):
                        'triples': rows, 'singles': singles, 'plane_only': plane_only}, f, indent=1)
     chosen = rows[0]['features'] if args.features is None else args.features.split(',')
     if args.extend:
-        chosen = extend(train, val, args.extend.split(','), models)
+        chosen = extend(train, val, args.extend.split(','), models, per_world=args.per_world)
     print('ablation on the validation seeds (top 10 of %d):' % len(rows))
     for r in rows[:10]:
         print('  %-60s %.4f' % (','.join(r['features']), r['accuracy']), flush=True)
@@ -199,18 +202,28 @@ def evaluate(args):
     # band within 8 m) is what blocks free ground; take the threshold with the fewest missed
     # obstacles whose false red stays within MAX_FALSE_RED, or (--max-missed) the least false red
     # whose missed share stays within that.
-    tallies = training.band_tallies(va, forest, THRESHOLDS)
-    best, threshold_rows = (least_false_red(tallies, args.max_missed) if args.max_missed is not None
-                            else best_threshold(tallies))
-    print('threshold on the validation seeds (false red worst band within 8 m, missed 0-4 m):')
-    for r in threshold_rows:
-        print('  %.2f  %.4f  %.4f' % (r['threshold'], r['false_red_worst_within_8m'], r['missed_0_4m']))
+    if args.per_world:
+        best, threshold_rows = per_world_threshold(val, forest)
+        rule = ('fewest missed 0-4 m in the median validation world with its false red (worst band '
+                'within 8 m) <= %g' % MEDIAN_FALSE_RED)
+        print('threshold on the validation worlds (median world: false red, missed; worst world: the same):')
+        for r in threshold_rows:
+            print('  %.2f  %.4f  %.4f  %.4f  %.4f' % (r['threshold'], r['false_red_median_world'],
+                                                      r['missed_median_world'], r['false_red_worst_world'],
+                                                      r['missed_worst_world']))
+    else:
+        tallies = training.band_tallies(va, forest, THRESHOLDS)
+        best, threshold_rows = (least_false_red(tallies, args.max_missed) if args.max_missed is not None
+                                else best_threshold(tallies))
+        rule = ('least false red (worst band within 8 m) with missed 0-4 m <= %g' % args.max_missed
+                if args.max_missed is not None else
+                'fewest missed 0-4 m with false red (worst band within 8 m) <= %g' % MAX_FALSE_RED)
+        print('threshold on the validation seeds (false red worst band within 8 m, missed 0-4 m):')
+        for r in threshold_rows:
+            print('  %.2f  %.4f  %.4f' % (r['threshold'], r['false_red_worst_within_8m'], r['missed_0_4m']))
     threshold = best['threshold']
     with open(os.path.join(models, 'threshold.json'), 'w') as f:
-        json.dump({'validation_seeds': sorted(val), 'closed_loop': bool(args.closed_loop),
-                   'rule': ('least false red (worst band within 8 m) with missed 0-4 m <= %g' % args.max_missed
-                            if args.max_missed is not None else
-                            'fewest missed 0-4 m with false red (worst band within 8 m) <= %g' % MAX_FALSE_RED),
+        json.dump({'validation_seeds': sorted(val), 'closed_loop': bool(args.closed_loop), 'rule': rule,
                    'chosen': threshold, 'rows': threshold_rows}, f, indent=1)
     forest = fit_committed(data_path, threshold)
     xte, yte = training.labelled_subset(te, chosen)
@@ -268,7 +281,14 @@ def least_false_red(tallies, max_missed):
             min(rows, key=lambda r: r['missed_0_4m'])), rows
 
 
-def extend(train, val, base, models, steps=2):
+def per_world_threshold(val, forest):
+    """training.median_world_threshold over the validation worlds one by one, and its rows."""
+    rows = training.world_rows({s: training.band_tallies([r], forest, THRESHOLDS) for s, r in val.items()},
+                               THRESHOLDS)
+    return training.median_world_threshold(rows, MEDIAN_FALSE_RED), rows
+
+
+def extend(train, val, base, models, steps=2, per_world=False):
     """Greedy forward selection from `base` on the validation seeds, judged by what the runtime
     goals measure: the final forest (FOREST_PARAMS, COMMITTED_POINTS training points), each at
     its best threshold; at each of `steps` steps the candidate that leaves the fewest missed
@@ -279,14 +299,20 @@ def extend(train, val, base, models, steps=2):
     def score(names):
         x, y = training.labelled_subset(tr, names, max_points=COMMITTED_POINTS, seed=3)
         forest = TraversabilityForest.fit(x, y, names, FOREST_PARAMS)
-        best, _ = best_threshold(training.band_tallies(va, forest, THRESHOLDS))
+        if per_world:
+            best, _ = per_world_threshold(val, forest)
+            best = {k: v for k, v in best.items() if k != 'per_world'}
+        else:
+            best, _ = best_threshold(training.band_tallies(va, forest, THRESHOLDS))
         print('  %-100s threshold %.2f  false red %.4f  missed 0-4 m %.4f'
-              % (','.join(names), best['threshold'], best['false_red_worst_within_8m'], best['missed_0_4m']),
-              flush=True)
+              % (','.join(names), best['threshold'], best[false_red], best[missed]), flush=True)
         return dict(best, features=names)
 
+    false_red, missed, limit = (('false_red_median_world', 'missed_median_world', MEDIAN_FALSE_RED) if per_world
+                                else ('false_red_worst_within_8m', 'missed_0_4m', MAX_FALSE_RED))
+
     def key(row):
-        return row['false_red_worst_within_8m'] > MAX_FALSE_RED, row['missed_0_4m']
+        return row[false_red] > limit, row[missed]
 
     chosen = score(list(base))
     rows = [dict(chosen, step=0)]
@@ -294,13 +320,14 @@ def extend(train, val, base, models, steps=2):
         tried = [dict(score(chosen['features'] + [c]), step=step) for c in CANDIDATES if c not in chosen['features']]
         rows.extend(tried)
         best = min(tried, key=key)
-        if best['false_red_worst_within_8m'] > MAX_FALSE_RED or \
-                best['missed_0_4m'] > chosen['missed_0_4m'] - MIN_MISSED_GAIN:
+        if best[false_red] > limit or best[missed] > chosen[missed] - MIN_MISSED_GAIN:
             break
         chosen = best
     with open(os.path.join(models, 'extension.json'), 'w') as f:
         json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val), 'base': list(base),
-                   'forest': FOREST_PARAMS, 'max_false_red': MAX_FALSE_RED, 'min_missed_gain': MIN_MISSED_GAIN,
+                   'forest': FOREST_PARAMS, 'min_missed_gain': MIN_MISSED_GAIN,
+                   'rule': ('median validation world, false red <= %g' % MEDIAN_FALSE_RED if per_world
+                            else 'pooled validation worlds, false red <= %g' % MAX_FALSE_RED),
                    'chosen': chosen['features'],
                    'rows': rows}, f, indent=1)
     print('extension on the validation seeds: chosen %s' % chosen['features'])
@@ -461,6 +488,9 @@ def main():
     p.add_argument('--max-missed', type=float, default=None,
                    help='evaluate: threshold = least false red with at most this missed share within 4 m on the '
                         'validation seeds (default: fewest missed with false red <= %g)' % MAX_FALSE_RED)
+    p.add_argument('--per-world', action='store_true',
+                   help='evaluate: choose the features (--extend) and the threshold on the median validation world '
+                        '(its false red <= %g), not on the pooled validation worlds' % MEDIAN_FALSE_RED)
     p.add_argument('--clouds', type=int, default=8, help='3D scans recorded per world')
     p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
     p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')

@@ -160,3 +160,33 @@ def band_tallies(recordings, forest, thresholds):
                 sel = rec['cloud'] == i
                 tally.add(rec['xyz'][sel][:, :2], rec['label'][sel], pred[sel], centre[:2])
     return tallies
+
+
+def world_rows(world_tallies, thresholds):
+    """Per threshold, the runtime rates of every validation world and of the median and worst
+    world. world_tallies: {seed: {threshold: LabelTally}} (band_tallies of each world alone).
+    The spread between worlds (missed 0.004-0.68 in one set) is larger than the gap between
+    models, so a pooled rate is one world's accident; the median world is not."""
+    rows = []
+    for t in thresholds:
+        rates = {s: (tallies[t].false_red(8.0), tallies[t].missed(4.0)) for s, tallies in world_tallies.items()}
+        # a world without ground or obstacles near the robot has no rate (None): left out
+        false_red = [fr for fr, _ in rates.values() if fr is not None] or [0.0]
+        missed = [mi for _, mi in rates.values() if mi is not None] or [0.0]
+        rows.append({'threshold': t,
+                     'false_red_median_world': float(np.median(false_red)),
+                     'false_red_worst_world': float(max(false_red)),
+                     'missed_median_world': float(np.median(missed)),
+                     'missed_worst_world': float(max(missed)),
+                     'per_world': {str(s): [fr, mi] for s, (fr, mi) in sorted(rates.items())}})
+    return rows
+
+
+def median_world_threshold(rows, max_false_red):
+    """The row with the fewest missed obstacles within 4 m in the median world whose false red
+    (worst band within 8 m) in the median world stays within max_false_red (ties: the higher
+    threshold); if none does, the row with the least false red in the median world."""
+    ok = [r for r in rows if r['false_red_median_world'] <= max_false_red]
+    if ok:
+        return min(ok, key=lambda r: (r['missed_median_world'], -r['threshold']))
+    return min(rows, key=lambda r: (r['false_red_median_world'], -r['threshold']))

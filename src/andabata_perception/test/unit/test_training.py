@@ -4,6 +4,7 @@ import pytest
 
 from andabata_msgs.msg import PointLabel
 from andabata_perception import training
+from andabata_perception.label_rates import LabelTally
 
 ALL = ['scatterness', 'normal_verticality', 'height_range', 'noise']
 
@@ -97,3 +98,39 @@ def test_concat_recordings_renumbers_the_clouds():
     b['feature_names'] = ALL[::-1]
     with pytest.raises(ValueError):
         training.concat_recordings([a, b])
+
+
+def tally(ground, ground_red, obstacles, missed):
+    """A LabelTally with these counts in the 0-2 m band (every other band empty)."""
+    t = LabelTally()
+    for key, value in (('ground', ground), ('ground_red', ground_red), ('obstacle', obstacles),
+                       ('obstacle_green', missed)):
+        t.counts[key][0] = value
+    t.clouds = 1
+    return t
+
+
+def test_world_rows_take_the_median_world_not_the_pooled_rate():
+    # one world with many missed obstacle points dominates the pooled rate, not the median
+    worlds = {200: {0.5: tally(100, 1, 1000, 900)}, 201: {0.5: tally(100, 2, 10, 1)},
+              202: {0.5: tally(100, 3, 10, 2)}}
+    row = training.world_rows(worlds, (0.5,))[0]
+    assert row['missed_median_world'] == pytest.approx(0.2)
+    assert row['missed_worst_world'] == pytest.approx(0.9)
+    assert row['false_red_median_world'] == pytest.approx(0.02)
+    assert row['false_red_worst_world'] == pytest.approx(0.03)
+    assert row['per_world']['200'] == [pytest.approx(0.01), pytest.approx(0.9)]
+
+
+def test_median_world_threshold_fewest_missed_within_the_false_red_limit():
+    rows = [{'threshold': t, 'false_red_median_world': fr, 'missed_median_world': mi}
+            for t, fr, mi in ((0.7, 0.004, 0.03), (0.5, 0.008, 0.02), (0.3, 0.02, 0.01))]
+    assert training.median_world_threshold(rows, 0.01)['threshold'] == 0.5
+    assert training.median_world_threshold(rows, 0.001)['threshold'] == 0.7  # none within: least false red
+
+
+def test_world_rows_leave_out_a_world_without_obstacles_near_the_robot():
+    worlds = {200: {0.5: tally(100, 1, 0, 0)}, 201: {0.5: tally(100, 1, 10, 1)}}
+    row = training.world_rows(worlds, (0.5,))[0]
+    assert row['missed_median_world'] == pytest.approx(0.1)
+    assert row['per_world']['200'][1] is None
