@@ -52,9 +52,7 @@ RUNTIME_SEEDS = '303-305'
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.9 MB with 4 features)
 THRESHOLDS = (0.8, 0.75, 0.7, 0.65, 0.6, 0.55, 0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares
 MAX_FALSE_RED = 0.02  # worst band within 8 m on the validation seeds: the runtime goal
-# --per-world: the limit on the median validation world's false red. Half the goal: the pooled
-# rate of three test worlds came out at up to 1.8x the median validation world (README).
-MEDIAN_FALSE_RED = 0.01
+MAX_MISSED = 0.05  # obstacle points within 4 m labelled traversable: the other runtime goal
 # A feature is added only if it cuts the missed share within 4 m on the validation seeds by this
 # much: the runtime bench's missed share moves by about +-0.01 between runs (README).
 MIN_MISSED_GAIN = 0.01
@@ -204,8 +202,8 @@ def evaluate(args):
     # whose missed share stays within that.
     if args.per_world:
         best, threshold_rows = per_world_threshold(val, forest)
-        rule = ('fewest missed 0-4 m in the median validation world with its false red (worst band '
-                'within 8 m) <= %g' % MEDIAN_FALSE_RED)
+        rule = ('median validation world furthest inside both goals: largest min(1 - false red / %g, '
+                '1 - missed / %g)' % (MAX_FALSE_RED, MAX_MISSED))
         print('threshold on the validation worlds (median world: false red, missed; worst world: the same):')
         for r in threshold_rows:
             print('  %.2f  %.4f  %.4f  %.4f  %.4f' % (r['threshold'], r['false_red_median_world'],
@@ -285,7 +283,7 @@ def per_world_threshold(val, forest):
     """training.median_world_threshold over the validation worlds one by one, and its rows."""
     rows = training.world_rows({s: training.band_tallies([r], forest, THRESHOLDS) for s, r in val.items()},
                                THRESHOLDS)
-    return training.median_world_threshold(rows, MEDIAN_FALSE_RED), rows
+    return training.median_world_threshold(rows, MAX_FALSE_RED, MAX_MISSED), rows
 
 
 def extend(train, val, base, models, steps=2, per_world=False):
@@ -308,8 +306,9 @@ def extend(train, val, base, models, steps=2, per_world=False):
               % (','.join(names), best['threshold'], best[false_red], best[missed]), flush=True)
         return dict(best, features=names)
 
-    false_red, missed, limit = (('false_red_median_world', 'missed_median_world', MEDIAN_FALSE_RED) if per_world
-                                else ('false_red_worst_within_8m', 'missed_0_4m', MAX_FALSE_RED))
+    false_red, missed = (('false_red_median_world', 'missed_median_world') if per_world
+                         else ('false_red_worst_within_8m', 'missed_0_4m'))
+    limit = MAX_FALSE_RED
 
     def key(row):
         return row[false_red] > limit, row[missed]
@@ -326,8 +325,8 @@ def extend(train, val, base, models, steps=2, per_world=False):
     with open(os.path.join(models, 'extension.json'), 'w') as f:
         json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val), 'base': list(base),
                    'forest': FOREST_PARAMS, 'min_missed_gain': MIN_MISSED_GAIN,
-                   'rule': ('median validation world, false red <= %g' % MEDIAN_FALSE_RED if per_world
-                            else 'pooled validation worlds, false red <= %g' % MAX_FALSE_RED),
+                   'rule': ('median validation world' if per_world else 'pooled validation worlds')
+                   + ', false red <= %g' % MAX_FALSE_RED,
                    'chosen': chosen['features'],
                    'rows': rows}, f, indent=1)
     print('extension on the validation seeds: chosen %s' % chosen['features'])
@@ -490,7 +489,7 @@ def main():
                         'validation seeds (default: fewest missed with false red <= %g)' % MAX_FALSE_RED)
     p.add_argument('--per-world', action='store_true',
                    help='evaluate: choose the features (--extend) and the threshold on the median validation world '
-                        '(its false red <= %g), not on the pooled validation worlds' % MEDIAN_FALSE_RED)
+                        '(the threshold: furthest inside both goals), not on the pooled validation worlds')
     p.add_argument('--clouds', type=int, default=8, help='3D scans recorded per world')
     p.add_argument('--timeout', type=int, default=900, help='s of wall time per world')
     p.add_argument('--features', default=None, help='comma-separated; default: best of the ablation')

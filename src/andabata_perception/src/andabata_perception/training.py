@@ -182,11 +182,11 @@ def world_rows(world_tallies, thresholds):
     return rows
 
 
-def median_world_threshold(rows, max_false_red):
-    """The row with the fewest missed obstacles within 4 m in the median world whose false red
-    (worst band within 8 m) in the median world stays within max_false_red (ties: the higher
-    threshold); if none does, the row with the least false red in the median world."""
-    ok = [r for r in rows if r['false_red_median_world'] <= max_false_red]
-    if ok:
-        return min(ok, key=lambda r: (r['missed_median_world'], -r['threshold']))
-    return min(rows, key=lambda r: (r['false_red_median_world'], -r['threshold']))
+def median_world_threshold(rows, max_false_red, max_missed):
+    """The row whose median validation world lies furthest inside both runtime goals: the
+    largest of min(1 - false red / max_false_red, 1 - missed / max_missed) over the rows, false
+    red = worst band within 8 m, missed = obstacle points within 4 m (ties: the higher threshold).
+    A limit on one rate alone (fewest missed with false red <= x) lets the other take what is left."""
+    def margin(r):
+        return min(1.0 - r['false_red_median_world'] / max_false_red, 1.0 - r['missed_median_world'] / max_missed)
+    return max(rows, key=lambda r: (margin(r), r['threshold']))

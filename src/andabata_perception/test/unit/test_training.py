@@ -122,11 +122,14 @@ def test_world_rows_take_the_median_world_not_the_pooled_rate():
     assert row['per_world']['200'] == [pytest.approx(0.01), pytest.approx(0.9)]
 
 
-def test_median_world_threshold_fewest_missed_within_the_false_red_limit():
+def test_median_world_threshold_furthest_inside_both_goals():
     rows = [{'threshold': t, 'false_red_median_world': fr, 'missed_median_world': mi}
-            for t, fr, mi in ((0.7, 0.004, 0.03), (0.5, 0.008, 0.02), (0.3, 0.02, 0.01))]
-    assert training.median_world_threshold(rows, 0.01)['threshold'] == 0.5
-    assert training.median_world_threshold(rows, 0.001)['threshold'] == 0.7  # none within: least false red
+            for t, fr, mi in ((0.7, 0.004, 0.045), (0.5, 0.010, 0.02), (0.3, 0.018, 0.01))]
+    # margins: min(0.8, 0.1) = 0.1, min(0.5, 0.6) = 0.5, min(0.1, 0.8) = 0.1
+    assert training.median_world_threshold(rows, 0.02, 0.05)['threshold'] == 0.5
+    # missed over its goal everywhere: the row least far outside (margins -1.9, -1.4, -1.2)
+    rows = [dict(r, missed_median_world=r['missed_median_world'] + 0.1) for r in rows]
+    assert training.median_world_threshold(rows, 0.02, 0.05)['threshold'] == 0.3
 
 
 def test_world_rows_leave_out_a_world_without_obstacles_near_the_robot():
