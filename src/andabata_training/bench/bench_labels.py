@@ -2,7 +2,7 @@
 """Benchmark: the classifier's labels on the clouds the running stack makes, in test worlds.
 
     .venv/bin/python3 src/andabata_training/bench/bench_labels.py --out FILE
-        [--seeds 303-305] [--clouds 20] [--work DIR] [--reuse] [--record DIR] [--launch-arg name:=value ...]
+        [--seeds 306-311] [--clouds 20] [--work DIR] [--reuse] [--record DIR] [--launch-arg name:=value ...]
 
 For each test seed N (never used for training or validation: models/metrics.json):
 `generate_world --seed N`, a one-waypoint mission 30 m away in a free direction (as
@@ -96,8 +96,8 @@ def record_world(seed, work, clouds, reuse, launch_args, record=None):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--out', required=True, help='JSON file to write')
-    parser.add_argument('--seeds', default='303-305',
-                        help='test seeds (perception README: 303-305 judge the committed model)')
+    parser.add_argument('--seeds', default='306-311',
+                        help='test seeds (perception README: 306-311 judge the committed model)')
     parser.add_argument('--clouds', type=int, default=20, help='3D scans compared per world')
     parser.add_argument('--work', default=None, help='folder for worlds, reports and counts')
     parser.add_argument('--reuse', action='store_true', help='reuse the counts already in --work')

@@ -16,7 +16,7 @@
   train_model.py diagnose the same drive levelled by the raw IMU attitude, the filtered odometry
                           and the ground-truth pose: how much of the error the pose makes
 
-Seeds: training 100-119, validation 200-204, test 300-302, runtime test 303-305 (TRAIN_SEEDS
+Seeds: training 100-119, validation 200-212, test 300-302, runtime test 306-311 (TRAIN_SEEDS
 below). Recordings go to results/training/; `evaluate --closed-loop DIR` also reads the closed
 loop's recordings of `bench_labels.py --record DIR`."""
 import argparse
@@ -44,11 +44,12 @@ FOREST_N_JOBS = 1  # prediction threads, as config/perception.yaml (threads cost
 # Seed roles (models/metrics.json repeats them). 1-99 are navigation's tuning seeds (1-10 the
 # missions bench, 1 the demo world); the rostest worlds are hand-written files.
 TRAIN_SEEDS = '100-119'       # fit the forests
-VALIDATION_SEEDS = '200-204'  # feature choice, forest size, nontraversable threshold
+VALIDATION_SEEDS = '200-212'  # feature choice, forest size, nontraversable threshold (208: no free goal)
 TEST_SEEDS = '300-302'        # reported numbers only (offline accuracy)
 # The runtime bench's worlds (bench_labels.py's default): 300-302 judged the first round of
-# issue 12 and so shaped the second; 303-305 judged the second's candidate and the committed model.
-RUNTIME_SEEDS = '303-305'
+# issue 12 and so shaped the second; 303-305 judged the second's candidate and the first round's
+# model; 306-311 the third round (the committed model and the previous one, once, side by side).
+RUNTIME_SEEDS = '306-311'
 COMMITTED_POINTS = 150000  # training points kept in data/training_data.npz (~1.9 MB with 4 features)
 THRESHOLDS = (0.8, 0.75, 0.7, 0.65, 0.6, 0.55, 0.5, 0.45, 0.4, 0.35, 0.3, 0.25, 0.2)  # nontraversable vote shares
 MAX_FALSE_RED = 0.02  # worst band within 8 m on the validation seeds: the runtime goal
