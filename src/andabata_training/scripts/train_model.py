@@ -200,7 +200,8 @@ def evaluate(args):
     # missed-obstacle share within 4 m is what drives the robot into things, false red (worst
     # band within 8 m) is what blocks free ground; take the threshold with the fewest missed
     # obstacles whose false red stays within MAX_FALSE_RED, or (--max-missed) the least false red
-    # whose missed share stays within that.
+    # whose missed share stays within that, or (--per-world) the one whose median validation world
+    # lies furthest inside both goals (the spread between worlds dominates any pooled rate).
     if args.per_world:
         best, threshold_rows = per_world_threshold(val, forest)
         rule = ('median validation world furthest inside both goals: largest min(1 - false red / %g, '
@@ -309,10 +310,9 @@ def extend(train, val, base, models, steps=2, per_world=False):
 
     false_red, missed = (('false_red_median_world', 'missed_median_world') if per_world
                          else ('false_red_worst_within_8m', 'missed_0_4m'))
-    limit = MAX_FALSE_RED
 
     def key(row):
-        return row[false_red] > limit, row[missed]
+        return row[false_red] > MAX_FALSE_RED, row[missed]
 
     chosen = score(list(base))
     rows = [dict(chosen, step=0)]
@@ -320,14 +320,13 @@ def extend(train, val, base, models, steps=2, per_world=False):
         tried = [dict(score(chosen['features'] + [c]), step=step) for c in CANDIDATES if c not in chosen['features']]
         rows.extend(tried)
         best = min(tried, key=key)
-        if best[false_red] > limit or best[missed] > chosen[missed] - MIN_MISSED_GAIN:
+        if best[false_red] > MAX_FALSE_RED or best[missed] > chosen[missed] - MIN_MISSED_GAIN:
             break
         chosen = best
     with open(os.path.join(models, 'extension.json'), 'w') as f:
         json.dump({'train_seeds': sorted(train), 'validation_seeds': sorted(val), 'base': list(base),
-                   'forest': FOREST_PARAMS, 'min_missed_gain': MIN_MISSED_GAIN,
-                   'rule': ('median validation world' if per_world else 'pooled validation worlds')
-                   + ', false red <= %g' % MAX_FALSE_RED,
+                   'forest': FOREST_PARAMS, 'max_false_red': MAX_FALSE_RED, 'min_missed_gain': MIN_MISSED_GAIN,
+                   'per_world': per_world,
                    'chosen': chosen['features'],
                    'rows': rows}, f, indent=1)
     print('extension on the validation seeds: chosen %s' % chosen['features'])
