@@ -122,7 +122,10 @@ steering_node:
     moving_margin: 4.5          # [m] the corridor is this much wider each side for moving points:
                                 #     a walker of up to 1.36 m/s is seen once before reaching it
     match_radius: 0.5           # [m] a point with no point this close in the scans at least
-    revisit: 2.3                # [s]     this old (the plane's previous pass) is moving
+    revisit: 1.0                # [s]     this old (a walker at 1.3 m/s has moved 1.3 m)...
+    reference_memory: 10.0      # [s]     ...and at most this old is moving (the plane's previous
+                                #     pass over it: a half turn, longer while turning against the
+                                #     head's spin)
     scan_timeout: 0.2           # [s] no usable scan this long (8 scans) -> stop
     fixed_frame: odom           # the points are remembered in this frame
     base_frame: base_link

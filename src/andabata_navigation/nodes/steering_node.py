@@ -80,7 +80,7 @@ class SteeringNode:
             self.near_field = NearField(footprint, NearFieldParams(
                 *(float(nf[k]) for k in ('min_height', 'max_height', 'padding', 'stop_distance',
                                          'slow_distance', 'memory', 'moving_margin',
-                                         'match_radius', 'revisit'))))
+                                         'match_radius', 'revisit', 'reference_memory'))))
             self.fixed_frame, self.base_frame = str(nf['fixed_frame']), str(nf['base_frame'])
             self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
             self.tf_listener = tf2_ros.TransformListener(self.tf)

@@ -12,12 +12,20 @@ down linearly.
 
 A person walking across the line meets the robot from the side: by the time they are in the
 corridor it is too late to stop, and the plane sees them only once per half turn. So points
-that are new - no point within `match_radius` in the scans of the plane's previous pass over
-their azimuth (older than `revisit`) - count as moving, and for them the corridor is
-`moving_margin` wider on either side: one pass of the plane sees a walker of up to
-moving_margin / 3.3 s before they reach the corridor. Static things (and grass, whose scatter
-has old points all around each new one) keep the narrow corridor, so the robot still drives
-along walls and through gaps.
+that are new - no point within `match_radius` in the scans at least `revisit` old - count as
+moving, and ahead of the footprint the corridor is `moving_margin` wider on either side for
+them: one pass of the plane sees a walker of up to moving_margin / 3.3 s before they reach the
+corridor. Static things (and grass, whose scatter has old points all around each new one) keep
+the narrow corridor, so the robot still drives along walls and through gaps.
+
+What "new" is compared with must hold the plane's previous pass over every point that is now
+in reach, however the robot moves: the scans of the last `reference_memory` s (kept as a grid
+of the newest stamp per square) (a robot turning
+against the head's spin sees an azimuth again only after more than a half turn; turning with
+it, after less: `revisit` is well under a half turn), with points out to twice the reach (a
+post comes into reach as the robot drives on; it was seen farther away on the previous pass).
+Without that, posts beside a robot driving down a corridor or turning in place counted as
+moving and stopped it (clutter tuning worlds: "obstacle 0.00 m ahead").
 
 Obstacle points are those `min_height`..`max_height` above the robot's ground plane (base_link's
 xy plane, which follows a uniform slope, unlike a levelled one): ground returns and low growth
@@ -30,6 +38,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from andabata_navigation.footprint import check_footprint
+
+
+CELL = 0.05  # [m] obstacle points are kept one per square of this side
 
 
 class ScanError(ValueError):
@@ -65,7 +76,8 @@ class NearFieldParams:
     memory: float = 3.4          # [s] points are kept this long (a half turn of the scanner: 3.3 s)
     moving_margin: float = 4.5   # [m] the corridor is this much wider each side for moving points
     match_radius: float = 0.5    # [m] a point with no older one this close is moving...
-    revisit: float = 2.3         # [s] ...among those at least this old (the plane's previous pass)
+    revisit: float = 1.0         # [s] ...among those at least this old...
+    reference_memory: float = 10.0  # [s] ...and at most this old
 
 
 class NearField:
@@ -83,18 +95,29 @@ class NearField:
         if not p.memory > 0.0 or not p.padding >= 0.0:
             raise ValueError('near field: memory must be > 0 and padding >= 0, got %r, %r'
                              % (p.memory, p.padding))
-        if not (0.0 < p.revisit < p.memory and p.match_radius > 0.0 and p.moving_margin >= 0.0):
-            raise ValueError('near field: need 0 < revisit < memory, match_radius > 0 and '
-                             'moving_margin >= 0, got %r, %r, %r'
-                             % (p.revisit, p.match_radius, p.moving_margin))
+        if not (0.0 < p.revisit < p.memory <= p.reference_memory and p.match_radius > 0.0
+                and p.moving_margin >= 0.0):
+            raise ValueError('near field: need 0 < revisit < memory <= reference_memory, '
+                             'match_radius > 0 and moving_margin >= 0, got %r, %r, %r, %r, %r'
+                             % (p.revisit, p.memory, p.reference_memory, p.match_radius,
+                                p.moving_margin))
         self.front = float(poly[:, 0].max())
         self.rear = float(-poly[:, 0].min())
         self.half_width = float(np.abs(poly[:, 1]).max()) + p.padding
         # points farther than this from base_link cannot be in either corridor
         self.reach = float(np.hypot(max(self.front, self.rear) + p.slow_distance,
                                     self.half_width + p.moving_margin))
-        # [(stamp [s], (M, 2) obstacle points in the fixed frame, (M,) moving)], oldest first
+        # [(stamp [s], (M, 2) obstacle points in the fixed frame, (M,) moving)], oldest first,
+        # the last memory s, points out to 2 reach (the reference of _moving)
         self.scans = []
+        self.pending = 0     # the newest scans not yet in the reference grid (< revisit old)
+        # Reference of _moving: per square of side match_radius / 2, the newest stamp of a scan
+        # at least revisit old with a point in it, wrapped around (index modulo the side): no
+        # two points 2 reach + what a robot at up to 3 m/s drives in reference_memory apart
+        # share a square.
+        self.ref_cell = p.match_radius / 2.0
+        side = int(np.ceil((4.0 * self.reach + 3.0 * p.reference_memory) / self.ref_cell))
+        self.ref = np.full((side, side), -np.inf)
 
     def add_scan(self, stamp, points, pose):
         """One 2D scan: points (N, 3) [m] in base_link at its time (non-finite rows are ignored),
@@ -103,32 +126,42 @@ class NearField:
         pts = np.asarray(points, dtype=float).reshape(-1, 3)
         keep = (np.all(np.isfinite(pts), axis=1)
                 & (pts[:, 2] >= self.params.min_height) & (pts[:, 2] <= self.params.max_height)
-                & (np.hypot(pts[:, 0], pts[:, 1]) <= self.reach))
+                & (np.hypot(pts[:, 0], pts[:, 1]) <= 2.0 * self.reach))
         x, y, yaw = pose
         c, s = np.cos(yaw), np.sin(yaw)
         bx, by = pts[keep, 0], pts[keep, 1]
         world = np.column_stack([x + c * bx - s * by, y + s * bx + c * by])
+        # one point per CELL square: a post's column of returns is one point in the plane
+        world = world[np.unique(np.floor(world / CELL).astype(np.int64), axis=0,
+                                return_index=True)[1]]
         if self.scans and stamp < self.scans[-1][0]:
-            self.scans = []
+            self.scans, self.pending = [], 0
+            self.ref[:] = -np.inf
+        # scans that became revisit old join the reference (in order: newer stamps overwrite)
+        while self.pending and self.scans[-self.pending][0] <= stamp - self.params.revisit:
+            t, w, _ = self.scans[-self.pending]
+            self.ref[self._ref_index(w)] = t
+            self.pending -= 1
         self.scans.append((float(stamp), world, self._moving(stamp, world)))
+        self.pending += 1
         old = stamp - self.params.memory
-        while self.scans[0][0] < old:
+        while self.scans[0][0] < old and len(self.scans) > self.pending:
             self.scans.pop(0)
 
+    def _ref_index(self, world, offset=(0, 0)):
+        ij = np.floor(world / self.ref_cell).astype(np.int64) + offset
+        return tuple((ij % self.ref.shape[0]).T)
+
     def _moving(self, stamp, world):
-        """Which of the points (M, 2) have no point within match_radius in the scans at least
-        revisit old (all of them before there are any such scans)."""
-        p = self.params
-        ref = [w for s, w, _ in self.scans if s <= stamp - p.revisit]
-        ref = np.concatenate(ref) if ref else np.zeros((0, 2))
-        if not len(world) or not len(ref):
-            return np.ones(len(world), bool)
-        lo, hi = world.min(axis=0) - p.match_radius, world.max(axis=0) + p.match_radius
-        ref = ref[np.all((ref >= lo) & (ref <= hi), axis=1)]
-        if not len(ref):
-            return np.ones(len(world), bool)
-        d2 = ((world[:, None, :] - ref[None, :, :]) ** 2).sum(axis=2)
-        return d2.min(axis=1) > p.match_radius ** 2
+        """Which of the points (M, 2) have no point of a scan revisit to reference_memory old
+        in their own or a neighbouring square of side match_radius / 2 (0.25-0.71 match_radius
+        away)."""
+        since = stamp - self.params.reference_memory
+        static = np.zeros(len(world), bool)
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                static |= self.ref[self._ref_index(world, (di, dj))] >= since
+        return ~static
 
     def points_in_base(self, pose):
         """The remembered obstacle points (M, 2) in base_link at pose (x, y, yaw) and which of
@@ -146,8 +179,10 @@ class NearField:
         """Free distance [m] ahead of the footprint's front and behind its rear along the
         corridor (inf: nothing there), with base_link at pose."""
         b, moving = self.points_in_base(pose)
-        inside = np.abs(b[:, 1]) <= self.half_width + np.where(moving, self.params.moving_margin,
-                                                               0.0)
+        # a moving point beside the robot (not ahead of its front) is not met by driving on
+        inside = ((np.abs(b[:, 1]) <= self.half_width)
+                  | (moving & (b[:, 0] > self.front)
+                     & (np.abs(b[:, 1]) <= self.half_width + self.params.moving_margin)))
         ahead = b[inside & (b[:, 0] > 0.0), 0]
         behind = -b[inside & (b[:, 0] < 0.0), 0]
         gap_ahead = max(0.0, float(ahead.min()) - self.front) if len(ahead) else np.inf

@@ -24,7 +24,7 @@ def config_params(nav_config, **change):
     c = dict(nav_config['steering_node']['near_field'], **change)
     return NearFieldParams(*(c[k] for k in ('min_height', 'max_height', 'padding', 'stop_distance',
                                             'slow_distance', 'memory', 'moving_margin',
-                                            'match_radius', 'revisit')))
+                                            'match_radius', 'revisit', 'reference_memory')))
 
 
 @pytest.fixture
@@ -179,3 +179,71 @@ def test_reversing_uses_the_rear_factor(steering):
     assert steering.on_imu(10.02, 0.0)[0] == 0.0
     steering.set_near_field(10.0, 0.0, 1.0)
     assert steering.on_imu(10.02, 0.0)[0] < 0.0
+
+
+HALF_TURN = 3.3   # [s] the simulator's laser head (sim.yaml): each azimuth once per half turn
+SCAN_PERIOD = 0.025
+
+
+def plane_scan(t, pose, posts, reach=15.0, heights=np.arange(0.3, 1.25, 0.1)):
+    """The 2D scan at time t [s] of the spinning head on a robot at pose (x, y, yaw): the
+    vertical plane at azimuth pi t / HALF_TURN in base_link, both halves, cast against round
+    posts (N, 3) = (x, y, radius) in the fixed frame; the nearest post each way, as columns of
+    points in base_link."""
+    x, y, yaw = pose
+    phi = math.pi * t / HALF_TURN
+    pts = []
+    for sign in (1.0, -1.0):
+        u = sign * np.array([math.cos(yaw + phi), math.sin(yaw + phi)])
+        rel = posts[:, :2] - [x, y]
+        along = rel @ u
+        off2 = (rel ** 2).sum(axis=1) - along ** 2
+        hit = (along > 0) & (off2 < posts[:, 2] ** 2)
+        if not hit.any():
+            continue
+        d = (along - np.sqrt(np.maximum(posts[:, 2] ** 2 - off2, 0.0)))[hit].min()
+        if d < reach:
+            pts += [[sign * d * math.cos(phi), sign * d * math.sin(phi), h] for h in heights]
+    return np.array(pts).reshape(-1, 3)
+
+
+def drive(nf, posts, t0, t1, pose, v=0.0, omega=0.0):
+    """Scans from t0 to t1 [s] while the robot drives at v [m/s] and turns at omega [rad/s];
+    returns the forward factors of every scan and the last pose."""
+    x, y, yaw = pose
+    factors = []
+    for t in np.arange(t0, t1, SCAN_PERIOD):
+        nf.add_scan(t, plane_scan(t, (x, y, yaw), posts), (x, y, yaw))
+        factors.append(nf.limits((x, y, yaw))[0])
+        x, y = x + v * SCAN_PERIOD * math.cos(yaw), y + v * SCAN_PERIOD * math.sin(yaw)
+        yaw += omega * SCAN_PERIOD
+    return np.array(factors), (x, y, yaw)
+
+
+def test_posts_beside_a_robot_driving_down_a_corridor_are_not_moving(footprint, nav_config):
+    """Clutter tuning worlds: a corridor 4 m wide between walls of posts. Posts coming into the
+    layer's reach as the robot drives on must not count as new (moving) and stop it."""
+    nf = NearField(footprint, config_params(nav_config))
+    wall = np.arange(-10.0, 40.0, 0.5)
+    posts = np.vstack([np.column_stack([wall, np.full_like(wall, s), np.full_like(wall, 0.075)])
+                       for s in (2.0, -2.0)])
+    pose = (0.0, 0.0, 0.0)
+    _, pose = drive(nf, posts, 0.0, 8.0, pose)           # standing: every post seen twice
+    factors, _ = drive(nf, posts, 8.0, 20.0, pose, v=0.5)
+    assert factors.min() == 1.0
+
+
+@pytest.mark.parametrize('omega', [-0.8, -0.4, 0.5, 1.2])
+def test_posts_stay_static_while_the_robot_turns_in_place(footprint, nav_config, omega):
+    """Turning in place against the head's spin a point is seen again only after more than a
+    half turn, with it after less: after a turn (a rescan) static posts beside the way ahead
+    must not count as moving."""
+    nf = NearField(footprint, config_params(nav_config))
+    ring = np.linspace(0.0, 2 * math.pi, 12, endpoint=False)
+    posts = np.column_stack([2.5 * np.cos(ring), 2.5 * np.sin(ring), np.full(12, 0.1)])
+    _, pose = drive(nf, posts, 0.0, 8.0, (0.0, 0.0, math.pi / 12))  # standing: every post seen twice
+    t = 8.0 + 2 * math.pi / abs(omega)                     # one full turn, back to the same yaw
+    _, pose = drive(nf, posts, 8.0, t, pose, omega=omega)
+    # facing between two posts (0.65 m to either side), the way ahead is clear
+    factors, _ = drive(nf, posts, t, t + 0.5, pose)
+    assert factors.min() == 1.0
