@@ -121,7 +121,8 @@ steering_node:
     memory: 3.4                 # [s] points of each 2D scan are kept this long (half turn 3.3 s)
     moving_margin: 4.5          # [m] the corridor is this much wider each side for moving points:
                                 #     a walker of up to 1.36 m/s is seen once before reaching it
-    match_radius: 0.5           # [m] a point with no point this close in the scans at least
+    match_radius: 0.5           # [m] a point with no point in its own or a neighbouring square of
+                                #     half this side (0.25-0.71 m) in the scans at least
     revisit: 1.0                # [s]     this old (a walker at 1.3 m/s has moved 1.3 m)...
     reference_memory: 10.0      # [s]     ...and at most this old is moving (the plane's previous
                                 #     pass over it: a half turn, longer while turning against the
