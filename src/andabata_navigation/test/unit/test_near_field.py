@@ -126,7 +126,8 @@ def test_new_points_count_in_a_wider_corridor_static_ones_and_grass_do_not(footp
 @pytest.mark.parametrize('change, words', [
     ({'min_height': 1.6}, 'min_height'), ({'stop_distance': 2.0}, 'stop_distance'),
     ({'memory': 0.0}, 'memory'), ({'padding': -0.1}, 'padding'),
-    ({'revisit': 5.0}, 'revisit'), ({'match_radius': 0.0}, 'match_radius')])
+    ({'revisit': 5.0}, 'revisit'), ({'match_radius': 0.0}, 'match_radius'),
+    ({'reference_memory': 2.0}, 'reference_memory')])
 def test_bad_params_are_refused(footprint, change, words):
     with pytest.raises(ValueError, match=words):
         NearField(footprint, NearFieldParams(**change))
