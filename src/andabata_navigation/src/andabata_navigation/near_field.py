@@ -179,10 +179,14 @@ class NearField:
         """Free distance [m] ahead of the footprint's front and behind its rear along the
         corridor (inf: nothing there), with base_link at pose."""
         b, moving = self.points_in_base(pose)
-        # a moving point beside the robot (not ahead of its front) is not met by driving on
-        inside = ((np.abs(b[:, 1]) <= self.half_width)
-                  | (moving & (b[:, 0] > self.front)
-                     & (np.abs(b[:, 1]) <= self.half_width + self.params.moving_margin)))
+        side = np.abs(b[:, 1])
+        # Beside the robot (not ahead of its front, behind its rear), only a point on the bare
+        # footprint counts: one in the padding or a moving one is not met by driving straight
+        # on, and stopping for it left the robot standing beside posts in clutter.
+        beside = (b[:, 0] <= self.front) & (b[:, 0] >= -self.rear)
+        inside = np.where(beside, side <= self.half_width - self.params.padding,
+                          (side <= self.half_width)
+                          | (moving & (side <= self.half_width + self.params.moving_margin)))
         ahead = b[inside & (b[:, 0] > 0.0), 0]
         behind = -b[inside & (b[:, 0] < 0.0), 0]
         gap_ahead = max(0.0, float(ahead.min()) - self.front) if len(ahead) else np.inf

@@ -71,6 +71,18 @@ def test_only_the_corridor_counts_and_behind_limits_reversing(footprint, params)
     assert backward < 0.1
 
 
+def test_a_post_in_the_padding_beside_the_robot_does_not_stop_it(footprint, params):
+    nf = NearField(footprint, params)
+    bare = nf.half_width - params.padding
+    nf.add_scan(1.0, person(nf.front - 0.1, bare + 0.03, r=0.01), (0.0, 0.0, 0.0))
+    assert nf.limits((0.0, 0.0, 0.0)) == (1.0, 1.0)      # beside: driving on does not meet it
+    nf.add_scan(1.1, person(nf.front + 0.1, bare + 0.03, r=0.01), (0.0, 0.0, 0.0))
+    assert nf.limits((0.0, 0.0, 0.0))[0] == 0.0          # ahead in the padded corridor: stop
+    nf = NearField(footprint, params)
+    nf.add_scan(1.0, person(nf.front - 0.02, 0.1, r=0.01), (0.0, 0.0, 0.0))
+    assert nf.limits((0.0, 0.0, 0.0))[0] == 0.0          # on the footprint's front: stop
+
+
 def test_ground_grass_tops_and_canopies_do_not_count(footprint, params):
     nf = NearField(footprint, params)
     grass = np.column_stack([np.random.default_rng(1).uniform(0.4, 1.5, (300, 2)) * [1, 0.3],
