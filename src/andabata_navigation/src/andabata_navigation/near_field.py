@@ -19,11 +19,11 @@ corridor. Static things (and grass, whose scatter has old points all around each
 the narrow corridor, so the robot still drives along walls and through gaps.
 
 What "new" is compared with must hold the plane's previous pass over every point that is now
-in reach, however the robot moves: the scans of the last `reference_memory` s (kept as a grid
-of the newest stamp per square) (a robot turning
-against the head's spin sees an azimuth again only after more than a half turn; turning with
-it, after less: `revisit` is well under a half turn), with points out to twice the reach (a
-post comes into reach as the robot drives on; it was seen farther away on the previous pass).
+in reach, however the robot moves: the scans of the last `reference_memory` s, kept as a grid
+of the newest stamp per square (a robot turning against the head's spin sees an azimuth again
+only after more than a half turn; turning with it, after less: `revisit` is well under a half
+turn), with points out to twice the reach (a post comes into reach as the robot drives on; it
+was seen farther away on the previous pass).
 Without that, posts beside a robot driving down a corridor or turning in place counted as
 moving and stopped it (clutter tuning worlds: "obstacle 0.00 m ahead").
 
@@ -145,7 +145,7 @@ class NearField:
         self.scans.append((float(stamp), world, self._moving(stamp, world)))
         self.pending += 1
         old = stamp - self.params.memory
-        while self.scans[0][0] < old and len(self.scans) > self.pending:
+        while self.scans[0][0] < old:   # in the reference grid already (revisit < memory)
             self.scans.pop(0)
 
     def _ref_index(self, world, offset=(0, 0)):
