@@ -4,7 +4,6 @@ import os
 
 import numpy as np
 import pytest
-import yaml
 
 from andabata_navigation import steering as st
 from andabata_navigation.footprint import footprint_from_urdf
@@ -195,11 +194,8 @@ def test_reversing_uses_the_rear_factor(steering):
     assert steering.on_imu(10.02, 0.0)[0] < 0.0
 
 
-with open(os.path.join(os.path.dirname(URDF), '..', '..', 'andabata_bullet_sim', 'config',
-                       'sim.yaml')) as f:
-    LASER = yaml.safe_load(f)['laser']
-HALF_TURN = LASER['half_turn_period']   # [s] each azimuth is seen once per half turn
-SCAN_PERIOD = 1.0 / LASER['rate']       # [s]
+HALF_TURN = 3.3   # [s] the simulator's laser head (sim.yaml): each azimuth once per half turn
+SCAN_PERIOD = 0.025
 
 
 def plane_scan(t, pose, posts, reach=15.0, heights=np.arange(0.3, 1.25, 0.1)):
