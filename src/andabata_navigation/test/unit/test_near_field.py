@@ -194,8 +194,10 @@ def test_reversing_uses_the_rear_factor(steering):
     assert steering.on_imu(10.02, 0.0)[0] < 0.0
 
 
-HALF_TURN = 3.3   # [s] the simulator's laser head (sim.yaml): each azimuth once per half turn
-SCAN_PERIOD = 0.025
+# The test's own scanner, a head like Andabata's (not read from the simulator's sim.yaml:
+# andabata_bullet_sim depends on this package): each azimuth once per half turn.
+HALF_TURN = 3.3     # [s]
+SCAN_PERIOD = 0.025  # [s]
 
 
 def plane_scan(t, pose, posts, reach=15.0, heights=np.arange(0.3, 1.25, 0.1)):
