@@ -256,7 +256,8 @@ def test_posts_stay_static_while_the_robot_turns_in_place(footprint, nav_config,
     nf = NearField(footprint, config_params(nav_config))
     ring = np.linspace(0.0, 2 * math.pi, 12, endpoint=False)
     posts = np.column_stack([2.5 * np.cos(ring), 2.5 * np.sin(ring), np.full(12, 0.1)])
-    _, pose = drive(nf, posts, 0.0, 8.0, (0.0, 0.0, math.pi / 12))  # standing: every post seen twice
+    # standing: every post seen twice
+    _, pose = drive(nf, posts, 0.0, 8.0, (0.0, 0.0, math.pi / 12))
     t = 8.0 + 2 * math.pi / abs(omega)                     # one full turn, back to the same yaw
     _, pose = drive(nf, posts, 8.0, t, pose, omega=omega)
     # facing between two posts (0.65 m to either side), the way ahead is clear
