@@ -45,8 +45,8 @@ reactive_navigator:
   close_turn: 0.35              # [rad] with an obstacle point within the footprint's turning circle
                                 #     (circumradius + padding) only lines this close to the heading
   swept_arc:                    # the arc steering drives until the next map (README, "Swept arc")
-    enabled: false              # [-] false: the straight corridor alone. Off as shipped: with it on,
-                                #     tall_grass_mission.test ended 'unreachable' (README)
+    enabled: true               # [-] false: the straight corridor alone (README, "With the swept
+                                #     arc and the near field": on since the near field's fix)
     horizon: 1.5                # [s] sim time the arc is followed (longest gap between two maps:
                                 #     t_s - 2 t_d = 1.4 s)
     step: 0.1                   # [s] the footprint (+ footprint_padding) is checked every step
@@ -122,8 +122,12 @@ steering_node:
     memory: 3.4                 # [s] points of each 2D scan are kept this long (half turn 3.3 s)
     moving_margin: 4.5          # [m] the corridor is this much wider each side for moving points:
                                 #     a walker of up to 1.36 m/s is seen once before reaching it
-    match_radius: 0.5           # [m] a point with no point this close in the scans at least
-    revisit: 2.3                # [s]     this old (the plane's previous pass) is moving
+    match_radius: 0.5           # [m] a point with no point in its own or a neighbouring square of
+                                #     half this side (0.25-0.71 m) in the scans at least
+    revisit: 1.0                # [s]     this old (a walker at 1.3 m/s has moved 1.3 m)...
+    reference_memory: 10.0      # [s]     ...and at most this old is moving (the plane's previous
+                                #     pass over it: a half turn, longer while turning against the
+                                #     head's spin)
     scan_timeout: 0.2           # [s] no usable scan this long (8 scans) -> stop
     fixed_frame: odom           # the points are remembered in this frame
     base_frame: base_link
