@@ -90,7 +90,7 @@ class PolarMapView:
         if labels.size != self.num_sectors * self.num_annuli:
             raise ValueError('polar map view: %d labels for %d sectors x %d annuli'
                              % (labels.size, self.num_sectors, self.num_annuli))
-        unknown = set(np.unique(labels)) - set(CELL_COLOURS)
+        unknown = set(np.unique(labels).tolist()) - set(CELL_COLOURS)
         if unknown:
             raise ValueError('polar map view: unknown cell labels %s (PolarTraversabilityMap: '
                              '%s)' % (sorted(unknown), sorted(CELL_COLOURS)))
