@@ -19,6 +19,7 @@ class LaunchLog:
     def __init__(self):
         self.started = {}    # process name -> pid
         self.died = []       # (node name, exit code or None) in order
+        self.final = []      # node names that died without respawn="true", in order
         self.finished = []   # node names that exited with code 0
         self.restarted = []  # node names respawned by roslaunch, in order
         self._tail = ''
@@ -30,10 +31,12 @@ class LaunchLog:
             words = line.split()
             if len(words) == 3 and words[0] == 'started':
                 self.started[words[1]] = int(words[2])
-            elif len(words) == 3 and words[0] == 'died':
+            elif len(words) == 4 and words[0] == 'died':
                 code = words[2]
                 self.died.append((node_name(words[1]),
                                   None if code == 'None' else int(code)))
+                if words[3] == 'final':
+                    self.final.append(node_name(words[1]))
             elif len(words) == 2 and words[0] == 'finished':
                 self.finished.append(node_name(words[1]))
             elif len(words) == 2 and words[0] == 'restarted':

@@ -7,8 +7,12 @@ output in DIR/roslaunch.log). Deaths come from a roslaunch.pmon.ProcessListener 
 ProcessMonitor.get_process(), both public API of ros_comm 1.15 and 1.17, instead of roslaunch's
 console text. EVENTS gets one line per event (launch_log.LaunchLog reads them):
 
-    started <process> <pid>   died <process> <exit code|None>   finished <process>
-    restarted <process>       (a respawn="true" process started again)
+    started <process> <pid>   died <process> <exit code|None> respawn|final
+    finished <process>        restarted <process> (a respawn="true" process started again)
+
+`final`: the process has no respawn="true", so run_mission ends the mission at once instead of
+waiting for it to come back (respawn_wait is wall time: on a fast machine the sim would run
+into another end, e.g. stuck, first).
 """
 import sys
 import time
@@ -20,13 +24,14 @@ class EventWriter:
     """Turns the process monitor's callbacks and its processes' pids into event lines.
 
     write(line) takes each line; pid_of(name) is the pid of a registered process (None
-    unknown). The monitor calls process_died every poll while a respawn="true" process waits
+    unknown); respawns(name): whether roslaunch will start it again. The monitor calls process_died every poll while a respawn="true" process waits
     for its respawn_delay: each death is reported once (by process and pid).
     """
 
-    def __init__(self, write, pid_of):
+    def __init__(self, write, pid_of, respawns=lambda name: False):
         self.write = write
         self.pid_of = pid_of
+        self.respawns = respawns
         self.pids = {}        # process name -> pid last reported started
         self._dead = set()    # (process name, pid) already reported dead
 
@@ -39,7 +44,8 @@ class EventWriter:
         if exit_code == 0:
             self.write('finished %s' % process_name)
         else:
-            self.write('died %s %s' % (process_name, exit_code))
+            self.write('died %s %s %s' % (process_name, exit_code,
+                                          'respawn' if self.respawns(process_name) else 'final'))
 
     def poll(self, names):
         """names: the processes registered now; reports the new ones and the restarted."""
@@ -63,15 +69,20 @@ def main(argv):
     with open(events_path, 'w', buffering=1) as events:
         parent = None
 
+        def process(name):
+            return parent.pm.get_process(name) if parent is not None and parent.pm else None
+
         def pid_of(name):
-            p = parent.pm.get_process(name) if parent is not None and parent.pm else None
-            return getattr(p, 'pid', None)
+            return getattr(process(name), 'pid', None)
+
+        def respawns(name):  # the monitor calls its listeners before it unregisters the dead
+            return bool(getattr(process(name), 'respawn', False))
 
         class Listener(roslaunch.pmon.ProcessListener):
             def process_died(self, process_name, exit_code):
                 writer.process_died(process_name, exit_code)
 
-        writer = EventWriter(lambda line: events.write(line + '\n'), pid_of)
+        writer = EventWriter(lambda line: events.write(line + '\n'), pid_of, respawns)
         run_id = roslaunch.rlutil.get_or_generate_uuid(None, False)
         roslaunch.configure_logging(run_id)
         parent = roslaunch.parent.ROSLaunchParent(run_id, [(launch_file, launch_args)],

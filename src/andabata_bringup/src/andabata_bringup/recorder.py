@@ -190,12 +190,14 @@ class MissionRecorder:
         self._died_seen = len(launch.died)
         for name in launch.restarted[len(self.log.respawns):]:
             self.log.respawns.append((self.now(), name))
-        # A death ends the mission unless roslaunch respawns the node within respawn_wait.
+        # A death ends the mission unless roslaunch respawns the node within respawn_wait (at
+        # once for a node without respawn="true").
         dying = []
         for died, name, code, restarts in self._dying:
             if launch.restarted.count(name) > restarts:
                 continue
-            if wall - died > startup['respawn_wait'] or launch_code is not None:
+            if (wall - died > startup['respawn_wait'] or launch_code is not None
+                    or name in launch.final):
                 self.monitor.on_node_died(name, code)
             else:
                 dying.append((died, name, code, restarts))

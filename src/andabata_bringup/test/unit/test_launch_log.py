@@ -4,10 +4,10 @@ from andabata_bringup.launch_supervisor import EventWriter
 EVENTS = """started robot_state_publisher-1 101
 started sim-2 102
 started traversability_classifier-3 103
-died traversability_classifier-3 1
+died traversability_classifier-3 1 respawn
 started mission_client-4 104
 finished mission_client-4
-died sim-2 None
+died sim-2 None final
 restarted traversability_classifier-3
 started traversability_classifier-3 105
 """
@@ -20,6 +20,7 @@ def test_started_died_and_finished():
     assert log.died == [('traversability_classifier', 1), ('sim', None)]
     assert log.finished == ['mission_client']
     assert log.restarted == ['traversability_classifier']
+    assert log.final == ['sim']   # no respawn="true": the mission ends at once
 
 
 def test_lines_split_across_reads():
@@ -37,7 +38,7 @@ def test_follower_reads_only_new_text(tmp_path):
     path.write_text('started a-1 7\n')
     assert follower.poll().pids() == [7]
     with open(path, 'a') as f:
-        f.write('died a-1 -9\n')
+        f.write('died a-1 -9 final\n')
     assert follower.poll().died == [('a', -9)]
     assert follower.poll().died == [('a', -9)]
 
@@ -51,7 +52,7 @@ def test_the_supervisors_events_read_back_as_what_happened():
     """EventWriter fed as roslaunch's process monitor calls it: a respawn="true" process is
     reported dead at every poll until it restarts, a required one once."""
     lines, pids = [], {}
-    writer = EventWriter(lines.append, pids.get)
+    writer = EventWriter(lines.append, pids.get, respawns=lambda name: name == 'classifier-2')
     pids.update({'sim-1': 10, 'classifier-2': 11, 'client-3': 12})
     writer.poll(['sim-1', 'classifier-2', 'client-3'])
     writer.poll(['sim-1', 'classifier-2', 'client-3'])        # nothing new
@@ -68,3 +69,4 @@ def test_the_supervisors_events_read_back_as_what_happened():
     assert log.pids() == [10, 12, 13]
     assert log.died == [('classifier', -9), ('classifier', 1), ('sim', None)]
     assert log.restarted == ['classifier'] and log.finished == ['client']
+    assert log.final == ['sim']

@@ -107,7 +107,7 @@ def test_a_respawned_node_is_logged_and_the_mission_goes_on():
     r, monitor, wall = recorder()
     r.on_clock(12.5)
     launch = LaunchLog()
-    launch.feed('died steering_node-7 -9\n')
+    launch.feed('died steering_node-7 -9 respawn\n')
     r.watch(launch, since=wall.t, startup=STARTUP)
     wall.t += 3.0
     launch.feed('restarted steering_node-7\n')
@@ -121,7 +121,7 @@ def test_a_respawned_node_is_logged_and_the_mission_goes_on():
 def test_a_dead_node_ends_the_mission_when_roslaunch_exits():
     r, monitor, wall = recorder()
     launch = LaunchLog()
-    launch.feed('died bullet_sim-2 1\n')
+    launch.feed('died bullet_sim-2 1 respawn\n')
     r.watch(launch, since=wall.t, startup=STARTUP, launch_code=1)
     assert monitor.outcome == (False, 'node died: bullet_sim (exit code 1)')
 
@@ -129,12 +129,18 @@ def test_a_dead_node_ends_the_mission_when_roslaunch_exits():
 def test_the_watch_ends_runs_that_go_wrong():
     r, monitor, wall = recorder()
     launch = LaunchLog()
-    launch.feed('died bullet_sim-2 1\n')
+    launch.feed('died bullet_sim-2 1 respawn\n')
     r.watch(launch, since=wall.t, startup=STARTUP)
     assert monitor.outcome is None   # it may still be respawned
     wall.t += 16.0
     r.watch(launch, since=wall.t, startup=STARTUP)
     assert monitor.outcome[0] is False and 'bullet_sim' in monitor.outcome[1]
+
+    r, monitor, wall = recorder()   # no respawn="true": no wait, whatever the sim does next
+    launch = LaunchLog()
+    launch.feed('died waypoint_navigator-11 -9 final\n')
+    r.watch(launch, since=wall.t, startup=STARTUP)
+    assert monitor.outcome == (False, 'node died: waypoint_navigator (exit code -9)')
 
     r, monitor, wall = recorder()
     wall.t += 61.0
