@@ -45,8 +45,8 @@ reactive_navigator:
   close_turn: 0.35              # [rad] with an obstacle point within the footprint's turning circle
                                 #     (circumradius + padding) only lines this close to the heading
   swept_arc:                    # the arc steering drives until the next map (README, "Swept arc")
-    enabled: true               # [-] false: the straight corridor alone (README, "With the swept
-                                #     arc and the near field": on since the near field's fix)
+    enabled: false              # [-] false: the straight corridor alone (README, "With the swept
+                                #     arc and the near field": off, tall grass failed once with it)
     horizon: 1.5                # [s] sim time the arc is followed (longest gap between two maps:
                                 #     t_s - 2 t_d = 1.4 s)
     step: 0.1                   # [s] the footprint (+ footprint_padding) is checked every step
