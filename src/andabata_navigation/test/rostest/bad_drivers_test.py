@@ -65,8 +65,13 @@ class BadDrivers(unittest.TestCase):
         self.assertTrue(wait_for(lambda: self.cmds), 'no cmd_vel at all')
         return self.cmds[-1]
 
-    def assertDriving(self):
-        self.assertGreater(self.last_cmd_after(2.0).linear.x, 0.0)
+    def assertDriving(self, within=30.0):
+        """Driving within `within` s of sim time: at the start the odometry, its TF and the
+        near field's first scans come up in an order the test does not set."""
+        waited = 0.0
+        while self.last_cmd_after(1.0).linear.x <= 0.0:
+            waited += 1.0
+            self.assertLess(waited, within, 'not driving after %g s (sim)' % within)
 
     def assertStopped(self):
         c = self.last_cmd_after(2.0)
