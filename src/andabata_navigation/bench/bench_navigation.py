@@ -23,10 +23,9 @@ import yaml
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 
-from sensor_msgs.msg import PointCloud2  # noqa: E402
+from std_msgs.msg import Header  # noqa: E402
 
-from andabata_navigation.cloud import (classified_points, make_classified_fields,  # noqa: E402
-                                       pack_classified)
+from andabata_msgs.cloud_arrays import classified_cloud, classified_points  # noqa: E402
 from andabata_navigation.direction import DirectionChooser  # noqa: E402
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE,  # noqa: E402
                                         CELL_NONTRAVERSABLE, CELL_TRAVERSABLE,
@@ -186,8 +185,7 @@ def main():
     if not np.array_equal(np.array(base_cells), grid.labels):
         sys.exit('bench: baseline and vectorised maps differ')
     goal, heading, prev = 1.0, 0.8, 0.9
-    cloud = PointCloud2(height=1, width=len(pts), fields=make_classified_fields(),
-                        point_step=16, row_step=16 * len(pts), data=pack_classified(pts, labels))
+    cloud = classified_cloud(pts, labels, Header())
     args_dir = (goal, heading, prev, c['k1'], c['k2'], c['k3'], c['k4'])
     result = {
         'navigation.map_ms': median_ms(lambda: builder.build(pts, labels, center), args.repeats),

@@ -24,15 +24,16 @@ import numpy as np
 import rospy
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import Header
 from visualization_msgs.msg import Marker
 
+from andabata_msgs.cloud_arrays import classified_cloud
 from andabata_msgs.msg import FollowWaypointsActionResult, PointLabel
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 sys.path.insert(0, HERE)
 from odometry_drift import drift  # noqa: E402
 
-from andabata_navigation.cloud import make_classified_fields, pack_classified  # noqa: E402
 
 MARGIN = 0.15   # [m] added around every footprint (the points of a real scan hit its sides)
 
@@ -117,11 +118,7 @@ class DriftMission:
         labels, keep = oracle_labels(self.objects, world[:, 0], world[:, 1])
         pts = np.column_stack([world[keep] - np.array(t[1:]) + np.array(o[1:]),
                                np.zeros(int(keep.sum()))])
-        msg = PointCloud2(height=1, width=len(pts), fields=make_classified_fields(),
-                          point_step=16, row_step=16 * len(pts),
-                          data=pack_classified(pts, labels[keep]), is_dense=True)
-        msg.header.stamp, msg.header.frame_id = rospy.Time.now(), 'odom'
-        return msg
+        return classified_cloud(pts, labels[keep], Header(stamp=rospy.Time.now(), frame_id='odom'))
 
     def run(self):
         while not rospy.is_shutdown() and not self.result:

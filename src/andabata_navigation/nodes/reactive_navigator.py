@@ -22,7 +22,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 
 from andabata_msgs.msg import MotionDirection, NavigationGoal, PolarTraversabilityMap
 from andabata_navigation.cfg import NavigatorConfig
-from andabata_navigation.cloud import CloudError, classified_points
+from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
 from andabata_navigation.direction import DirectionChooser
 from andabata_navigation.footprint import (FootprintError, circumradius, footprint_param,
                                            half_width)
@@ -186,7 +186,7 @@ class ReactiveNavigator:
             return
         try:
             points, labels = classified_points(msg)
-        except CloudError as err:
+        except CloudLayoutError as err:
             rospy.logerr_throttle(5.0, 'points/classified dropped: %s' % err)
             return
         with self.lock:

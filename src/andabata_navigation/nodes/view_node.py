@@ -17,7 +17,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Image, PointCloud2
 
 from andabata_msgs.msg import MotionDirection, PolarTraversabilityMap
-from andabata_navigation.cloud import CloudError, classified_points
+from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
 from andabata_navigation.footprint import FootprintError, footprint_param
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.views import PolarMapView, ScanTopView
@@ -138,7 +138,7 @@ class ViewNode:
             return
         try:
             points, labels = classified_points(msg)
-        except CloudError as err:
+        except CloudLayoutError as err:
             self.error('points/classified not drawn: %s' % err)
             return
         p, q = odom.pose.pose.position, odom.pose.pose.orientation

@@ -14,7 +14,7 @@ import rospy
 import tf2_ros
 from sensor_msgs.msg import PointCloud2
 
-from andabata_perception.cloud_arrays import CloudLayoutError, cloud_to_array
+from andabata_msgs.cloud_arrays import CloudLayoutError, cloud_to_array
 
 
 class TrainingRecorder(object):

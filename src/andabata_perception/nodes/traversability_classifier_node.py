@@ -14,7 +14,7 @@ import rospy
 from diagnostic_msgs.msg import DiagnosticStatus
 from sensor_msgs.msg import PointCloud2
 
-from andabata_perception.cloud_arrays import CloudLayoutError, array_to_cloud, cloud_to_array
+from andabata_msgs.cloud_arrays import CloudLayoutError, array_to_cloud, cloud_to_array
 from andabata_perception.point_classification import (NoReturnMerger, classify_points, no_return_points,
                                                       required_fields)
 from andabata_perception.traversability_forest import ModelError, TraversabilityForest

@@ -12,7 +12,7 @@ import rospy
 import yaml
 from sensor_msgs.msg import PointCloud2
 
-from andabata_perception.cloud_arrays import cloud_to_array
+from andabata_msgs.cloud_arrays import cloud_to_array
 
 
 def where(points, objects, margin):

@@ -1,4 +1,4 @@
-"""What run_mission records during a mission, from plain values (no ROS inside).
+"""What run_mission records during a mission, from plain values (no rospy inside).
 
 run_mission's node subscribes to the run's topics, turns each message into numbers and calls
 MissionRecorder, which fills the MissionLog and feeds the MissionMonitor (outcome rules).
@@ -12,6 +12,7 @@ import time
 import numpy as np
 
 from andabata_bringup import mission_spec
+from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
 
 # actionlib_msgs/GoalStatus values (the message constants, spelled out so that this module
 # needs no ROS; test_recorder checks them against the message).
@@ -26,21 +27,13 @@ def cloud_header(buff):
     return secs + nsecs * 1e-9, height * width
 
 
-# sensor_msgs/PointField datatypes -> numpy
-_KINDS = {1: 'i1', 2: 'u1', 3: '<i2', 4: '<u2', 5: '<i4', 6: '<u4', 7: '<f4', 8: '<f8'}
-
-
 def cloud_points(msg):
-    """(N, 4) float32 x y z label of a PointCloud2 with those fields, else None."""
-    fields = {f.name: f for f in msg.fields}
-    names = ['x', 'y', 'z', 'label']
-    if not set(names) <= set(fields) or any(fields[n].datatype not in _KINDS for n in names):
+    """(N, 4) float32 x y z label of a classified PointCloud2, else None."""
+    try:
+        points, labels = classified_points(msg)
+    except CloudLayoutError:
         return None
-    dtype = np.dtype({'names': names, 'formats': [_KINDS[fields[n].datatype] for n in names],
-                      'offsets': [fields[n].offset for n in names], 'itemsize': msg.point_step})
-    n = msg.width * msg.height
-    data = np.frombuffer(msg.data, dtype=dtype, count=n)
-    return np.column_stack([data[k].astype(np.float32) for k in names])
+    return np.column_stack([points, labels]).astype(np.float32)
 
 
 def euler_from_quaternion(x, y, z, w):

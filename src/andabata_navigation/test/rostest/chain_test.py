@@ -12,15 +12,16 @@ import rostest
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import PointCloud2
+from std_msgs.msg import Header
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 from sim_harness import SimRobot, wait_for, wait_sim  # noqa: E402
 
+from andabata_msgs.cloud_arrays import classified_cloud  # noqa: E402
 from andabata_msgs.msg import (MotionDirection, NavigationGoal, PointLabel,  # noqa: E402
                                PolarTraversabilityMap)
-from andabata_navigation.cloud import make_classified_fields, pack_classified  # noqa: E402
 
 GOAL = math.radians(28.0)     # inside sector 2 = [22.5, 33.75) deg
 
@@ -44,12 +45,8 @@ def classified_scan():
     return pts, lab
 
 
-def cloud_msg(stamp, pts, lab, fields=None):
-    msg = PointCloud2(height=1, width=len(pts), fields=fields or make_classified_fields(),
-                      is_bigendian=False, point_step=16, row_step=16 * len(pts),
-                      data=pack_classified(pts, lab), is_dense=False)
-    msg.header.stamp, msg.header.frame_id = stamp, 'odom'
-    return msg
+def cloud_msg(stamp, pts, lab):
+    return classified_cloud(pts, lab, Header(stamp=stamp, frame_id='odom'))
 
 
 class NodeChain(unittest.TestCase):
@@ -119,8 +116,8 @@ class NodeChain(unittest.TestCase):
 
         pts, lab = classified_scan()
         pts += shift
-        bad = cloud_msg(rospy.Time.from_sec(self.robot.now()), pts, lab,
-                        fields=make_classified_fields()[:3])
+        bad = cloud_msg(rospy.Time.from_sec(self.robot.now()), pts, lab)
+        bad.fields = bad.fields[:3]
         self.cloud.publish(bad)              # no label field: dropped with an error
         wait_sim(self.robot, 1.0)
         self.assertEqual(self.maps, [], 'a cloud without label field made a map')

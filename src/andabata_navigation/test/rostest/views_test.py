@@ -14,8 +14,8 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Image, PointCloud2
 
+from andabata_msgs.cloud_arrays import classified_cloud
 from andabata_msgs.msg import MotionDirection, PointLabel, PolarTraversabilityMap
-from andabata_navigation.cloud import make_classified_fields, pack_classified
 from andabata_navigation.polar_map import paper_radii
 from andabata_navigation.views import CELL_COLOURS, POINT_COLOURS
 
@@ -67,7 +67,7 @@ class Views(unittest.TestCase):
         wait_for(lambda: self.status is not None, what='view_node on /diagnostics')
         return dict((kv.key, kv.value) for kv in self.status.values)[key]
 
-    def publish_inputs(self, labels_count=None, cloud_fields=None):
+    def publish_inputs(self, labels_count=None, with_labels=True):
         Views.seq += 1
         now = rospy.Time.now()
         radii = paper_radii(1.0682, 10, 10.0)
@@ -86,13 +86,10 @@ class Views(unittest.TestCase):
         odom.header.stamp, odom.header.frame_id = now, 'odom'
         odom.pose.pose.position.x, odom.pose.pose.orientation.w = 5.0, 1.0
         self.odom_pub.publish(odom)
-        cloud = PointCloud2(height=1, width=2, fields=cloud_fields or make_classified_fields(),
-                            point_step=16,
-                            row_step=32, is_dense=True, is_bigendian=False,
-                            data=pack_classified([[8.0, 0.0, 0.0], [5.0, 4.0, 0.0]],
-                                                 [PointLabel.NONTRAVERSABLE,
-                                                  PointLabel.TRAVERSABLE]))
-        cloud.header = odom.header
+        cloud = classified_cloud([[8.0, 0.0, 0.0], [5.0, 4.0, 0.0]],
+                                 [PointLabel.NONTRAVERSABLE, PointLabel.TRAVERSABLE], odom.header)
+        if not with_labels:
+            cloud.fields = cloud.fields[:3]
         self.cloud_pub.publish(cloud)
 
     def receive(self, topic, seconds=20.0):
@@ -159,10 +156,9 @@ class Views(unittest.TestCase):
         wait_for(lambda: subscribed('points/classified'), what='view_node to subscribe')
         time.sleep(0.5)
         del got[:]
-        xyz_only = make_classified_fields()[:3]
         deadline = time.monotonic() + 20.0
         while time.monotonic() < deadline and "no field 'label'" not in self.status.message:
-            self.publish_inputs(cloud_fields=xyz_only)
+            self.publish_inputs(with_labels=False)
             time.sleep(0.2)
         sub.unregister()
         self.assertEqual(self.status.level, DiagnosticStatus.WARN)

@@ -1,11 +1,8 @@
 """Labels the points of a feature cloud with the forest; indefinite points stay indefinite."""
 import numpy as np
 
+from andabata_msgs.cloud_arrays import CLASSIFIED, check_fields
 from andabata_msgs.msg import PointLabel
-
-from andabata_perception.cloud_arrays import CloudLayoutError
-
-OUTPUT_DTYPE = np.dtype([('x', np.float32), ('y', np.float32), ('z', np.float32), ('label', np.uint32)])
 
 
 def required_fields(forest):
@@ -18,14 +15,9 @@ def classify_points(points, forest):
     Points with valid == 0 (fewer than five neighbours) get INDEFINITE; the others the forest's
     TRAVERSABLE / NONTRAVERSABLE. Raises CloudLayoutError if a needed field is missing or has
     the wrong type."""
-    names = points.dtype.names or ()
-    missing = [n for n in required_fields(forest) if n not in names]
-    if missing:
-        raise CloudLayoutError('missing fields %s (cloud has %s)' % (missing, list(names)))
-    for n in ['x', 'y', 'z'] + forest.feature_names:
-        if points.dtype[n] != np.float32:
-            raise CloudLayoutError('field %r is %s, expected float32' % (n, points.dtype[n]))
-    out = np.zeros(points.shape[0], dtype=OUTPUT_DTYPE)
+    check_fields(points, required_fields(forest),
+                 dict.fromkeys(['x', 'y', 'z'] + forest.feature_names, np.float32))
+    out = np.zeros(points.shape[0], dtype=CLASSIFIED)
     for axis in 'xyz':
         out[axis] = points[axis]
     valid = points['valid'] != 0
@@ -43,14 +35,8 @@ def no_return_points(points):
     """Structured array (x, y, z, label = NO_RETURN) of a points/no_return cloud's points.
 
     Raises CloudLayoutError if x, y, z are missing or not float32."""
-    names = points.dtype.names or ()
-    missing = [n for n in 'xyz' if n not in names]
-    if missing:
-        raise CloudLayoutError('missing fields %s (cloud has %s)' % (missing, list(names)))
-    for n in 'xyz':
-        if points.dtype[n] != np.float32:
-            raise CloudLayoutError('field %r is %s, expected float32' % (n, points.dtype[n]))
-    out = np.zeros(points.shape[0], dtype=OUTPUT_DTYPE)
+    check_fields(points, types=dict.fromkeys('xyz', np.float32))
+    out = np.zeros(points.shape[0], dtype=CLASSIFIED)
     for axis in 'xyz':
         out[axis] = points[axis]
     out['label'] = PointLabel.NO_RETURN

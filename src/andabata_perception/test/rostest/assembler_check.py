@@ -21,7 +21,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import Image, PointCloud2
 
-from andabata_perception.cloud_arrays import cloud_to_array
+from andabata_msgs.cloud_arrays import cloud_to_array
 
 
 class AssemblerCheck(unittest.TestCase):

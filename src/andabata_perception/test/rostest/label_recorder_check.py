@@ -14,7 +14,7 @@ from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 
-from andabata_perception.cloud_arrays import array_to_cloud
+from andabata_msgs.cloud_arrays import array_to_cloud
 
 T, N = PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE
 XYZL = np.dtype([('x', np.float32), ('y', np.float32), ('z', np.float32), ('label', np.uint32)])

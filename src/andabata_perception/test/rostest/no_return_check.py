@@ -15,7 +15,7 @@ import rostest
 from andabata_msgs.msg import PointLabel
 from sensor_msgs.msg import Image, PointCloud2
 
-from andabata_perception.cloud_arrays import cloud_to_array
+from andabata_msgs.cloud_arrays import cloud_to_array
 
 
 class NoReturnCheck(unittest.TestCase):

@@ -3,12 +3,12 @@ import numpy as np
 import pytest
 
 from andabata_msgs.msg import PointLabel
-from andabata_perception.cloud_arrays import CloudLayoutError
-from andabata_perception.point_classification import OUTPUT_DTYPE, NoReturnMerger, no_return_points
+from andabata_msgs.cloud_arrays import CLASSIFIED, CloudLayoutError
+from andabata_perception.point_classification import NoReturnMerger, no_return_points
 
 
 def classified(n, label=PointLabel.TRAVERSABLE, x0=0.0):
-    a = np.zeros(n, dtype=OUTPUT_DTYPE)
+    a = np.zeros(n, dtype=CLASSIFIED)
     a['x'] = x0 + np.arange(n)
     a['label'] = label
     return a
@@ -22,7 +22,7 @@ def no_return(n, x0=100.0):
 
 def test_no_return_points_get_the_label_and_need_float_xyz():
     pts = no_return(3)
-    assert pts.dtype == OUTPUT_DTYPE
+    assert pts.dtype == CLASSIFIED
     assert (pts['label'] == PointLabel.NO_RETURN).all()
     with pytest.raises(CloudLayoutError, match='z'):
         no_return_points(np.zeros(2, dtype=[('x', np.float32), ('y', np.float32)]))

@@ -1,11 +1,10 @@
-"""Cloud conversion and point classification of the classifier node's core."""
+"""Point classification of the classifier node's core (the cloud converter: andabata_msgs)."""
 import numpy as np
 import pytest
 from std_msgs.msg import Header
-from sensor_msgs.msg import PointCloud2, PointField
 
 from andabata_msgs.msg import PointLabel
-from andabata_perception.cloud_arrays import CloudLayoutError, array_to_cloud, cloud_to_array
+from andabata_msgs.cloud_arrays import CloudLayoutError, array_to_cloud
 from andabata_perception.point_classification import classify_points
 from andabata_perception.traversability_forest import TraversabilityForest
 
@@ -30,39 +29,6 @@ def feature_cloud_array(n=500, seed=3):
 def forest():
     x, y = synthetic()
     return TraversabilityForest.fit(x, y, NAMES, PARAMS)
-
-
-def test_cloud_round_trip():
-    a, _ = feature_cloud_array()
-    cloud = array_to_cloud(a, Header(frame_id='odom'))
-    assert cloud.width == a.shape[0] and cloud.point_step == a.dtype.itemsize
-    back = cloud_to_array(cloud, required=['x', 'valid'])
-    for name in a.dtype.names:
-        assert (back[name] == a[name]).all()
-
-
-def test_cloud_with_padding_and_missing_fields():
-    # A cloud as the C++ node writes it: valid after label, point_step padded to 4 bytes.
-    cloud = PointCloud2(height=1, width=2, point_step=20, row_step=40, is_bigendian=False)
-    cloud.fields = [PointField('x', 0, PointField.FLOAT32, 1), PointField('y', 4, PointField.FLOAT32, 1),
-                    PointField('z', 8, PointField.FLOAT32, 1), PointField('label', 12, PointField.UINT32, 1),
-                    PointField('valid', 16, PointField.UINT8, 1)]
-    raw = np.zeros(2, dtype={'names': ['x', 'y', 'z', 'label', 'valid'],
-                             'formats': [np.float32] * 3 + [np.uint32, np.uint8],
-                             'offsets': [0, 4, 8, 12, 16], 'itemsize': 20})
-    raw['x'] = [1.5, -2.0]
-    raw['valid'] = [1, 0]
-    cloud.data = raw.tobytes()
-    a = cloud_to_array(cloud, required=['x', 'valid'])
-    assert list(a['x']) == [1.5, -2.0] and list(a['valid']) == [1, 0]
-    with pytest.raises(CloudLayoutError, match='normal_verticality'):
-        cloud_to_array(cloud, required=['normal_verticality'])
-    cloud.data = cloud.data[:30]
-    with pytest.raises(CloudLayoutError, match='shorter'):
-        cloud_to_array(cloud)
-    cloud.fields.append(PointField('x', 0, PointField.FLOAT32, 1))
-    with pytest.raises(CloudLayoutError, match='duplicate'):
-        cloud_to_array(cloud)
 
 
 def test_valid_points_classified_indefinite_kept(forest):
