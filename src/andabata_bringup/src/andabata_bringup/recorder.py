@@ -4,7 +4,6 @@ run_mission's node subscribes to the run's topics, turns each message into numbe
 MissionRecorder, which fills the MissionLog and feeds the MissionMonitor (outcome rules).
 Everything here runs under one lock held by the caller's callbacks (`recorder.lock`).
 """
-import math
 import struct
 import threading
 import time
@@ -13,6 +12,7 @@ import numpy as np
 
 from andabata_bringup import mission_spec
 from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
+from andabata_navigation.odometry import euler_from_quaternion
 
 # actionlib_msgs/GoalStatus values (the message constants, spelled out so that this module
 # needs no ROS; test_recorder checks them against the message).
@@ -34,14 +34,6 @@ def cloud_points(msg):
     except CloudLayoutError:
         return None
     return np.column_stack([points, labels]).astype(np.float32)
-
-
-def euler_from_quaternion(x, y, z, w):
-    """(roll, pitch, yaw) [rad] of a unit quaternion."""
-    roll = math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2 * (w * y - z * x))))
-    yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    return roll, pitch, yaw
 
 
 class MissionRecorder:

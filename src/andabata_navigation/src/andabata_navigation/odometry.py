@@ -14,6 +14,8 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
+from scipy.spatial.transform import Rotation
+
 
 def body_twist(v_left, v_right, y_icr):
     """v = (v_l + v_r) / 2, omega = (v_r - v_l) / (2 y_icr)  (eqs. 1-2)."""
@@ -53,21 +55,17 @@ def check_unit_quaternion(x, y, z, w):
         raise ValueError('orientation is not a unit quaternion (|q|^2 = %r)' % norm2)
 
 
+# The stack's one pair of quaternion <-> Euler conversions, on SciPy's Rotation: REP 103's
+# roll, pitch, yaw are intrinsic z-y'-x'' angles ('ZYX', yaw first).
 def euler_from_quaternion(x, y, z, w):
-    """(roll, pitch, yaw) [rad] of a unit quaternion, ZYX convention (REP 103)."""
-    roll = math.atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y))
-    pitch = math.asin(max(-1.0, min(1.0, 2.0 * (w * y - z * x))))
-    yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-    return roll, pitch, yaw
+    """(roll, pitch, yaw) [rad] of a quaternion (normalised first; the zero one is an error)."""
+    yaw, pitch, roll = Rotation.from_quat((x, y, z, w)).as_euler('ZYX')
+    return float(roll), float(pitch), float(yaw)
 
 
 def quaternion_from_euler(roll, pitch, yaw):
     """Unit quaternion (x, y, z, w) of ZYX Euler angles [rad]."""
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
+    return tuple(float(c) for c in Rotation.from_euler('ZYX', (yaw, pitch, roll)).as_quat())
 
 
 def _wrap(a):

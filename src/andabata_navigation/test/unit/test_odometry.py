@@ -33,6 +33,24 @@ def test_quaternion_round_trip():
         assert euler_from_quaternion(*q) == pytest.approx(rpy)
 
 
+def test_euler_angles_are_rep_103_roll_pitch_yaw():
+    # R = Rz(yaw) Ry(pitch) Rx(roll), and the quaternion's own rotation of the x axis
+    roll, pitch, yaw = 0.2, -0.3, 2.0
+    x, y, z, w = quaternion_from_euler(roll, pitch, yaw)
+    forward = (1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y))
+    assert forward == pytest.approx((math.cos(yaw) * math.cos(pitch),
+                                     math.sin(yaw) * math.cos(pitch), -math.sin(pitch)))
+    assert quaternion_from_euler(0.0, 0.0, 0.5) == pytest.approx(
+        (0.0, 0.0, math.sin(0.25), math.cos(0.25)))
+    assert quaternion_from_euler(0.5, 0.0, 0.0) == pytest.approx(
+        (math.sin(0.25), 0.0, 0.0, math.cos(0.25)))
+    # a quaternion off unit length (within check_unit_quaternion's tolerance) reads the same
+    assert euler_from_quaternion(1.004 * x, 1.004 * y, 1.004 * z, 1.004 * w) == pytest.approx(
+        (roll, pitch, yaw))
+    with pytest.raises(ValueError):
+        euler_from_quaternion(0.0, 0.0, 0.0, 0.0)
+
+
 def test_straight_line_north_east_and_up_a_slope(robot):
     dr = DeadReckoning(robot['y_icr'])
     dr.set_treads(0.3, 0.3)
