@@ -4,7 +4,6 @@ import math
 import signal
 import threading
 import time
-import warnings
 
 import diagnostic_updater
 import rospy
@@ -21,10 +20,11 @@ from visualization_msgs.msg import Marker
 from andabata_bullet_sim import config, messages
 from andabata_bullet_sim.clock_gate import ClockGate
 from andabata_bullet_sim.sim_process import SimulatorProcess
-from andabata_bullet_sim.tcp_nodelay import NoDelayListener
+from andabata_bullet_sim.tcp_nodelay import advertise
+from andabata_bullet_sim.wall_time import Pacer, RateMeter, wait_for_topics
 from andabata_bullet_sim.world import WorldError, load_world
 
-# topic, type, queue size when rospy's queues are asked for (~publish_queue < 0)
+# topic, type, queue size when rospy's queues are asked for (~publish_queue < 0, tcp_nodelay.py)
 TOPICS = [('/clock', Clock, 10), ('scan', LaserScan, 50), ('joint_states', JointState, 50),
           ('imu/data', Imu, 50), ('imu/mag', MagneticField, 50), ('gps/fix', NavSatFix, 10),
           ('ground_truth/odom', Odometry, 50), ('ground_truth/collisions', Marker, 50),
@@ -38,13 +38,14 @@ class BulletSimNode:
         robot_cfg = rospy.get_param('~robot_config', '') or config.DEFAULT_ROBOT_CONFIG
         sim_cfg = rospy.get_param('~sim_config', '') or config.DEFAULT_SIM_CONFIG
         mission = rospy.get_param('~mission', '')
-        self.rtf = float(rospy.get_param('~real_time_factor', 1.0))
+        rtf = float(rospy.get_param('~real_time_factor', 1.0))
         self.labels = bool(rospy.get_param('~publish_labels', False))
         self.synchronous = bool(rospy.get_param('~synchronous', False))
         seed = int(rospy.get_param('~seed', 0))
         noise = bool(rospy.get_param('~noise', True))
-        if not (self.rtf >= 0 and math.isfinite(self.rtf)):
-            raise ValueError('~real_time_factor must be >= 0, got %r' % self.rtf)
+        if not (rtf >= 0 and math.isfinite(rtf)):
+            raise ValueError('~real_time_factor must be >= 0, got %r' % rtf)
+        self.pacer = Pacer(rtf)
         world = load_world(world_path)
         start = config.load_mission_start(mission) if mission else None
         sim_cfg = config.load_sim_config(sim_cfg)
@@ -68,24 +69,8 @@ class BulletSimNode:
         self.sync_wait_for = str(rospy.get_param('~sync_wait_for', '')).split()
         self.sync_startup_timeout = float(sync['startup_timeout'])
         self.last_warn = 0.0
-        # ~publish_queue 0 (default): no queues, publish() writes to the subscribers' sockets
-        # itself: no message is lost, and a subscriber that stops reading slows the simulator
-        # down. < 0: rospy's queue per connection, sized in TOPICS (N > 0: N for all): a slow
-        # subscriber loses the oldest messages instead, but every message then costs a thread
-        # hand-off per connection, ~50 us of CPU (half the simulator's time in a mission).
-        pq = int(rospy.get_param('~publish_queue', 0))
-
-        nodelay = NoDelayListener()
-        self.pubs = {}
-        for topic, msg_type, queue_size in TOPICS:
-            if topic == 'ground_truth/scan_labels' and not self.labels:
-                continue
-            with warnings.catch_warnings():  # rospy warns of queue_size None, wanted with 0
-                warnings.simplefilter('ignore', SyntaxWarning)
-                pub = rospy.Publisher(topic, msg_type, subscriber_listener=nodelay,
-                                      queue_size=queue_size if pq < 0 else (pq or None))
-            nodelay.publishers[pub.resolved_name] = pub
-            self.pubs[topic] = pub
+        topics = [t for t in TOPICS if self.labels or t[0] != 'ground_truth/scan_labels']
+        self.pubs = advertise(topics, int(rospy.get_param('~publish_queue', 0)))
         rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1, tcp_nodelay=True)
         if self.synchronous:
             rospy.Subscriber('traversability_map', PolarTraversabilityMap, self._on_map,
@@ -94,11 +79,11 @@ class BulletSimNode:
         rospy.Service('~set_pose', SetPose, self._on_set_pose)
         rospy.Service('~pause', SetBool, self._on_pause)
         rospy.loginfo('bullet_sim: world %s (%s), real_time_factor %g, synchronous %s, labels %s',
-                      world_path, world.name, self.rtf, self.synchronous, self.labels)
+                      world_path, world.name, rtf, self.synchronous, self.labels)
         self.diag = diagnostic_updater.Updater()
         self.diag.setHardwareID('andabata')
         self.diag.add('simulator', self.diagnose)
-        self.diag_last = (time.monotonic(), self.sim.time, 0)   # wall, sim time, sync timeouts
+        self.rate_meter = RateMeter(time.monotonic(), self.sim.time)
         # On wall time: a held clock must not hold the simulator's own diagnostics.
         threading.Thread(target=self._diagnostics, daemon=True).start()
 
@@ -110,19 +95,19 @@ class BulletSimNode:
     def diagnose(self, stat):
         """Real-time factor since the last update; WARN when the sync gate timed out since."""
         holds, lag = self.gate.map_holds, self.gate.lag_holds
-        wall, sim, timeouts = time.monotonic(), self.sim.time, holds.timeouts + lag.timeouts
-        wall0, sim0, timeouts0 = self.diag_last
-        self.diag_last = (wall, sim, timeouts)
-        stat.summary(DiagnosticStatus.WARN if timeouts > timeouts0 else DiagnosticStatus.OK,
-                     'sync gate timed out (stack too slow)' if timeouts > timeouts0 else
+        sim, rtf = self.sim.time, self.pacer.rtf
+        rate, timed_out = self.rate_meter.report(time.monotonic(), sim,
+                                                 holds.timeouts + lag.timeouts)
+        stat.summary(DiagnosticStatus.WARN if timed_out else DiagnosticStatus.OK,
+                     'sync gate timed out (stack too slow)' if timed_out else
                      'paused' if self.paused else 'running')
-        stat.add('rtf', '%.2f' % ((sim - sim0) / max(wall - wall0, 1e-9)))
-        stat.add('rtf wanted', '%g' % self.rtf if self.rtf > 0 else 'as fast as possible')
+        stat.add('rtf', '%.2f' % rate)
+        stat.add('rtf wanted', '%g' % rtf if rtf > 0 else 'as fast as possible')
         stat.add('sim time [s]', '%.1f' % sim)
         if self.synchronous:
             stat.add('sync: holds', holds.holds + lag.holds)
             stat.add('sync: wall time held [s]', '%.1f' % (holds.held + lag.held))
-            stat.add('sync: timeouts', timeouts)
+            stat.add('sync: timeouts', holds.timeouts + lag.timeouts)
 
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
@@ -160,12 +145,12 @@ class BulletSimNode:
         self._publish_clock()
         if self.synchronous:
             self._wait_for_stack()
-        wall0, sim0 = time.monotonic(), self.sim.time
+        self.pacer.restart(self.sim.time)
         while not rospy.is_shutdown():
             if self.paused:
                 self._publish_clock()  # the stack sees the time it stopped at
                 time.sleep(0.01)
-                wall0, sim0 = time.monotonic(), self.sim.time
+                self.pacer.restart(self.sim.time)
                 continue
             out = self.sim.step(until=self.gate.until())
             if self.sim.k % self.clock_every == 0:
@@ -175,13 +160,10 @@ class BulletSimNode:
             if self.synchronous and self.gate.hold_after_step(
                     out.get('scan'), self.sim.time, self._publish_clock, rospy.is_shutdown,
                     lambda text: rospy.logwarn('bullet_sim: %s', text)):
-                wall0, sim0 = time.monotonic(), self.sim.time
-            if self.rtf > 0:
-                ahead = wall0 + (self.sim.time - sim0) / self.rtf - time.monotonic()
-                if ahead > 0:
-                    time.sleep(ahead)
-                elif ahead < -1.0:  # cannot keep up: do not try to catch up later
-                    wall0, sim0 = time.monotonic(), self.sim.time
+                self.pacer.restart(self.sim.time)
+            delay = self.pacer.delay(self.sim.time)
+            if delay > 0:
+                time.sleep(delay)
 
     def _wait_for_stack(self):
         """Synchronous mode: the clock starts once every ~sync_wait_for topic has a publisher.
@@ -189,30 +171,19 @@ class BulletSimNode:
         Nothing holds the clock before the stack's first map, and a stack still loading (the
         classifier refits its forest on another scikit-learn: 30 s) cannot keep up with it.
         """
-        wanted = set(rospy.resolve_name(t) for t in self.sync_wait_for)
-        deadline = time.monotonic() + self.sync_startup_timeout
-        while wanted and not rospy.is_shutdown():
-            try:
-                wanted -= set(t for t, _ in rospy.get_published_topics())
-            except Exception as e:  # the master is going away: shutdown follows
-                rospy.logwarn_throttle(5.0, 'bullet_sim: cannot ask the master: %s' % e)
-            if not wanted:
-                break
-            if time.monotonic() > deadline:
-                rospy.logwarn('bullet_sim: no publisher of %s within %.0f s (wall); starting the '
-                              'clock anyway', ' '.join(sorted(wanted)), self.sync_startup_timeout)
-                break
-            time.sleep(0.2)
+        missing = wait_for_topics(
+            [rospy.resolve_name(t) for t in self.sync_wait_for],
+            lambda: [t for t, _ in rospy.get_published_topics()], self.sync_startup_timeout,
+            rospy.is_shutdown,
+            lambda e: rospy.logwarn_throttle(5.0, 'bullet_sim: cannot ask the master: %s' % e))
+        if missing and not rospy.is_shutdown():
+            rospy.logwarn('bullet_sim: no publisher of %s within %.0f s (wall); starting the '
+                          'clock anyway', ' '.join(sorted(missing)), self.sync_startup_timeout)
 
     def close(self):
         if self.synchronous:
-            h = self.gate.map_holds
-            rospy.loginfo('bullet_sim: synchronous: %d holds, %.1f s wall held in all (%.0f ms '
-                          'each), %d timeouts, at sim time %.1f s', h.holds, h.held,
-                          1000.0 * h.held / max(h.holds, 1), h.timeouts, self.sim.time)
-            h = self.gate.lag_holds
-            rospy.loginfo('bullet_sim: synchronous: %d holds for late odom or cmd_vel, %.1f s '
-                          'wall held in all, %d timeouts', h.holds, h.held, h.timeouts)
+            for line in self.gate.summary(self.sim.time):
+                rospy.loginfo('bullet_sim: %s', line)
         self.sim.close()
 
 

@@ -135,3 +135,13 @@ class ClockGate:
         stats.holds += 1
         stats.held += time.monotonic() - wall
         return ok
+
+    def summary(self, now):
+        """Two lines for the log at sim time now: the holds for maps, and those for late odom
+        or cmd_vel."""
+        h, lag = self.map_holds, self.lag_holds
+        return ('synchronous: %d holds, %.1f s wall held in all (%.0f ms each), %d timeouts, at '
+                'sim time %.1f s' % (h.holds, h.held, 1000.0 * h.held / max(h.holds, 1),
+                                     h.timeouts, now),
+                'synchronous: %d holds for late odom or cmd_vel, %.1f s wall held in all, '
+                '%d timeouts' % (lag.holds, lag.held, lag.timeouts))

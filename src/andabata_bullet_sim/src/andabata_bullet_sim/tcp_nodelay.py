@@ -7,6 +7,7 @@ until the one before is acknowledged, and delayed ACKs made a node's /clock and 
 reaches into rospy's internals; test_tcp_nodelay.py fails when they change.
 """
 import socket
+import warnings
 
 import rospy
 
@@ -36,3 +37,24 @@ class NoDelayListener(rospy.SubscribeListener):
         pub = self.publishers.get(topic_name)
         if pub is not None:  # the new connection is among its connections
             set_tcp_nodelay(pub)
+
+
+def advertise(topics, publish_queue):
+    """{topic: rospy.Publisher} of (topic, type, queue size) with Nagle's algorithm off.
+
+    publish_queue 0: no queues, publish() writes to the subscribers' sockets itself: no message
+    is lost, and a subscriber that stops reading slows the publisher down. < 0: rospy's queue
+    per connection of the topic's queue size (N > 0: N for all): a slow subscriber loses the
+    oldest messages instead, but every message then costs a thread hand-off per connection,
+    ~50 us of CPU (half the simulator's time in a mission)."""
+    nodelay = NoDelayListener()
+    pubs = {}
+    for topic, msg_type, queue_size in topics:
+        with warnings.catch_warnings():  # rospy warns of queue_size None, wanted with 0
+            warnings.simplefilter('ignore', SyntaxWarning)
+            pub = rospy.Publisher(topic, msg_type, subscriber_listener=nodelay,
+                                  queue_size=queue_size if publish_queue < 0
+                                  else (publish_queue or None))
+        nodelay.publishers[pub.resolved_name] = pub
+        pubs[topic] = pub
+    return pubs

@@ -113,3 +113,13 @@ def test_hold_after_step_holds_for_the_map_then_for_late_nodes_and_warns_of_time
     assert (g.map_holds.timeouts, g.lag_holds.timeouts) == (1, 1)
     events.clear()
     assert not step(end + 0.1) and events == []         # odom given up on: no hold
+
+
+def test_summary_counts_both_kinds_of_hold():
+    g = gate()
+    g.map_holds.holds, g.map_holds.held, g.map_holds.timeouts = 4, 2.0, 1
+    g.lag_holds.holds = 3
+    maps, lag = g.summary(12.34)
+    assert maps == ('synchronous: 4 holds, 2.0 s wall held in all (500 ms each), 1 timeouts, '
+                    'at sim time 12.3 s')
+    assert lag == 'synchronous: 3 holds for late odom or cmd_vel, 0.0 s wall held in all, 0 timeouts'

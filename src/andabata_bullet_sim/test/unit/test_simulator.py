@@ -36,9 +36,9 @@ def test_vertical_scan_hits_flat_ground_at_h_over_tan_depression(flat_sim):
     for _ in range(200):
         sim.step()
     scan = next_scan(sim)
-    dep = np.abs(sim.angles) - math.pi / 2  # beams below the horizon
+    dep = np.abs(sim.scanner.angles) - math.pi / 2  # beams below the horizon
     ret = np.isfinite(scan.ranges)
-    assert not ret[np.abs(sim.angles) < math.pi / 2].any()  # nothing above the horizon
+    assert not ret[np.abs(sim.scanner.angles) < math.pi / 2].any()  # nothing above the horizon
     expect_hit = dep > math.atan(H / 15.0) + 0.005
     assert ret[expect_hit].all()
     horiz = scan.ranges[expect_hit] * np.cos(dep[expect_hit])
@@ -51,7 +51,7 @@ def test_vertical_scan_hits_flat_ground_at_h_over_tan_depression(flat_sim):
 def test_range_noise_is_a_few_centimetres(flat_sim):
     sim = flat_sim(noise=True)
     scan = next_scan(sim)
-    dep = np.abs(sim.angles) - math.pi / 2
+    dep = np.abs(sim.scanner.angles) - math.pi / 2
     m = (dep > 0.3) & np.isfinite(scan.ranges)
     err = scan.ranges[m] - H / np.sin(dep[m])
     assert 0.005 < np.std(err) < 0.03
@@ -241,7 +241,7 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
     sim = Simulator(world.parse_world(data, 'w.yaml'), config.DEFAULT_URDF,
                     config.load_robot_config(), config.load_sim_config(), noise=False)
     seen = {'beams': 0, 'cast': 0, 'extra': 0, 'passes': 0, 'calls': 0, 'bodies': set()}
-    shortcut = sim._cast_rays
+    shortcut = sim.scanner._cast_rays
     ray_test, raw = raycaster.ray_test, raycaster.raw_ray_test
 
     def counting_ray_test(cid, origins, dirs, rmax, guess=None):
@@ -278,7 +278,7 @@ def test_shortcut_ray_casting_finds_the_hits_of_plain_casting(monkeypatch, terra
         seen['bodies'] |= set(uid0[hit0].tolist())
         return uid, t, nrm
 
-    monkeypatch.setattr(sim, '_cast_rays', checked)
+    monkeypatch.setattr(sim.scanner, '_cast_rays', checked)
     monkeypatch.setattr(raycaster, 'ray_test', counting_ray_test)
     monkeypatch.setattr(raycaster, 'raw_ray_test', counting_raw)
     for _ in range(4 * sim.rate):

@@ -75,12 +75,12 @@ def test_the_capsule_is_where_the_walker_is_and_the_lidar_sees_it():
     obj = sim.world.objects[0]
     uid = sim.scene.walkers[0][0]
     rays = {}
-    cast = sim.cast
+    cast = sim.scanner.cast
 
     def recording_cast(origins, dirs):
         rays['o'], rays['d'] = origins, dirs
         return cast(origins, dirs)
-    sim.cast = recording_cast
+    sim.scanner.cast = recording_cast
     seen = 0
     for _ in range(3 * 40):  # 3 s: the scanner sweeps (almost) a whole half turn
         out = {}
