@@ -9,7 +9,7 @@ import numpy as np
 import pybullet as pb
 from andabata_msgs.msg import ObjectClass
 
-from andabata_bullet_sim import drive, geodesy
+from andabata_bullet_sim import drive, gps
 from andabata_bullet_sim.robot import Robot
 from andabata_bullet_sim.scanner import Scanner
 from andabata_bullet_sim.scene import Scene
@@ -110,7 +110,7 @@ class Simulator:
         self.every['collisions'] = int(round(self.rate / self.cfg['ground_truth']['collision_rate']))
         d = self.world.datum
         gc = self.cfg['gps']
-        self.gps = geodesy.GpsModel(d['latitude'], d['longitude'], d['altitude'],
+        self.gps = gps.GpsModel(d['latitude'], d['longitude'], d['altitude'],
                                     gc['noise_std'] if self.noise else 0.0, gc['resolution'],
                                     gc['altitude_noise_std'] if self.noise else 0.0, self.rng)
 

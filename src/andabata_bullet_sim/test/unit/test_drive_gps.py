@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from andabata_bullet_sim import drive, geodesy
+from andabata_bullet_sim import drive, gps
+from andabata_navigation.waypoints import Geo, range_and_direction
 
 Y_ICR, V_MAX = 0.45, 0.68
 
@@ -30,18 +31,25 @@ def test_first_order_treads_reach_63_percent_after_one_time_constant():
     assert t.right == pytest.approx(-(1 - math.exp(-1)), abs=1e-9)
 
 
-def test_geodesy_round_trip():
-    lat, lon = geodesy.local_to_geographic(120.0, -75.0, 36.7, -4.5)
-    e, n = geodesy.geographic_to_local(lat, lon, 36.7, -4.5)
-    assert (e, n) == pytest.approx((120.0, -75.0), abs=1e-6)
+def local(lat, lon):
+    """East/north [m] of the datum by the navigation's geodesics."""
+    dist, direction = range_and_direction(Geo(36.7, -4.5), Geo(lat, lon))
+    return dist * math.cos(direction), dist * math.sin(direction)
+
+
+def test_gps_readings_are_where_the_navigation_puts_them():
+    ideal = gps.GpsModel(36.7, -4.5, 10.0, 0.0, 0.0, 0.0, np.random.default_rng(1))
+    lat, lon, alt, _ = ideal.measure(120.0, -75.0, 2.0)
+    assert local(lat, lon) == pytest.approx((120.0, -75.0), abs=1e-6)
+    assert alt == 12.0
 
 
 def test_gps_is_quantised_to_one_metre():
-    gps = geodesy.GpsModel(36.7, -4.5, 0.0, 0.5, 1.0, 1.0, np.random.default_rng(1))
+    model = gps.GpsModel(36.7, -4.5, 0.0, 0.5, 1.0, 1.0, np.random.default_rng(1))
     errs = []
     for _ in range(300):
-        lat, lon, _, var = gps.measure(3.3, -7.6, 0.0)
-        e, n = geodesy.geographic_to_local(lat, lon, 36.7, -4.5)
+        lat, lon, _, var = model.measure(3.3, -7.6, 0.0)
+        e, n = local(lat, lon)
         assert e == pytest.approx(round(e), abs=1e-6)
         assert n == pytest.approx(round(n), abs=1e-6)
         errs.append(math.hypot(e - 3.3, n - 7.6 * -1))
