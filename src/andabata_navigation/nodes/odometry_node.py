@@ -39,8 +39,8 @@ class OdometryNode:
                          float(rospy.get_param('robot/wheel_radius')),
                          list(rospy.get_param('~left_wheel_joints')),
                          list(rospy.get_param('~right_wheel_joints')),
-                         float(rospy.get_param('~encoder_timeout', 0.5)),
-                         float(rospy.get_param('~max_step', 0.5)),
+                         float(rospy.get_param('~encoder_timeout')),
+                         float(rospy.get_param('~max_step')),
                          float(rospy.get_param('~attitude_tau_roll_pitch')),
                          float(rospy.get_param('~attitude_tau_yaw')),
                          float(rospy.get_param('~attitude_gate')))
@@ -50,8 +50,8 @@ class OdometryNode:
         self.compass = Compass(rospy.get_param('~yaw_source'),
                                float(rospy.get_param('~magnetic_declination')),
                                float(rospy.get_param('~mag_timeout')))
-        self.odom_frame = rospy.get_param('~odom_frame', 'odom')
-        self.base_frame = rospy.get_param('~base_frame', 'base_link')
+        self.odom_frame = rospy.get_param('~odom_frame')
+        self.base_frame = rospy.get_param('~base_frame')
         self.imu_frame = rospy.get_param('~imu_frame')
         self.lock = threading.Lock()  # both callbacks integrate and publish
         self.stamps = deque()  # the stamps of the IMU updates in self.odo, in order

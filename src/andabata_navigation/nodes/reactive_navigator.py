@@ -75,7 +75,7 @@ class ReactiveNavigator:
         self.last_scan = None
         self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
         self.goal_timeout = float(gp('goal_timeout'))
-        self.frame_id = rospy.get_param('~frame_id', 'odom')
+        self.frame_id = rospy.get_param('~frame_id')
         self.corners = cell_corners(self.builder.radii, self.builder.num_sectors, steps=2)
         self.lock = threading.RLock()
         self.scan_count = 0

@@ -86,7 +86,7 @@ class SteeringNode:
             self.tf_listener = tf2_ros.TransformListener(self.tf)
             self.blocked = False
             rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1, tcp_nodelay=True)
-        rate = float(rospy.get_param('~watchdog_rate', 10.0))
+        rate = float(rospy.get_param('~watchdog_rate'))
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_watchdog, reset=True)
         self.diag.add('watchdogs', self.diagnose)
         # update() publishes every ~diagnostic_period (1 s)

@@ -28,13 +28,13 @@ def _package_path(relative):
 
 class TraversabilityClassifier(object):
     def __init__(self):
-        model = _package_path(rospy.get_param('~model', 'models/traversability_forest.pkl.gz'))
-        data = _package_path(rospy.get_param('~training_data', 'data/training_data.npz'))
+        model = _package_path(rospy.get_param('~model'))
+        data = _package_path(rospy.get_param('~training_data'))
         # A forest refit for another scikit-learn (Debian 13: ~30 s) is kept for the next start.
         cache = rospy.get_param('~refit_cache', os.path.join(rospkg.get_ros_home(), 'andabata'))
         self.forest = TraversabilityForest.load(model, data, log=rospy.logwarn, cache_dir=cache)
         # Threads for the trees' predictions (both cores of the robot's computer).
-        self.forest.forest.n_jobs = int(rospy.get_param('~n_jobs', 1))
+        self.forest.forest.n_jobs = int(rospy.get_param('~n_jobs'))
         rospy.loginfo('traversability_classifier: %s, features %s, %d trees',
                       model, self.forest.feature_names, len(self.forest.forest.estimators_))
         if not rospy.has_param('~no_return_wait'):

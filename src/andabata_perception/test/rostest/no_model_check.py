@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Starts the classifier node with a model path that does not exist: it must exit non-zero
-with a message naming the file and the command that rebuilds it."""
+with a message naming the file and the command that rebuilds it; and without parameters:
+it must exit naming the first one missing."""
 import subprocess
 import unittest
 
@@ -15,12 +16,22 @@ class NoModel(unittest.TestCase):
         missing = '/nonexistent/andabata/forest.pkl.gz'
         node = roslib.packages.find_node('andabata_perception', 'traversability_classifier_node.py')
         self.assertTrue(node, 'traversability_classifier_node.py not found (workspace not built?)')
-        proc = subprocess.run([node[0], '__name:=classifier_no_model', '_model:=' + missing],
+        proc = subprocess.run([node[0], '__name:=classifier_no_model', '_model:=' + missing,
+                               '_training_data:=data/training_data.npz'],
                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=50)
         output = proc.stdout.decode(errors='replace')
         self.assertNotEqual(proc.returncode, 0, output)
         self.assertIn(missing, output)
         self.assertIn('train_model.py fit', output)
+
+    def test_refuses_to_start_without_its_parameters(self):
+        # no code default stands in for perception.yaml's model path
+        node = roslib.packages.find_node('andabata_perception', 'traversability_classifier_node.py')
+        proc = subprocess.run([node[0], '__name:=classifier_no_params'],
+                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=50)
+        output = proc.stdout.decode(errors='replace')
+        self.assertNotEqual(proc.returncode, 0, output)
+        self.assertIn("parameter '~model' not set", output)
 
 
 if __name__ == '__main__':
