@@ -52,5 +52,5 @@
   <node if="$(arg record)" pkg="rosbag" type="record" name="rosbag_record"
         args="-O $(arg out)/mission.bag --lz4 scan joint_states imu/data imu/mag gps/fix
               ground_truth/odom ground_truth/collisions ground_truth/scan_labels
-              points/classified traversability_map motion_direction"/>
+              points/classified traversability_map motion_direction faults/origin"/>
 </launch>

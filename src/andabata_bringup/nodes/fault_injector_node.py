@@ -4,19 +4,41 @@ offsets messages, and kills nodes, on a schedule in sim time (andabata_bringup.f
 
 Each topic T of ~topics is read from `faults/in/T` and republished on `T` (mission.launch
 remaps the simulator's sensor topics there when its `faults` argument names a schedule file).
-~schedule_file: the YAML list of faults. Messages pass unchanged outside the faults' windows.
+~schedule_file: the YAML schedule. Messages pass unchanged outside the faults' windows.
+The sim time the schedule counts from (the first clock, or the first motion on its start_on
+topic) is published, latched, on `faults/origin` (std_msgs/Time) for the tests and the bag.
 """
 import heapq
 import itertools
 import sys
 import threading
+import time
 
 import rosnode
 import rospy
 import yaml
+from geometry_msgs.msg import Twist
 from roslib.message import get_message_class
+from std_msgs.msg import Time
 
-from andabata_bringup.faults import FaultSchedule, ScheduleError, apply_fault, parse_schedule
+from andabata_bringup.faults import ScheduleError, apply_fault, load_schedule
+
+
+def driver_classes(topics):
+    """{T: message class} of each faults/in/T, once its driver has advertised it."""
+    classes = {}
+    while len(classes) < len(topics) and not rospy.is_shutdown():
+        advertised = dict(rospy.get_published_topics())
+        for t in topics:
+            kind = advertised.get(rospy.resolve_name('faults/in/' + t))
+            if kind and t not in classes:
+                classes[t] = get_message_class(kind)
+        missing = [t for t in topics if t not in classes]
+        if missing:
+            rospy.loginfo_throttle(10.0, 'fault_injector: waiting for drivers of %s'
+                                   % ['faults/in/' + t for t in missing])
+            time.sleep(0.2)
+    return classes
 
 
 class FaultInjector:
@@ -24,38 +46,55 @@ class FaultInjector:
     def __init__(self):
         path = rospy.get_param('~schedule_file')
         with open(path) as f:
-            self.schedule = FaultSchedule(parse_schedule(yaml.safe_load(f)))
+            self.schedule = load_schedule(yaml.safe_load(f))
         topics = list(rospy.get_param('~topics'))
         unknown = sorted(set(self.schedule.topics()) - set(topics))
         if unknown:
             raise ScheduleError('%s: topics %s are not relayed (~topics: %s)'
                                 % (path, unknown, topics))
         self.lock = threading.Lock()
-        self.t0 = None
-        self.pubs = {}
+        self.origin_pub = rospy.Publisher('faults/origin', Time, queue_size=1, latch=True)
+        self.origin_sent = False
         self.bad_faults = set()   # faults whose field the message type does not have
         self.delayed = []         # heap of (release time [s], order, topic, message)
         self.order = itertools.count()
-        self.subs = [rospy.Subscriber('faults/in/' + t, rospy.AnyMsg, self.on_message,
-                                      callback_args=t, queue_size=50) for t in topics]
+        # Publishers of the type the drivers advertise, before the first message comes: a
+        # publisher made on the first message loses the next few while its subscribers connect.
+        classes = driver_classes(topics)
+        self.pubs = {t: rospy.Publisher(t, c, queue_size=50) for t, c in classes.items()}
+        self.subs = [rospy.Subscriber('faults/in/' + t, c, self.on_message, callback_args=t,
+                                      queue_size=50) for t, c in classes.items()]
+        if self.schedule.start_on:
+            self.subs.append(rospy.Subscriber(self.schedule.start_on, Twist, self.on_command,
+                                              queue_size=10))
         self.timer = rospy.Timer(rospy.Duration(0.005), self.on_timer, reset=True)
-        rospy.loginfo('fault_injector: %d faults on %s' % (len(self.schedule.faults), topics))
+        rospy.loginfo('fault_injector: %d faults on %s, times from %s'
+                      % (len(self.schedule.faults), topics,
+                         'the first motion on ' + self.schedule.start_on
+                         if self.schedule.start_on else 'the first clock'))
+
+    def on_command(self, msg):
+        with self.lock:
+            self.schedule.on_command(rospy.Time.now().to_sec(), msg)
+        self.elapsed()
 
     def elapsed(self):
-        """Sim time [s] since the first nonzero clock this node saw; None before it."""
+        """Schedule time [s] now; None before its origin (published once when it comes)."""
         now = rospy.Time.now()
-        if self.t0 is None and not now.is_zero():
-            self.t0 = now
-        return None if self.t0 is None else (now - self.t0).to_sec()
-
-    def on_message(self, raw, topic):
-        t = self.elapsed()
-        msg_class = get_message_class(raw._connection_header['type'])
-        msg = msg_class()
-        msg.deserialize(raw._buff)
         with self.lock:
-            if topic not in self.pubs:
-                self.pubs[topic] = rospy.Publisher(topic, msg_class, queue_size=50)
+            self.schedule.on_clock(now.to_sec())
+            origin = self.schedule.origin
+            announce = origin is not None and not self.origin_sent
+            self.origin_sent |= announce
+        if origin is None:
+            return None
+        if announce:
+            rospy.loginfo('fault_injector: the schedule starts at %.3f s (sim)' % origin)
+            self.origin_pub.publish(Time(data=rospy.Time.from_sec(origin)))
+        return now.to_sec() - origin
+
+    def on_message(self, msg, topic):
+        t = self.elapsed()
         delay = 0.0
         for fault in (self.schedule.for_message(topic, t) if t is not None else []):
             if fault.action == 'drop':

@@ -6,6 +6,8 @@ Parameters (private): world, mission, faults, time_limit [s sim], navigation (na
 for the proximity radius), and
 - expect: reached (all waypoints, no contact, and the robot's true final position within the
   proximity radius of the last waypoint: a fault must not finish a mission early);
+Times of the windows count from the fault schedule's origin (faults/origin in the bag: the
+first nonzero cmd_vel with `start_on: cmd_vel`), as the schedule's own:
 - stopped: list of [t0, t1] windows of sim time [s] in which the true speed stays under
   stopped_speed [m/s] (default 0.05): the robot is held while its data is missing (and it was
   driving in the second before each window);
@@ -30,14 +32,32 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mission_runs  # noqa: E402
 
 
-def truth_track(bag_path):
-    """[(t [s], x, y, speed [m/s])] of ground_truth/odom in the mission bag."""
-    track = []
+# the sensor topics of the bag the checks read
+SENSOR_RATES = (('ground_truth/odom', 'ground_truth'),)
+
+
+def read_bag(bag_path):
+    """(the fault schedule's origin [s] or None, {sensor topic: [messages]}) of the bag."""
+    messages = {}
+    origin = None
+    wanted = ['faults/origin'] + [t for t, _ in SENSOR_RATES]
     with rosbag.Bag(bag_path) as bag:
-        for _, msg, _ in bag.read_messages(topics=['ground_truth/odom', '/ground_truth/odom']):
-            v = msg.twist.twist.linear
-            track.append((msg.header.stamp.to_sec(), msg.pose.pose.position.x,
-                          msg.pose.pose.position.y, math.hypot(v.x, v.y)))
+        for topic, msg, _ in bag.read_messages(topics=wanted + ['/' + t for t in wanted]):
+            topic = topic.lstrip('/')
+            if topic == 'faults/origin':
+                origin = msg.data.to_sec()
+            else:
+                messages.setdefault(topic, []).append(msg)
+    return origin, messages
+
+
+def truth_track(messages, origin):
+    """[(t [s] since the fault schedule's origin, x, y, speed [m/s])] of ground_truth/odom."""
+    track = []
+    for msg in messages:
+        v = msg.twist.twist.linear
+        track.append((msg.header.stamp.to_sec() - origin, msg.pose.pose.position.x,
+                      msg.pose.pose.position.y, math.hypot(v.x, v.y)))
     return track
 
 
@@ -65,8 +85,11 @@ class FaultMission(unittest.TestCase):
         for text in rospy.get_param('~logged', []):
             self.assertIn(text, console, 'not logged' + where)
 
-        track = truth_track(os.path.join(out, 'mission.bag'))
-        self.assertGreater(len(track), 100, 'no ground truth in the bag' + where)
+        origin, messages = read_bag(os.path.join(out, 'mission.bag'))
+        self.assertIsNotNone(origin, 'no faults/origin in the bag: the schedule never started'
+                             + where)
+        self.assertIn('ground_truth/odom', messages, 'no ground truth in the bag' + where)
+        track = truth_track(messages['ground_truth/odom'], origin)
         with open(mission) as f:
             last = yaml.safe_load(f)['waypoints'][-1]
         radius = float(rospy.get_param('~navigation/waypoint_navigator/'

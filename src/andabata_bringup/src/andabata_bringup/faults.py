@@ -1,7 +1,10 @@
 """Fault schedule of the fault injector (ROS-free): what to do to which topic or node, when.
 
-A schedule is a list of faults, each a mapping with `action` and a window in sim time [s]
-since the injector started (`start`, `duration`):
+A schedule file holds a list of faults, whose times count from the first nonzero clock the
+injector sees, or a mapping `{start_on: TOPIC, faults: [...]}`, whose times count from the first
+nonzero command (geometry_msgs/Twist) on TOPIC, e.g. cmd_vel: from when the robot first drives,
+however late the stack came up in sim time on a loaded machine. Each fault is a mapping with
+`action` and a window in sim time [s] since that origin (`start`, `duration`):
 - drop:    the topic's messages are not relayed (a silent driver);
 - delay:   relayed `delay` seconds late (a slow driver or link);
 - corrupt: relayed with `field` (a dotted path, e.g. `latitude`, `orientation.w`, `ranges`)
@@ -24,7 +27,7 @@ class ScheduleError(ValueError):
 @dataclass(frozen=True)
 class Fault:
     action: str
-    start: float          # [s] sim time since the injector started
+    start: float          # [s] sim time since the schedule's origin
     duration: float = 0.0  # [s]
     topic: str = ''
     node: str = ''
@@ -47,8 +50,20 @@ def _number(entry, key, what, minimum=None, special=False):
     return float(value)
 
 
+def load_schedule(data):
+    """A loaded schedule file (a list of faults, or {start_on, faults}) -> FaultSchedule."""
+    if not isinstance(data, dict):
+        return FaultSchedule(parse_schedule(data))
+    if set(data) != {'start_on', 'faults'}:
+        raise ScheduleError('a fault schedule is a list of faults or a mapping of exactly '
+                            '[faults, start_on], got keys %s' % sorted(data))
+    if not isinstance(data['start_on'], str) or not data['start_on']:
+        raise ScheduleError('start_on must be a topic name, got %r' % (data['start_on'],))
+    return FaultSchedule(parse_schedule(data['faults']), start_on=data['start_on'])
+
+
 def parse_schedule(data):
-    """A loaded schedule (list of mappings) -> list of Fault; raises ScheduleError."""
+    """A loaded list of faults (mappings) -> list of Fault; raises ScheduleError."""
     if not isinstance(data, list):
         raise ScheduleError('a fault schedule is a list of faults, got %r' % (data,))
     keys = {'drop': {'topic', 'duration'}, 'delay': {'topic', 'duration', 'delay'},
@@ -82,12 +97,34 @@ def parse_schedule(data):
     return faults
 
 
-class FaultSchedule:
-    """Which faults apply to a message now, and which kills are due."""
+def is_motion(twist):
+    """Whether a geometry_msgs/Twist (or any object like it) commands any motion (NaN: no)."""
+    return any(abs(getattr(part, axis)) > 0.0 for part in (twist.linear, twist.angular)
+               for axis in 'xyz')
 
-    def __init__(self, faults):
+
+class FaultSchedule:
+    """The schedule's origin, which faults apply to a message now, and which kills are due."""
+
+    def __init__(self, faults, start_on=''):
         self.faults = list(faults)
+        self.start_on = start_on   # '': times count from the first nonzero clock
+        self.origin = None         # [s] sim time the schedule's times count from
         self._killed = set()
+
+    def on_clock(self, now):
+        """Sim time now [s]; the origin when the schedule counts from the clock."""
+        if self.origin is None and not self.start_on and now > 0.0:
+            self.origin = now
+
+    def on_command(self, now, twist):
+        """A command on start_on at sim time now [s]: the origin if it is the first motion."""
+        if self.origin is None and self.start_on and now > 0.0 and is_motion(twist):
+            self.origin = now
+
+    def elapsed(self, now):
+        """Schedule time [s] at sim time now; None before the origin."""
+        return None if self.origin is None else now - self.origin
 
     def topics(self):
         return sorted({f.topic for f in self.faults if f.action in MESSAGE_ACTIONS})

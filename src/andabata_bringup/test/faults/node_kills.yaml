@@ -1,5 +1,5 @@
 # Each respawned node of the stack killed once during a 25 m mission (sim seconds since the
-# stack's clock started; the robot drives from ~7.3 s), 10 s apart so it drives again before the
+# robot first drives, the first nonzero cmd_vel), 10 s apart so it drives again before the
 # next. roslaunch brings each back after respawn_delay 2 s (wall). Expected:
 # - steering_node: the simulator's motor driver stops on cmd_timeout 0.2 s (sim), so stopped
 #   by +0.5 s (with cmd_timeout 0.5 s it was +0.8 s: 0.03 m/s at +0.4 s, 0 until +1.1 s);
@@ -10,8 +10,10 @@
 #   exit with it and are respawned too): no new map; the last stays valid for map_timeout 6.6 s
 #   and the simulator holds its clock at the next half turn until a map comes (or 10 s wall);
 # then driving again, the mission reached, no contact, each node in metrics.json's respawns.
-- {action: kill, node: /steering_node, start: 10.0}
-- {action: kill, node: /odometry_node, start: 20.0}
-- {action: kill, node: /reactive_navigator, start: 30.0}
-- {action: kill, node: /traversability_classifier, start: 40.0}
-- {action: kill, node: /perception_manager, start: 50.0}
+start_on: cmd_vel
+faults:
+- {action: kill, node: /steering_node, start: 3.0}
+- {action: kill, node: /odometry_node, start: 13.0}
+- {action: kill, node: /reactive_navigator, start: 23.0}
+- {action: kill, node: /traversability_classifier, start: 33.0}
+- {action: kill, node: /perception_manager, start: 43.0}

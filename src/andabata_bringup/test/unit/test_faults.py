@@ -4,7 +4,7 @@ from types import SimpleNamespace
 import pytest
 
 from andabata_bringup.faults import (Fault, FaultSchedule, ScheduleError, apply_fault,
-                                     parse_schedule)
+                                     is_motion, load_schedule, parse_schedule)
 
 SCHEDULE = [
     {'action': 'drop', 'topic': 'scan', 'start': 10.0, 'duration': 2.0},
@@ -37,6 +37,40 @@ def test_kills_are_due_once():
     assert s.due_kills(31.0) == []
 
 
+def twist(vx=0.0, wz=0.0):
+    return SimpleNamespace(linear=SimpleNamespace(x=vx, y=0.0, z=0.0),
+                           angular=SimpleNamespace(x=0.0, y=0.0, z=wz))
+
+
+def test_times_count_from_the_first_clock_by_default():
+    s = load_schedule(SCHEDULE)
+    assert s.start_on == '' and s.elapsed(5.0) is None
+    s.on_command(3.0, twist(0.3))   # commands do not start a clock schedule
+    s.on_clock(0.0)                 # nor does the zero clock before the simulator runs
+    assert s.origin is None
+    s.on_clock(0.02)
+    s.on_clock(4.0)
+    assert s.origin == 0.02 and s.elapsed(10.02) == pytest.approx(10.0)
+
+
+def test_times_count_from_the_first_motion_on_start_on():
+    s = load_schedule({'start_on': 'cmd_vel', 'faults': SCHEDULE})
+    assert s.start_on == 'cmd_vel' and len(s.faults) == len(SCHEDULE)
+    s.on_clock(0.02)
+    for t, command in ((5.0, twist()), (6.0, twist(math.nan)), (0.0, twist(0.3))):
+        s.on_command(t, command)    # zero, NaN, or before the clock runs: not driving yet
+    assert s.origin is None and s.elapsed(7.0) is None
+    s.on_command(7.3, twist(wz=-0.1))
+    s.on_command(8.0, twist(0.3))
+    assert s.origin == 7.3 and s.elapsed(17.3) == pytest.approx(10.0)
+    assert [f.action for f in s.for_message('scan', s.elapsed(18.8))] == ['drop']
+
+
+def test_motion_is_any_nonzero_velocity():
+    assert not is_motion(twist()) and not is_motion(twist(math.nan))
+    assert is_motion(twist(-0.1)) and is_motion(twist(wz=1e-3)) and is_motion(twist(math.inf))
+
+
 def test_apply_sets_fills_and_offsets():
     msg = SimpleNamespace(latitude=36.7, longitude=-4.4, ranges=(1.0, 2.0),
                           orientation=SimpleNamespace(w=1.0), status=SimpleNamespace(status=0))
@@ -63,7 +97,11 @@ def test_apply_sets_fills_and_offsets():
     ([{'action': 'offset', 'topic': 'gps/fix', 'start': 1.0, 'duration': 1.0,
        'field': 'latitude', 'value': 'nan'}], 'fault 1: value must be a finite number'),
     ([{'action': 'kill', 'node': '', 'start': 1.0}], 'fault 1: node must be a non-empty'),
+    ({'start_on': 'cmd_vel'}, 'a mapping of exactly [faults, start_on]'),
+    ({'start_on': '', 'faults': SCHEDULE}, "start_on must be a topic name, got ''"),
+    ({'start_on': 'cmd_vel', 'faults': [{'action': 'drop'}]}, 'fault 1 (drop): needs exactly'),
 ])
 def test_bad_schedules_are_refused_naming_the_fault(schedule, text):
-    with pytest.raises(ScheduleError, match=text.replace('(', r'\(').replace(')', r'\)')):
-        parse_schedule(schedule)
+    with pytest.raises(ScheduleError, match=text.replace('(', r'\(').replace(')', r'\)')
+                       .replace('[', r'\[').replace(']', r'\]')):
+        load_schedule(schedule)
