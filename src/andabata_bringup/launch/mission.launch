@@ -28,8 +28,10 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="synchronous" value="$(arg synchronous)"/>
-    <!-- the last stage to come up (the classifier loads its forest first) and the map itself -->
-    <arg name="sync_wait_for" value="points/classified traversability_map"/>
+    <!-- the last stage to come up (the classifier loads its forest first) and the map itself;
+         with faults, the injector's relays too (no sensor message before they are up) -->
+    <arg name="sync_wait_for" value="$(eval 'points/classified traversability_map'
+        + (' scan joint_states imu/data imu/mag gps/fix' if faults else ''))"/>
     <arg name="publish_labels" value="$(arg publish_labels)"/>
     <arg name="sensor_prefix" value="$(eval 'faults/in/' if faults else '')"/>
   </include>

@@ -16,6 +16,11 @@ first nonzero cmd_vel with `start_on: cmd_vel`), as the schedule's own:
   not stayed stopped; driving in the second before t0);
 - respawned: nodes that must have died and come back (metrics.json `respawns`);
 - logged: texts that must be in the nodes' output (roslaunch.log): the errors naming bad input.
+
+Nothing lost (issue 15): the simulator publishes each sensor on a fixed grid of sim time
+(sim.yaml rates), so the bag must hold every stamp of that grid on every sensor topic, from the
+first ground truth (the simulator's first step) to the end of the recording, save those the
+schedule's drops were meant to take: none lost on the way through the injector and rosbag.
 """
 import math
 import os
@@ -24,16 +29,22 @@ import tempfile
 import unittest
 
 import rosbag
+import rospkg
 import rospy
 import rostest
 import yaml
+
+from andabata_bringup.faults import load_schedule
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mission_runs  # noqa: E402
 
 
-# the sensor topics of the bag the checks read
-SENSOR_RATES = (('ground_truth/odom', 'ground_truth'),)
+# the simulator's sensor topics and their rate in sim.yaml
+SENSOR_RATES = (('scan', 'laser'), ('joint_states', 'joint_states'), ('imu/data', 'imu'),
+                ('imu/mag', 'imu'), ('gps/fix', 'gps'), ('ground_truth/odom', 'ground_truth'))
+CLOCK_SKEW = 0.2   # [s] sim: a drop applies by the injector's clock at receipt, near the stamp
+SHUTDOWN_SPREAD = 0.5   # [s] sim: the recorded topics end this close together
 
 
 def read_bag(bag_path):
@@ -59,6 +70,30 @@ def truth_track(messages, origin):
         track.append((msg.header.stamp.to_sec() - origin, msg.pose.pose.position.x,
                       msg.pose.pose.position.y, math.hypot(v.x, v.y)))
     return track
+
+
+def lost_messages(messages, rates, origin, schedule):
+    """Why the bag does not hold every message the simulator published, or []."""
+    start = messages['ground_truth/odom'][0].header.stamp.to_sec()
+    ends = {t: messages[t][-1].header.stamp.to_sec() for t, _ in SENSOR_RATES if t in messages}
+    problems = ['%s: not in the bag' % t for t, _ in SENSOR_RATES if t not in messages]
+    if start > 0.05:
+        problems.append('ground_truth/odom: the first message is stamped %.3f s' % start)
+    for topic, rate in ((t, rates[t]) for t, _ in SENSOR_RATES if t in messages):
+        if ends[topic] < max(ends.values()) - SHUTDOWN_SPREAD - 1.0 / rate:
+            problems.append('%s: recorded until %.3f s only' % (topic, ends[topic]))
+        drops = [(f.start + origin, f.start + f.duration + origin) for f in schedule.faults
+                 if f.action == 'drop' and f.topic == topic]
+        ticks = [round(m.header.stamp.to_sec() * rate) for m in messages[topic]]
+        held = set(ticks)
+        if len(held) < len(ticks):
+            problems.append('%s: %d messages twice' % (topic, len(ticks) - len(held)))
+        lost = [k / rate for k in range(math.ceil(start * rate - 1e-6), max(ticks) + 1)
+                if k not in held and not [1 for t0, t1 in drops
+                                          if t0 - CLOCK_SKEW <= k / rate <= t1 + CLOCK_SKEW]]
+        if lost:
+            problems.append('%s: %d messages lost (stamped %s)' % (topic, len(lost), lost[:5]))
+    return problems
 
 
 class FaultMission(unittest.TestCase):
@@ -89,6 +124,14 @@ class FaultMission(unittest.TestCase):
         self.assertIsNotNone(origin, 'no faults/origin in the bag: the schedule never started'
                              + where)
         self.assertIn('ground_truth/odom', messages, 'no ground truth in the bag' + where)
+        sim = os.path.join(rospkg.RosPack().get_path('andabata_bullet_sim'), 'config', 'sim.yaml')
+        with open(sim) as f:
+            sim = yaml.safe_load(f)
+        rates = {t: float(sim[key]['rate']) for t, key in SENSOR_RATES}
+        with open(rospy.get_param('~faults')) as f:
+            schedule = load_schedule(yaml.safe_load(f))
+        self.assertEqual(lost_messages(messages, rates, origin, schedule), [],
+                         'the bag lacks messages the simulator published' + where)
         track = truth_track(messages['ground_truth/odom'], origin)
         with open(mission) as f:
             last = yaml.safe_load(f)['waypoints'][-1]
