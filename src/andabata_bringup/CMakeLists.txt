@@ -24,6 +24,7 @@ if(CATKIN_ENABLE_TESTING)
     test/fault_mission_test.py
     test/fault_injector_test.py
     test/fault_clock_jump_test.py
+    test/fault_report_test.py
     test/puddle_mission_test.py
     test/playback_test.py
     test/robot_playback_test.py
@@ -61,5 +62,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/fault_node_kills.test)
     add_rostest(test/fault_sensor_fuzz.test)
     add_rostest(test/fault_clock_jump.test)
+    add_rostest(test/fault_report.test)
   endif()
 endif()

@@ -28,9 +28,10 @@ def run_mission(args, timeout=900):
     return proc.returncode, metrics_of(out), proc.stdout
 
 
-def start_mission(args):
-    return subprocess.Popen(command(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                            universal_newlines=True, start_new_session=True)
+def start_mission(args, console):
+    """run_mission in a session of its own, its output into the open file console."""
+    return subprocess.Popen(command(args), stdout=console, stderr=subprocess.STDOUT,
+                            start_new_session=True)
 
 
 def launch_log(out):

@@ -77,10 +77,8 @@ class RunMissionRobustness(unittest.TestCase):
     def start(self, name):
         out = tempfile.mkdtemp(prefix='andabata_%s_' % name)
         console = open(os.path.join(out, 'console.txt'), 'w')
-        proc = subprocess.Popen(
-            mission_runs.command(['--world', WORLD, '--mission', MISSION, '--rtf', '0', '--sync',
-                                  '--out', out]),
-            stdout=console, stderr=subprocess.STDOUT, start_new_session=True)
+        proc = mission_runs.start_mission(['--world', WORLD, '--mission', MISSION, '--rtf', '0',
+                                           '--sync', '--out', out], console)
         started = mission_runs.wait_for_text(os.path.join(out, 'console.txt'), 'mission started',
                                              240)
         if not started:
