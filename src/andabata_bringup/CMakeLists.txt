@@ -25,6 +25,7 @@ if(CATKIN_ENABLE_TESTING)
     test/fault_injector_test.py
     test/fault_clock_jump_test.py
     test/fault_report_test.py
+    test/fault_busy_machine_test.py
     test/puddle_mission_test.py
     test/playback_test.py
     test/robot_playback_test.py
@@ -63,5 +64,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/fault_sensor_fuzz.test)
     add_rostest(test/fault_clock_jump.test)
     add_rostest(test/fault_report.test)
+    add_rostest(test/fault_busy_machine.test)
   endif()
 endif()

@@ -49,10 +49,12 @@
     <arg name="mission" value="$(arg mission)"/>
   </include>
 
-  <!-- Sensors (what the real robot's drivers publish) plus ground truth and the stack's outputs;
+  <!-- Sensors (what the real robot's drivers publish) plus ground truth and the stack's outputs
+       (playback.launch plays the sensors alone);
        /clock and /tf are not recorded: playback makes its own from the bag and the odometry. -->
   <node if="$(arg record)" pkg="rosbag" type="record" name="rosbag_record"
         args="-O $(arg out)/mission.bag --lz4 scan joint_states imu/data imu/mag gps/fix
               ground_truth/odom ground_truth/collisions ground_truth/scan_labels
-              points/classified traversability_map motion_direction faults/origin"/>
+              points/classified traversability_map motion_direction odom cmd_vel
+              faults/origin"/>
 </launch>
