@@ -28,8 +28,10 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="synchronous" value="$(arg synchronous)"/>
-    <!-- the last stage to come up (the classifier loads its forest first) and the map itself -->
-    <arg name="sync_wait_for" value="points/classified traversability_map"/>
+    <!-- the last stage to come up (the classifier loads its forest first) and the map itself;
+         with faults, the injector's relays too (no sensor message before they are up) -->
+    <arg name="sync_wait_for" value="$(eval 'points/classified traversability_map'
+        + (' scan joint_states imu/data imu/mag gps/fix' if faults else ''))"/>
     <arg name="publish_labels" value="$(arg publish_labels)"/>
     <arg name="sensor_prefix" value="$(eval 'faults/in/' if faults else '')"/>
   </include>
@@ -47,10 +49,12 @@
     <arg name="mission" value="$(arg mission)"/>
   </include>
 
-  <!-- Sensors (what the real robot's drivers publish) plus ground truth and the stack's outputs;
+  <!-- Sensors (what the real robot's drivers publish) plus ground truth and the stack's outputs
+       (playback.launch plays the sensors alone);
        /clock and /tf are not recorded: playback makes its own from the bag and the odometry. -->
   <node if="$(arg record)" pkg="rosbag" type="record" name="rosbag_record"
         args="-O $(arg out)/mission.bag --lz4 scan joint_states imu/data imu/mag gps/fix
               ground_truth/odom ground_truth/collisions ground_truth/scan_labels
-              points/classified traversability_map motion_direction"/>
+              points/classified traversability_map motion_direction odom cmd_vel
+              faults/origin"/>
 </launch>
