@@ -94,51 +94,67 @@ void featuresOf(const Cloud& cloud, const pcl::Indices& hood, float centre_z, un
   f[kHeightAboveSensor] = static_cast<float>(mean.z() - centre_z);
 }
 
-// The context features of the valid points of `result`. A horizontal grid of context_cell
-// around the scan centre holds per cell the lowest point and the highest point below the scan
-// centre (a canopy the robot passes under is no obstacle); erode / dilate take the lowest and
-// highest over the square of cells within context_radius. Linear in the points, and the grid
-// (~100 x 100 cells) costs well under a millisecond.
-void contextFeatures(const Cloud& cloud, const pcl::Indices& finite, const Eigen::Vector3f& centre,
-                     const FeatureParams& params, FeatureResult& result)
+// The context of the points: a horizontal grid of context_cell around the scan centre holds per
+// cell the lowest point and the highest point below the scan centre (a canopy the robot passes
+// under is no obstacle); erode / dilate take the lowest and highest over the square of cells
+// within context_radius. Linear in the points, and the grid (~100 x 100 cells) costs well under
+// a millisecond.
+class ContextGrid
 {
-  const double cell = params.context_cell;
-  const int reach = std::max(1, static_cast<int>(std::lround(params.context_radius / cell)));
-  const double half = params.max_range + params.context_radius;
-  const int size = static_cast<int>(std::ceil(2.0 * half / cell));
-  const double x0 = centre.x() - half, y0 = centre.y() - half;
-  const auto cellOf = [&](const pcl::PointXYZ& p, int& row, int& col) {
-    col = static_cast<int>(std::floor((p.x - x0) / cell));
-    row = static_cast<int>(std::floor((p.y - y0) / cell));
-    return row >= 0 && row < size && col >= 0 && col < size;
-  };
-  cv::Mat low(size, size, CV_32F, cv::Scalar(FLT_MAX)), high(size, size, CV_32F, cv::Scalar(-FLT_MAX));
-  int row, col;
-  for (const auto i : finite)
+public:
+  ContextGrid(const Cloud& cloud, const pcl::Indices& finite, const Eigen::Vector3f& centre,
+              const FeatureParams& params)
+    : cell_(params.context_cell)
   {
-    const pcl::PointXYZ& p = cloud[i];
-    if (!cellOf(p, row, col))
-      continue;
-    float& l = low.at<float>(row, col);
-    l = std::min(l, p.z);
-    if (p.z < centre.z())
+    const int reach = std::max(1, static_cast<int>(std::lround(params.context_radius / cell_)));
+    const double half = params.max_range + params.context_radius;
+    size_ = static_cast<int>(std::ceil(2.0 * half / cell_));
+    x0_ = centre.x() - half;
+    y0_ = centre.y() - half;
+    low_ = cv::Mat(size_, size_, CV_32F, cv::Scalar(FLT_MAX));
+    high_ = cv::Mat(size_, size_, CV_32F, cv::Scalar(-FLT_MAX));
+    int row, col;
+    for (const auto i : finite)
     {
-      float& h = high.at<float>(row, col);
-      h = std::max(h, p.z);
+      const pcl::PointXYZ& p = cloud[i];
+      if (!cellOf(p.x, p.y, row, col))
+        continue;
+      float& l = low_.at<float>(row, col);
+      l = std::min(l, p.z);
+      if (p.z < centre.z())
+      {
+        float& h = high_.at<float>(row, col);
+        h = std::max(h, p.z);
+      }
     }
+    const cv::Mat square = cv::Mat::ones(2 * reach + 1, 2 * reach + 1, CV_8U);
+    cv::erode(low_, low_, square);  // the border counts as empty: +FLT_MAX for erode, -FLT_MAX for dilate
+    cv::dilate(high_, high_, square);
   }
-  const cv::Mat square = cv::Mat::ones(2 * reach + 1, 2 * reach + 1, CV_8U);
-  cv::erode(low, low, square);  // the border counts as empty: +FLT_MAX for erode, -FLT_MAX for dilate
-  cv::dilate(high, high, square);
-  for (auto& p : result.points)
+
+  // The context features of a point of the cloud within max_range (always on the grid).
+  void features(FeaturePoint& p) const
   {
-    if (!p.valid || !cellOf(pcl::PointXYZ(p.x, p.y, p.z), row, col))
-      continue;  // within max_range, a point is always on the grid
-    const float lowest = low.at<float>(row, col);  // <= p.z: the point is in its own cell
+    int row, col;
+    if (!cellOf(p.x, p.y, row, col))
+      return;
+    const float lowest = low_.at<float>(row, col);  // <= p.z: the point is in its own cell
     p.feature[kContextHeightAboveMin] = p.z - lowest;
-    p.feature[kContextHeightRange] = std::max(high.at<float>(row, col), p.z) - lowest;
+    p.feature[kContextHeightRange] = std::max(high_.at<float>(row, col), p.z) - lowest;
   }
-}
+
+private:
+  bool cellOf(float x, float y, int& row, int& col) const
+  {
+    col = static_cast<int>(std::floor((x - x0_) / cell_));
+    row = static_cast<int>(std::floor((y - y0_) / cell_));
+    return row >= 0 && row < size_ && col >= 0 && col < size_;
+  }
+
+  double cell_, x0_, y0_;
+  int size_;
+  cv::Mat low_, high_;
+};
 
 }  // namespace
 
@@ -177,32 +193,47 @@ FeatureResult computeFeatures(const Cloud::ConstPtr& cloud, const Eigen::Vector3
   finite_filter.setInputCloud(cloud);
   finite_filter.filter(*finite);
   result.non_finite = static_cast<int>(cloud->size() - finite->size());
-  pcl::experimental::FunctionFilter<pcl::PointXYZ> range_filter(Keep([&](const Cloud& c, pcl::index_t i) {
-    return static_cast<double>((c[i].getVector3fMap() - centre).squaredNorm()) < max_range_sq;
-  }));
-  range_filter.setInputCloud(cloud);
-  range_filter.setIndices(finite);
-  range_filter.filter(result.index);
-
-  const int n = static_cast<int>(result.index.size());
-  result.points.resize(n);  // value-initialised: features 0, valid 0
-  for (int j = 0; j < n; ++j)
-  {
-    const pcl::PointXYZ& p = (*cloud)[result.index[j]];
-    result.points[j].x = p.x;
-    result.points[j].y = p.y;
-    result.points[j].z = p.z;
-  }
-  result.points.header = cloud->header;
-  if (n == 0 || static_cast<int>(finite->size()) < k + 1)
-    return result;
-
+  // The search index is built (one thread: nanoflann's build is serial) while the other thread
+  // makes the output points and fills the context grid.
+  const bool searchable = static_cast<int>(finite->size()) >= k + 1;
   NeighbourSearch search(params.search_backend, params.octree_resolution);
-  search.setInputCloud(cloud, finite);
-
+  std::unique_ptr<ContextGrid> context;
 #ifdef _OPENMP
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
 #endif
+#pragma omp parallel sections num_threads(threads)
+  {
+#pragma omp section
+    {
+      if (searchable)
+        search.setInputCloud(cloud, finite);
+    }
+#pragma omp section
+    {
+      pcl::experimental::FunctionFilter<pcl::PointXYZ> range_filter(Keep([&](const Cloud& c, pcl::index_t i) {
+        return static_cast<double>((c[i].getVector3fMap() - centre).squaredNorm()) < max_range_sq;
+      }));
+      range_filter.setInputCloud(cloud);
+      range_filter.setIndices(finite);
+      range_filter.filter(result.index);
+      const int n = static_cast<int>(result.index.size());
+      result.points.resize(n);  // value-initialised: features 0, valid 0
+      for (int j = 0; j < n; ++j)
+      {
+        const pcl::PointXYZ& p = (*cloud)[result.index[j]];
+        result.points[j].x = p.x;
+        result.points[j].y = p.y;
+        result.points[j].z = p.z;
+      }
+      if (searchable && (params.wanted & kContext))
+        context.reset(new ContextGrid(*cloud, *finite, centre, params));
+    }
+  }
+  result.points.header = cloud->header;
+  const int n = static_cast<int>(result.index.size());
+  if (n == 0 || !searchable)
+    return result;
+
 #pragma omp parallel num_threads(threads) if (n > 256)
   {
     pcl::Indices found;
@@ -231,10 +262,10 @@ FeatureResult computeFeatures(const Cloud::ConstPtr& cloud, const Eigen::Vector3
         continue;  // indefinite: fewer than k neighbours within the search radius
       featuresOf(*cloud, hood, centre.z(), params.wanted, result.points[j].feature);
       result.points[j].valid = 1;
+      if (context)
+        context->features(result.points[j]);
     }
   }
-  if (params.wanted & kContext)
-    contextFeatures(*cloud, *finite, centre, params, result);
   return result;
 }
 
