@@ -44,8 +44,9 @@ public:
     this->input_ = cloud;
     this->indices_ = indices;
     tree_.reset();
-    points_.xyz.clear();
+    points_ = Points();
     mapping_.clear();
+    identity_ = true;
     if (cloud)
     {
       auto add = [&](pcl::index_t i) {
@@ -53,6 +54,7 @@ public:
         if (!pcl::isXYZFinite(p))
           return;
         points_.xyz.insert(points_.xyz.end(), { p.x, p.y, p.z });
+        identity_ = identity_ && i == static_cast<pcl::index_t>(mapping_.size());
         mapping_.push_back(i);
       };
       if (indices)
@@ -60,11 +62,20 @@ public:
       else
         for (pcl::index_t i = 0; i < static_cast<pcl::index_t>(cloud->size()); ++i)
           add(i);
-      if (!mapping_.empty())
+      if (identity_ && mapping_.size() == cloud->size())
       {
-        tree_.reset(new Tree(3, points_, nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size_)));  // builds the index
-        storeInLeafOrder();
+        // Every point indexed: the tree reads the cloud itself, so that the caller's later reads
+        // of the neighbours (the covariance) find them in the cache.
+        points_.xyz.clear();
+        points_.cloud = cloud->points.data();
+        points_.n = cloud->size();
       }
+      else
+      {
+        points_.n = mapping_.size();
+      }
+      if (points_.n > 0)
+        tree_.reset(new Tree(3, points_, nanoflann::KDTreeSingleIndexAdaptorParams(leaf_size_)));  // builds the index
     }
     return static_cast<SetInputResult>(tree_ != nullptr);
   }
@@ -106,12 +117,20 @@ public:
   }
 
 private:
-  // x, y, z of the indexed points, packed; mapping_ gives each one's index in the input cloud.
+  // The cloud's own points when all are indexed, else packed x, y, z of the indexed finite
+  // points (mapping_ gives each one's index in the input cloud).
   struct Points
   {
+    const PointT* cloud = nullptr;
     std::vector<float> xyz;
-    size_t kdtree_get_point_count() const { return xyz.size() / 3; }
-    float kdtree_get_pt(size_t i, size_t dim) const { return xyz[3 * i + dim]; }
+    size_t n = 0;
+    size_t kdtree_get_point_count() const { return n; }
+    float kdtree_get_pt(size_t i, size_t dim) const
+    {
+      if (cloud)
+        return dim == 0 ? cloud[i].x : dim == 1 ? cloud[i].y : cloud[i].z;
+      return xyz[3 * i + dim];
+    }
     template <class Box>
     bool kdtree_get_bbox(Box&) const
     {
@@ -119,29 +138,6 @@ private:
     }
   };
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, Points>, Points, 3, pcl::index_t>;
-
-  // The points rewritten in the order of the tree's leaves and the tree's index made the
-  // identity, so that the search reads each leaf's points from consecutive memory instead of
-  // scattered over the cloud (the walk of the search was 60 % of the features' time). The tree,
-  // its walk and every distance stay as they were: the same neighbours in the same order.
-  void storeInLeafOrder()
-  {
-#if NANOFLANN_VERSION < 0x150
-    auto& order = tree_->vAcc;
-#else
-    auto& order = tree_->vAcc_;
-#endif
-    std::vector<float> xyz(points_.xyz.size());
-    pcl::Indices mapping(mapping_.size());
-    for (size_t j = 0; j < order.size(); ++j)
-    {
-      std::copy_n(points_.xyz.begin() + 3 * order[j], 3, xyz.begin() + 3 * j);
-      mapping[j] = mapping_[order[j]];
-      order[j] = static_cast<pcl::index_t>(j);
-    }
-    points_.xyz.swap(xyz);
-    mapping_.swap(mapping);
-  }
 
   int search(const PointT& point, int k, float radius_sq, pcl::Indices& k_indices,
              std::vector<float>& k_sqr_distances) const
@@ -169,14 +165,16 @@ private:
         k_sqr_distances.begin());
     k_sqr_distances.resize(n);
     k_indices.resize(n);
-    for (auto& i : k_indices)
-      i = mapping_[i];
+    if (!identity_)
+      for (auto& i : k_indices)
+        i = mapping_[i];
     return n;
   }
 
   int leaf_size_;
   Points points_;
   pcl::Indices mapping_;
+  bool identity_ = true;  // mapping_[i] == i: no mapping needed
   std::unique_ptr<Tree> tree_;
 };
 
