@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <exception>
 #include <memory>
 
 #include <pcl/common/centroid.h>
@@ -198,17 +199,24 @@ FeatureResult computeFeatures(const Cloud::ConstPtr& cloud, const Eigen::Vector3
   const bool searchable = static_cast<int>(finite->size()) >= k + 1;
   NeighbourSearch search(params.search_backend, params.octree_resolution);
   std::unique_ptr<ContextGrid> context;
+  std::exception_ptr error[2];  // an exception may not leave an OpenMP block: rethrown after it
 #ifdef _OPENMP
   const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
 #endif
 #pragma omp parallel sections num_threads(threads)
   {
 #pragma omp section
+    try
     {
       if (searchable)
         search.setInputCloud(cloud, finite);
     }
+    catch (...)
+    {
+      error[0] = std::current_exception();
+    }
 #pragma omp section
+    try
     {
       pcl::experimental::FunctionFilter<pcl::PointXYZ> range_filter(Keep([&](const Cloud& c, pcl::index_t i) {
         return static_cast<double>((c[i].getVector3fMap() - centre).squaredNorm()) < max_range_sq;
@@ -228,7 +236,14 @@ FeatureResult computeFeatures(const Cloud::ConstPtr& cloud, const Eigen::Vector3
       if (searchable && (params.wanted & kContext))
         context.reset(new ContextGrid(*cloud, *finite, centre, params));
     }
+    catch (...)
+    {
+      error[1] = std::current_exception();
+    }
   }
+  for (const auto& e : error)
+    if (e)
+      std::rethrow_exception(e);
   result.points.header = cloud->header;
   const int n = static_cast<int>(result.index.size());
   if (n == 0 || !searchable)
