@@ -10,11 +10,9 @@ andabata_install_python(PROGRAMS
   scripts/andabata_evaluate
   scripts/andabata_tune
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(roslaunch REQUIRED)
-  roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
   # The ROS-free core: grid, runner (with real run_mission where a test needs it), Dask cluster,
   # table and summary, the study's space and score.
   catkin_run_tests_target("pytest" "${PROJECT_NAME}_unit" "pytest-${PROJECT_NAME}.xml"

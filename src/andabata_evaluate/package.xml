@@ -24,5 +24,4 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>rosbash</exec_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>roslaunch</test_depend>
 </package>

@@ -16,6 +16,8 @@
   <arg name="out" default="."/>
   <arg name="record" default="false"/>
   <arg name="client" default="true"/>
+  <!-- navigation parameters loaded over navigation.yaml (andabata_tune's best_overlay.yaml) -->
+  <arg name="nav_overlay" default=""/>
   <!-- a fault schedule (YAML, andabata_bringup/faults.py): the sensor topics then reach the stack
        through fault_injector, which drops, delays, corrupts them and kills nodes on schedule -->
   <arg name="faults" default=""/>
@@ -41,6 +43,7 @@
   <include file="$(find andabata_bringup)/launch/perception.launch"/>
   <include file="$(find andabata_bringup)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>
+    <arg name="nav_overlay" value="$(arg nav_overlay)"/>
   </include>
 
   <include if="$(arg client)" file="$(find andabata_bringup)/launch/mission_client.launch">

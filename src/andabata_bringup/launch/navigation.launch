@@ -4,8 +4,12 @@
 <launch>
   <arg name="use_sim_time" default="true"/>
   <arg name="world" default="$(find andabata_bullet_sim)/worlds/default.yaml"/>
+  <!-- loaded over navigation.yaml (andabata_navigation's navigation.launch); empty: none -->
+  <arg name="nav_overlay" default=""/>
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
-  <include file="$(find andabata_navigation)/launch/navigation.launch"/>
+  <include file="$(find andabata_navigation)/launch/navigation.launch">
+    <arg name="nav_overlay" value="$(arg nav_overlay)"/>
+  </include>
   <param name="waypoint_navigator/datum_latitude" type="double"
          command="rosrun andabata_bringup world_datum latitude $(arg world)"/>
   <param name="waypoint_navigator/datum_longitude" type="double"

@@ -10,6 +10,8 @@
   <arg name="rate" default="1"/>
   <arg name="delay" default="3"/>
   <arg name="client" default="true"/>
+  <!-- navigation parameters loaded over navigation.yaml (andabata_tune's best_overlay.yaml) -->
+  <arg name="nav_overlay" default=""/>
   <arg name="play_args" default=""/>  <!-- more rosbag play options, e.g. -\-loop -->
 
   <param name="/use_sim_time" value="true"/>
@@ -19,6 +21,7 @@
   <include file="$(find andabata_bringup)/launch/perception.launch"/>
   <include file="$(find andabata_bringup)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>
+    <arg name="nav_overlay" value="$(arg nav_overlay)"/>
   </include>
   <include if="$(arg client)" file="$(find andabata_bringup)/launch/mission_client.launch">
     <arg name="mission" value="$(arg mission)"/>

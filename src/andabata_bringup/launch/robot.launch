@@ -30,6 +30,8 @@
   <!-- true only to replay a bag with rosbag play clock (the proof without hardware). -->
   <arg name="use_sim_time" default="false"/>
   <arg name="perception" default="true"/>
+  <!-- navigation parameters loaded over navigation.yaml (e.g. andabata_tune's best_overlay.yaml) -->
+  <arg name="nav_overlay" default=""/>
   <arg name="urdf" default="$(find andabata_description)/urdf/andabata.urdf"/>
   <arg name="robot_config" default="$(find andabata_description)/config/robot.yaml"/>
 
@@ -62,6 +64,7 @@
       <arg name="datum_latitude" value="$(arg datum_latitude)"/>
       <arg name="datum_longitude" value="$(arg datum_longitude)"/>
       <arg name="steering_imu" value="imu/heading"/>
+      <arg name="nav_overlay" value="$(arg nav_overlay)"/>
     </include>
     <rosparam param="odometry_node/left_wheel_joints" subst_value="true">$(arg left_wheel_joints)</rosparam>
     <rosparam param="odometry_node/right_wheel_joints" subst_value="true">$(arg right_wheel_joints)</rosparam>

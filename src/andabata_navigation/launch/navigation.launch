@@ -7,6 +7,9 @@
   <!-- Drive constants (robot/*) and robot_description: loaded here unless the including launch already does. -->
   <arg name="load_robot_params" default="true"/>
   <arg name="config" default="$(find andabata_navigation)/config/navigation.yaml"/>
+  <!-- A YAML of the config's layout loaded over it (e.g. andabata_tune's best_overlay.yaml);
+       empty: none. -->
+  <arg name="nav_overlay" default=""/>
   <!-- The steering's heading: imu/data, or the odometry's imu/heading (compass yaw, declination). -->
   <arg name="steering_imu" default="imu/data"/>
   <!-- false: something else publishes navigation_goal (tests, a teleoperation tool). -->
@@ -21,6 +24,7 @@
          textfile="$(find andabata_description)/urdf/andabata.urdf"/>
   <!-- One section per node name: each becomes that node's private parameters. -->
   <rosparam command="load" file="$(arg config)"/>
+  <rosparam if="$(eval nav_overlay != '')" command="load" file="$(arg nav_overlay)"/>
 
   <!-- respawn (issue 15): a node that dies comes back after 2 s (wall); meanwhile the robot stops
        (steering: no map / IMU / scans with odom TF; the simulator: cmd_vel timeout). Not the

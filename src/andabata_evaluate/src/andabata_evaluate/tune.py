@@ -3,8 +3,8 @@
     andabata_tune --out DIR --trials 8 --kind natural --seeds 1-3 --test-seeds 301-303
                   [--space FILE] [--only reactive_navigator/k1,steering_node/g] [...]
 
-Each trial's parameters become a YAML overlay (DIR/overlays/KEY.yaml) that tuned_mission.launch
-loads over navigation.yaml; the runs of a trial are andabata_evaluate's (DIR/tuning/). Trial 0
+Each trial's parameters become a YAML overlay (DIR/overlays/KEY.yaml) that mission.launch's
+nav_overlay loads over navigation.yaml; the runs of a trial are andabata_evaluate's (DIR/tuning/). Trial 0
 is navigation.yaml's own values (the baseline). The study lives in DIR/study.db (SQLite): the
 same command resumes it. Then the best parameters and the baseline run once on the test seeds
 (DIR/test/) and DIR/best_overlay.yaml and DIR/result.json are written.
@@ -39,7 +39,7 @@ def write_overlay(out, params, comment):
 def runs_for(args, kind, seeds, overlay, launch):
     ns = argparse.Namespace(kind=kind, seeds=seeds, worlds=[], mission=args.mission,
                             noise_seeds=args.noise_seeds)
-    return evaluate.grid_from_args(ns, tuple(args.launch_args) + ('overlay:=%s' % overlay,),
+    return evaluate.grid_from_args(ns, tuple(args.launch_args) + ('nav_overlay:=%s' % overlay,),
                                    launch)
 
 
@@ -86,8 +86,8 @@ def check_inputs(args):
     tuning.check_seeds(grid.parse_seeds(args.seeds), config['tuning_seeds'], 'tuning')
     tuning.check_seeds(grid.parse_seeds(args.test_seeds), config['test_seeds'], 'test')
     for a in args.launch_args:
-        if a.startswith('overlay:='):
-            raise tuning.SpaceError('overlay:= is set by andabata_tune')
+        if a.startswith('nav_overlay:='):
+            raise tuning.SpaceError('nav_overlay:= is set by andabata_tune')
     return space, tuning.defaults(space, nav), config
 
 
@@ -97,11 +97,11 @@ def main(argv=None):
     out = os.path.abspath(args.out)
     try:
         space, baseline, config = check_inputs(args)
-        launch = package_file('andabata_evaluate', 'launch', 'tuned_mission.launch')
-        # Builds both grids once (any existing file as the overlay) so that a bad kind,
-        # mission or launch argument stops here.
-        runs_for(args, args.kind, args.seeds, launch, launch)
-        runs_for(args, args.test_kind, args.test_seeds, launch, launch)
+        launch = ''   # run_mission's own mission.launch, which takes nav_overlay
+        # Builds both grids once (with a placeholder overlay) so that a bad kind, mission or
+        # launch argument stops here.
+        runs_for(args, args.kind, args.seeds, 'CHECK', launch)
+        runs_for(args, args.test_kind, args.test_seeds, 'CHECK', launch)
     except (tuning.SpaceError, grid.GridError) as err:
         print('andabata_tune: %s' % err, file=sys.stderr)
         return EXIT_INPUT
@@ -160,7 +160,7 @@ def study(client, args, out, space, baseline, config, launch):
     with open(os.path.join(out, 'best_overlay.yaml'), 'w') as f:
         f.write(tuning.overlay_yaml(best_params, (
             'andabata_tune: best of %d trials (trial %d, score %.3f on %s seeds %s)\n'
-            'roslaunch ... overlay:=THIS_FILE (andabata_evaluate/launch/tuned_mission.launch)')
+            'roslaunch andabata_bringup mission.launch (or robot.launch) nav_overlay:=THIS_FILE')
             % (len(study.trials), best.number, best.value, args.kind, args.seeds)))
     result = {'trials': len(study.trials), 'best_trial': best.number, 'best_score': best.value,
               'best_params': best_params, 'baseline_params': baseline,

@@ -25,7 +25,7 @@ def tune(tmp_path, *args):
     (['--seeds', '298-301'], 'tuning seeds must be in 1-99, got [298, 299, 300, 301]'),
     (['--test-seeds', '5'], 'test seeds must be in 300-399'),
     (['--trials', '0'], '--trials must be >= 1'),
-    (['overlay:=x.yaml'], 'overlay:= is set by andabata_tune'),
+    (['nav_overlay:=x.yaml'], 'nav_overlay:= is set by andabata_tune'),
     (['rtf=2'], "launch argument 'rtf=2' is not name:=value"),
 ])
 def test_bad_input_is_refused_before_any_run(tmp_path, args, message):
