@@ -72,6 +72,16 @@ reactive_navigator:
                                 #     README, "With the swept arc"; 10 s as measured before)
     radius: 1.2                 # [m] remembered points this close to the robot still block
     resolution: 0.05            # [m] one remembered point per square this wide per scan
+  route:                        # global hint: a path round the obstacles seen so far (README,
+                                #     "Route"); its carrot's bearing replaces the goal's in G
+    enabled: false              # [-] false: G uses the straight goal bearing (the paper)
+    max_age: 120.0              # [s] sim time obstacle points are remembered (~36 scans)
+    range: 6.0                  # [m] obstacle points of a map this close to the robot are kept
+                                #     (the polar map's obstacle points, computed this far)
+    resolution: 0.1             # [m] grid cells; one remembered point per cell and scan
+    window: 7.5                 # [m] half side of the grid around the robot (goal beyond: the
+                                #     cell with the least path + straight distance to it)
+    lookahead: 2.0              # [m] along the path to the carrot (~ the clearance reach)
   recovery:                     # instead of standing still (README, "Recovery"); sim time
     blocked_time: 1.0           # [s] no admissible line this long -> next recovery step
     stuck_window: 20.0          # [s] moved less than stuck_distance within this -> stuck

@@ -36,26 +36,32 @@ class ObstacleMemory:
     def clear(self):
         self.scans = []
 
-    def recall(self, scan_id, stamp, now, center, obstacles):
-        """Obstacle points of the current map plus the remembered ones, relative to center.
-
-        scan_id, stamp [s]: the scan the map is built from; its obstacles (N, 2) relative to
-        center (x, y) [m] are remembered the first time that scan is seen. now [s]: time of
-        the map; scans older than max_age are forgotten. Time going backwards (a restarted
-        simulation) clears the memory."""
-        obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 2)
-        cx, cy = float(center[0]), float(center[1])
+    def remember(self, scan_id, stamp, now, center, obstacles):
+        """Forgets scans older than max_age at now [s] and stores the obstacle points (N, 2)
+        relative to center (x, y) [m] of scan scan_id (stamp [s]) the first time that scan is
+        seen. Time going backwards (a restarted simulation) clears the memory."""
         if self.scans and (now < self.scans[-1][1] or stamp < self.scans[-1][1]):
             self.clear()
         self.scans = [s for s in self.scans if now - s[1] <= self.max_age]
         if self.max_age <= 0.0 or self.radius <= 0.0:
-            return obstacles
+            return
         if not self.scans or self.scans[-1][0] != scan_id:
-            cells = np.unique(np.round((obstacles + (cx, cy)) / self.resolution), axis=0)
+            pts = np.asarray(obstacles, dtype=float).reshape(-1, 2) + center[:2]
+            cells = np.unique(np.round(pts / self.resolution), axis=0)
             self.scans.append((scan_id, float(stamp), cells * self.resolution))
-        old = [s[2] for s in self.scans if s[0] != scan_id]
-        if not old:
-            return obstacles
-        old = np.concatenate(old) - (cx, cy)
+
+    def points(self, exclude=None):
+        """(N, 2) remembered points in the fixed frame [m], without those of scan exclude."""
+        old = [s[2] for s in self.scans if s[0] != exclude]
+        return np.concatenate(old) if old else np.zeros((0, 2))
+
+    def recall(self, scan_id, stamp, now, center, obstacles):
+        """Obstacle points of the current map plus the remembered ones, relative to center.
+
+        scan_id, stamp [s]: the scan the map is built from; its obstacles (N, 2) relative to
+        center (x, y) [m] are remembered (remember()); now [s]: time of the map."""
+        obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 2)
+        self.remember(scan_id, stamp, now, center, obstacles)
+        old = self.points(exclude=scan_id) - (float(center[0]), float(center[1]))
         near = old[np.einsum('ij,ij->i', old, old) <= self.radius ** 2]
         return np.concatenate([obstacles, near]) if near.size else obstacles

@@ -1,0 +1,169 @@
+"""A route to the goal round the obstacles seen so far: the global hint of the reactive choice
+(ours; the paper steers straight at the goal).
+
+The polar map's choice J = G / T has no memory: G pulls toward the straight goal bearing, so in
+front of a baffle whose way round lies behind the robot it swings back and forth. The route
+planner keeps the obstacle points of past scans in the fixed frame (an
+obstacle_memory.ObstacleMemory with a long max_age: one point store), rasterises those within
+a square `window` around the robot into a grid of `resolution` cells, blocks every cell within
+the footprint's half width + padding of one (the robot's centre cannot go there) and runs
+Dijkstra (scipy.sparse.csgraph, 8-connected) from the robot's cell. Unknown cells are free. The
+target is the goal's cell; with the goal outside the window, the reachable cell of the
+window's edge that minimises path length + straight distance to the goal. The bearing to a
+carrot `lookahead` metres along the path replaces the straight goal bearing in G: the polar map and its admissibility rules
+still decide where the robot can drive (like move_base's global and local planners).
+
+No route (the goal's cell cannot be reached, or lies in a blocked cell) gives the straight
+bearing and a reason: the local rules and the recovery chain then act as without the route.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from andabata_navigation.obstacle_memory import ObstacleMemory
+
+NAMES = ('enabled', 'max_age', 'range', 'resolution', 'window', 'lookahead')
+# 8-connected grid: (row, col) offsets, each edge listed once
+STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))
+
+
+@dataclass
+class RouteParams:
+    enabled: bool
+    max_age: float      # [s] sim time obstacle points are remembered
+    range: float        # [m] obstacle points of a map this close to its centre are remembered
+    resolution: float   # [m] grid cell side (and one remembered point per cell and scan)
+    window: float       # [m] half side of the square grid around the robot
+    lookahead: float    # [m] along the path to the carrot
+
+    @classmethod
+    def from_dict(cls, d):
+        """From the parameter mapping (NAMES); a missing, unknown or bad value is an error."""
+        if not isinstance(d, dict) or set(d) != set(NAMES):
+            have = set(d) if isinstance(d, dict) else set()
+            raise ValueError('route parameters: missing %s, unknown %s'
+                             % (sorted(set(NAMES) - have) or 'none',
+                                sorted(have - set(NAMES)) or 'none'))
+        p = cls(bool(d['enabled']), *(float(d[k]) for k in NAMES[1:]))
+        if not (p.max_age > 0.0 and p.range > 0.0 and p.resolution > 0.0
+                and p.window > p.resolution and p.lookahead > 0.0):
+            raise ValueError('route: need max_age > 0 s, range > 0 m, resolution > 0 m, '
+                             'window > resolution, lookahead > 0 m, got %r' % (d,))
+        return p
+
+
+@dataclass
+class Route:
+    bearing: float        # [rad] toward the carrot, or the straight goal bearing without a route
+    reason: str           # '' with a route, else why there is none
+    path: np.ndarray      # (K, 2) fixed-frame points from the robot to the target [m]
+
+
+class RoutePlanner:
+
+    def __init__(self, params, clearance):
+        """params: RouteParams; clearance: footprint half width + padding [m] (footprint.py),
+        the distance the robot's centre keeps from an obstacle point."""
+        if not clearance >= 0.0:
+            raise ValueError('route clearance must be >= 0 m, got %r' % (clearance,))
+        self.params, self.clearance = params, float(clearance)
+        self.memory = ObstacleMemory(params.max_age, params.range, params.resolution)
+        r = int(math.floor(self.clearance / params.resolution))
+        yy, xx = np.mgrid[-r:r + 1, -r:r + 1]
+        self.disc = (xx ** 2 + yy ** 2) * params.resolution ** 2 <= self.clearance ** 2
+
+    def remember(self, scan_id, stamp, now, center, obstacles):
+        """Stores the obstacle points (N, 2) of a map relative to center (x, y) [m] within range
+        the first time its scan is seen (ObstacleMemory.remember)."""
+        pts = np.asarray(obstacles, dtype=float).reshape(-1, 2)
+        pts = pts[np.einsum('ij,ij->i', pts, pts) <= self.params.range ** 2]
+        self.memory.remember(scan_id, stamp, now, center, pts)
+
+    def blocked(self, origin, shape):
+        """(H, W) bool grid (row = y, col = x, cell (0, 0) centred at origin): cells within
+        clearance of a remembered obstacle point."""
+        res = self.params.resolution
+        grid = np.zeros(shape, dtype=bool)
+        pts = self.memory.points()
+        if pts.size:
+            ij = np.round((pts - origin) / res).astype(np.int64)[:, ::-1]
+            ok = (ij >= 0).all(axis=1) & (ij < shape).all(axis=1)
+            grid[ij[ok, 0], ij[ok, 1]] = True
+        return ndimage.binary_dilation(grid, structure=self.disc) if grid.any() else grid
+
+    def plan(self, robot, goal):
+        """Route from robot (x, y) to goal (x, y) [m], both in the fixed frame."""
+        rx, ry = float(robot[0]), float(robot[1])
+        gx, gy = float(goal[0]), float(goal[1])
+        straight = math.atan2(gy - ry, gx - rx)
+        res, half = self.params.resolution, int(round(self.params.window / self.params.resolution))
+        n = 2 * half + 1
+        origin = np.array([rx, ry]) - half * res
+        blocked = self.blocked(origin, (n, n))
+        # The robot's own cell and the disc around it are free: the local rules keep it off
+        # what is that close, and a start inside the dilation would leave no route at all.
+        lo, hi = half - self.disc.shape[0] // 2, half + self.disc.shape[0] // 2 + 1
+        blocked[lo:hi, lo:hi] &= ~self.disc
+        gcol, grow = np.round((np.array([gx, gy]) - origin) / res).astype(int)
+        inside = 0 <= grow < n and 0 <= gcol < n
+        if inside and blocked[grow, gcol]:
+            return Route(straight, 'no route: the goal lies within %.2f m of a remembered '
+                         'obstacle' % self.clearance, np.zeros((0, 2)))
+        dist, pred = dijkstra(self.graph(~blocked), directed=False, indices=half * n + half,
+                              return_predecessors=True)
+        if inside:
+            target = grow * n + gcol
+            if not np.isfinite(dist[target]):
+                return Route(straight, 'no route: the goal cannot be reached round the '
+                             'remembered obstacles', np.zeros((0, 2)))
+        else:
+            # Out of the window through its edge: the edge cell with the least path length +
+            # straight distance on to the goal (inner cells would lead into the near side of
+            # a baffle, whose straight distance ignores the baffle).
+            edge = np.zeros((n, n), dtype=bool)
+            edge[[0, -1], :] = edge[:, [0, -1]] = True
+            rows, cols = np.nonzero(edge)
+            cost = dist[rows * n + cols] + np.hypot(origin[0] + cols * res - gx,
+                                                    origin[1] + rows * res - gy)
+            if not np.isfinite(cost).any():
+                return Route(straight, 'no route: the window\'s edge cannot be reached round '
+                             'the remembered obstacles', np.zeros((0, 2)))
+            k = int(np.argmin(cost))
+            target = rows[k] * n + cols[k]
+        cells = [target]
+        while cells[-1] != half * n + half:
+            cells.append(pred[cells[-1]])
+        rows, cols = np.divmod(np.array(cells[::-1]), n)
+        path = origin + np.column_stack([cols, rows]) * res
+        if inside:
+            path[-1] = (gx, gy)
+        return Route(self.carrot_bearing(path, straight), '', path)
+
+    def carrot_bearing(self, path, straight):
+        """Bearing [rad] from the path's start to its point `lookahead` along it (its end if
+        shorter); the straight bearing when the path has no length."""
+        along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+        if along[-1] <= 0.0:
+            return straight
+        k = min(int(np.searchsorted(along, self.params.lookahead)), len(path) - 1)
+        d = path[k] - path[0]
+        return math.atan2(d[1], d[0])
+
+    def graph(self, free):
+        """Undirected 8-connected graph of the free cells of an (H, W) grid, edge lengths [m]."""
+        h, w = free.shape
+        idx = np.arange(h * w).reshape(h, w)
+        rows, cols, lengths = [], [], []
+        for dr, dc in STEPS:
+            a = (slice(0, h - dr), slice(max(0, -dc), w - max(0, dc)))
+            b = (slice(dr, h), slice(max(0, dc), w - max(0, -dc)))
+            both = free[a] & free[b]
+            rows.append(idx[a][both])
+            cols.append(idx[b][both])
+            lengths.append(np.full(rows[-1].size, self.params.resolution * math.hypot(dr, dc)))
+        return csr_matrix((np.concatenate(lengths), (np.concatenate(rows), np.concatenate(cols))),
+                          shape=(h * w, h * w))
