@@ -7,9 +7,13 @@ navigation.direction_ms (footprint rule over 512 lines with the turning circle a
 arc as reactive_navigator configures them, J = G / T; medians, vectorised core), beside it
 navigation.direction_straight_ms (the same without the swept arc) and, measured in the same
 run, navigation.baseline_map_ms and navigation.baseline_direction_ms (straightforward per-point / per-cell Python loops);
-navigation.parse_ms is the PointCloud2 -> numpy conversion the node does first.
+navigation.parse_ms is the PointCloud2 -> numpy conversion the node does first;
+navigation.route_ms: the route planner (once per map) on the obstacle points of 36 scans
+(max_age) seen along a 10 m drive, beside navigation.baseline_route_ms (the same Dijkstra with
+heapq in Python on the same blocked grid).
 """
 import argparse
+import heapq
 import json
 import math
 import os
@@ -35,6 +39,7 @@ from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE,  # noqa: E4
 from andabata_navigation.footprint import (circumradius, footprint_from_urdf,  # noqa: E402
                                            half_width)
 from andabata_navigation.polar_map import PolarMapBuilder, paper_radii  # noqa: E402
+from andabata_navigation.route import RouteParams, RoutePlanner  # noqa: E402
 from andabata_navigation.swept_arc import SweptArc, SweptArcParams  # noqa: E402
 
 
@@ -131,6 +136,41 @@ def baseline_direction(cells, goal, heading, previous, k1, k2, k3, k4):
     return best
 
 
+def baseline_route(blocked, start):
+    """Path lengths [cells] from start (row, col) over the free cells, 8-connected: heapq."""
+    h, w = blocked.shape
+    dist = {start: 0.0}
+    todo = [(0.0, start)]
+    while todo:
+        d, (r, c) = heapq.heappop(todo)
+        if d > dist[(r, c)]:
+            continue
+        for dr in (-1, 0, 1):
+            for dc in (-1, 0, 1):
+                rr, cc = r + dr, c + dc
+                if (dr or dc) and 0 <= rr < h and 0 <= cc < w and not blocked[rr, cc]:
+                    nd = d + math.hypot(dr, dc)
+                    if nd < dist.get((rr, cc), math.inf):
+                        dist[(rr, cc)] = nd
+                        heapq.heappush(todo, (nd, (rr, cc)))
+    return dist
+
+
+def route_case(c, footprint, pts, labels):
+    """A route planner holding the obstacle points of one scan seen every 0.28 m of a 10 m
+    drive east (36 scans), the robot at its end and the goal 20 m on."""
+    params = RouteParams.from_dict(dict(c['route'], enabled=True))
+    planner = RoutePlanner(params, half_width(footprint) + c['footprint_padding'])
+    builder = PolarMapBuilder(paper_radii(c['tau'], c['num_radii'], c['max_radius']),
+                              c['num_sectors'], c['nontraversable_fraction'],
+                              c['traversable_fraction'], c['overhang_height'],
+                              c['step_height'], max(c['clearance_reach'], params.range))
+    obstacles = builder.build(pts, labels, (0.0, 0.0, 0.0)).obstacles
+    for k, x in enumerate(np.linspace(-10.0, 0.0, 36)):
+        planner.remember(k, 3.3 * k, 3.3 * k, (x, 0.0), obstacles)
+    return planner, (0.0, 0.0), (20.0, 3.0)
+
+
 def median_ms(fn, repeats):
     fn()  # warm-up
     times = []
@@ -205,6 +245,14 @@ def main():
                                                        grid.ground, grid.obstacles,
                                                        speed=s['v_sp']) for ch in choosers],
                               args.repeats)
+    planner, robot, goal_xy = route_case(c, footprint, pts, labels)
+    blocked = planner.grid(robot)[1]
+    half = blocked.shape[0] // 2
+    result['navigation.route_ms'] = median_ms(lambda: planner.plan(robot, goal_xy),
+                                              args.repeats)
+    result['navigation.route_cells'] = int(blocked.size)
+    result['navigation.baseline_route_ms'] = median_ms(
+        lambda: baseline_route(blocked, (half, half)), max(3, args.repeats // 40))
     result['navigation.map_direction_ms'] = (result['navigation.map_ms']
                                              + result['navigation.direction_ms'])
     result['navigation.map_speedup'] = (result['navigation.baseline_map_ms']

@@ -29,6 +29,7 @@ from andabata_navigation.footprint import (FootprintError, circumradius, footpri
 from andabata_navigation.obstacle_memory import ObstacleMemory
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
+from andabata_navigation.route import RouteParams, RoutePlanner
 from andabata_navigation.recovery import (REVERSE, TURN, Command, RecoveryChain,
                                           RecoveryParams)
 from andabata_navigation.schedule import MapSchedule
@@ -56,11 +57,17 @@ class ReactiveNavigator:
                                              lambda: rospy.get_param('robot_description'))
         except FootprintError as err:
             raise ValueError('~footprint: %s' % err)
+        route = RouteParams.from_dict(gp('route'))
+        # The route remembers obstacle points farther out than the footprint rule needs.
+        self.route_range = route.range if route.enabled else 0.0
         self.builder = PolarMapBuilder(
             paper_radii(float(gp('tau')), int(gp('num_radii')), float(gp('max_radius'))),
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
             float(gp('traversable_fraction')), float(gp('overhang_height')),
-            float(gp('step_height')), float(gp('clearance_reach')))
+            float(gp('step_height')), max(float(gp('clearance_reach')), self.route_range))
+        self.route = RoutePlanner(route, half_width(self.footprint) +
+                                  float(gp('footprint_padding'))) if route.enabled else None
+        self.route_reason = None
         self.lines_per_sector = int(gp('lines_per_sector'))
         self.close_turn = float(gp('close_turn'))
         self.arc, self.v_sp = self.arc_params(gp('swept_arc'))
@@ -161,7 +168,8 @@ class ReactiveNavigator:
                 if config.step_height < config.overhang_height:
                     self.builder.step_height = config.step_height
                     self.builder.overhang_height = config.overhang_height
-                self.builder.obstacle_range = min(config.clearance_reach,
+                self.builder.obstacle_range = min(max(config.clearance_reach,
+                                                      self.route_range),
                                                   float(self.builder.radii[-1]))
             except ValueError as err:
                 rospy.logerr('reactive_navigator: reconfigure rejected: %s' % err)
@@ -223,9 +231,11 @@ class ReactiveNavigator:
         heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
         grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y, pos.z),
                                   scan.previous)
+        goal = self.goal_direction(now)
+        if self.route is not None:
+            goal = self.route_bearing(scan, now, pos, grid.obstacles, goal)
         grid.obstacles = self.memory.recall(scan.scan_id, scan.stamp.to_sec(), now.to_sec(),
                                             (pos.x, pos.y), grid.obstacles)
-        goal = self.goal_direction(now)
         previous = heading if self.previous is None else self.previous
         cmd = self.command
         if goal is None:
@@ -268,6 +278,22 @@ class ReactiveNavigator:
         self.schedule.done(now.to_sec())
         self.publish(now, scan, index, pos, grid, choice, valid, goal, heading, previous,
                      mode, direction, step)
+
+    def route_bearing(self, scan, now, pos, obstacles, goal):
+        """The bearing to the route's carrot [rad] in place of the goal's (None: no goal);
+        remembers the map's obstacle points first."""
+        self.route.remember(scan.scan_id, scan.stamp.to_sec(), now.to_sec(), (pos.x, pos.y),
+                            obstacles)
+        if goal is None or not math.isfinite(self.goal.distance):
+            return goal
+        d = self.goal.distance
+        route = self.route.plan((pos.x, pos.y), (pos.x + d * math.cos(goal),
+                                                 pos.y + d * math.sin(goal)))
+        if route.reason != self.route_reason:
+            (rospy.logwarn if route.reason else rospy.loginfo)(
+                'reactive_navigator: %s' % (route.reason or 'route found: following its carrot'))
+            self.route_reason = route.reason
+        return route.bearing
 
     def publish(self, now, scan, index, pos, grid, choice, valid, goal, heading, previous,
                 mode, direction, step):

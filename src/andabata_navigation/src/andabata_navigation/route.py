@@ -27,7 +27,7 @@ from scipy.sparse.csgraph import dijkstra
 from andabata_navigation.obstacle_memory import ObstacleMemory
 
 NAMES = ('enabled', 'max_age', 'range', 'resolution', 'window', 'lookahead')
-# 8-connected grid: (row, col) offsets, each edge listed once
+# 8-connected grid: (row, col) offsets, one per pair of opposite neighbours
 STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))
 
 
@@ -95,25 +95,34 @@ class RoutePlanner:
             grid[ij[ok, 0], ij[ok, 1]] = True
         return ndimage.binary_dilation(grid, structure=self.disc) if grid.any() else grid
 
+    def grid(self, robot):
+        """(origin (x, y) [m] of cell (0, 0), (n, n) blocked cells) of the window centred on
+        the robot's cell."""
+        res, half = self.params.resolution, int(round(self.params.window / self.params.resolution))
+        # Cells on multiples of resolution, as the memory's points: no second rounding.
+        origin = (np.round(np.asarray(robot, dtype=float)[:2] / res) - half) * res
+        blocked = self.blocked(origin, (2 * half + 1, 2 * half + 1))
+        # The robot's own cell and the disc around it are free: the local rules keep it off
+        # what is that close, and a start inside the dilation would leave no route at all.
+        lo, hi = half - self.disc.shape[0] // 2, half + self.disc.shape[0] // 2 + 1
+        blocked[lo:hi, lo:hi] &= ~self.disc
+        return origin, blocked
+
     def plan(self, robot, goal):
         """Route from robot (x, y) to goal (x, y) [m], both in the fixed frame."""
         rx, ry = float(robot[0]), float(robot[1])
         gx, gy = float(goal[0]), float(goal[1])
         straight = math.atan2(gy - ry, gx - rx)
-        res, half = self.params.resolution, int(round(self.params.window / self.params.resolution))
-        n = 2 * half + 1
-        origin = np.array([rx, ry]) - half * res
-        blocked = self.blocked(origin, (n, n))
-        # The robot's own cell and the disc around it are free: the local rules keep it off
-        # what is that close, and a start inside the dilation would leave no route at all.
-        lo, hi = half - self.disc.shape[0] // 2, half + self.disc.shape[0] // 2 + 1
-        blocked[lo:hi, lo:hi] &= ~self.disc
+        res = self.params.resolution
+        origin, blocked = self.grid(robot)
+        n = blocked.shape[0]
+        half = n // 2
         gcol, grow = np.round((np.array([gx, gy]) - origin) / res).astype(int)
         inside = 0 <= grow < n and 0 <= gcol < n
         if inside and blocked[grow, gcol]:
             return Route(straight, 'no route: the goal lies within %.2f m of a remembered '
                          'obstacle' % self.clearance, np.zeros((0, 2)))
-        dist, pred = dijkstra(self.graph(~blocked), directed=False, indices=half * n + half,
+        dist, pred = dijkstra(self.graph(~blocked), indices=half * n + half,
                               return_predecessors=True)
         if inside:
             target = grow * n + gcol
@@ -141,20 +150,21 @@ class RoutePlanner:
         path = origin + np.column_stack([cols, rows]) * res
         if inside:
             path[-1] = (gx, gy)
-        return Route(self.carrot_bearing(path, straight), '', path)
+        return Route(self.carrot_bearing(path, (rx, ry), straight), '', path)
 
-    def carrot_bearing(self, path, straight):
-        """Bearing [rad] from the path's start to its point `lookahead` along it (its end if
-        shorter); the straight bearing when the path has no length."""
+    def carrot_bearing(self, path, robot, straight):
+        """Bearing [rad] from robot (x, y) to the path's point `lookahead` along it (its end if
+        shorter); the straight bearing when that point is within a cell of the robot."""
         along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
-        if along[-1] <= 0.0:
-            return straight
         k = min(int(np.searchsorted(along, self.params.lookahead)), len(path) - 1)
-        d = path[k] - path[0]
+        d = path[k] - robot
+        if math.hypot(d[0], d[1]) < self.params.resolution:
+            return straight
         return math.atan2(d[1], d[0])
 
     def graph(self, free):
-        """Undirected 8-connected graph of the free cells of an (H, W) grid, edge lengths [m]."""
+        """8-connected graph of the free cells of an (H, W) grid, edge lengths [m], each edge
+        both ways (csgraph's own symmetrising costs as much as the search)."""
         h, w = free.shape
         idx = np.arange(h * w).reshape(h, w)
         rows, cols, lengths = [], [], []
@@ -165,5 +175,7 @@ class RoutePlanner:
             rows.append(idx[a][both])
             cols.append(idx[b][both])
             lengths.append(np.full(rows[-1].size, self.params.resolution * math.hypot(dr, dc)))
-        return csr_matrix((np.concatenate(lengths), (np.concatenate(rows), np.concatenate(cols))),
+        rows, cols = np.concatenate(rows), np.concatenate(cols)
+        return csr_matrix((np.tile(np.concatenate(lengths), 2),
+                           (np.concatenate([rows, cols]), np.concatenate([cols, rows]))),
                           shape=(h * w, h * w))
