@@ -160,7 +160,8 @@ def route_case(c, footprint, pts, labels):
     """A route planner holding the obstacle points of one scan seen every 0.28 m of a 10 m
     drive east (36 scans), the robot at its end and the goal 20 m on."""
     params = RouteParams.from_dict(dict(c['route'], enabled=True))
-    planner = RoutePlanner(params, half_width(footprint) + c['footprint_padding'])
+    pad = c['footprint_padding']
+    planner = RoutePlanner(params, half_width(footprint) + pad, circumradius(footprint) + pad)
     builder = PolarMapBuilder(paper_radii(c['tau'], c['num_radii'], c['max_radius']),
                               c['num_sectors'], c['nontraversable_fraction'],
                               c['traversable_fraction'], c['overhang_height'],
@@ -246,7 +247,7 @@ def main():
                                                        speed=s['v_sp']) for ch in choosers],
                               args.repeats)
     planner, robot, goal_xy = route_case(c, footprint, pts, labels)
-    blocked = planner.grid(robot)[1]
+    blocked = planner.grid(robot)[1]   # the baseline: lengths only (near_cost 0)
     half = blocked.shape[0] // 2
     result['navigation.route_ms'] = median_ms(lambda: planner.plan(robot, goal_xy),
                                               args.repeats)

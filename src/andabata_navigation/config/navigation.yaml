@@ -82,6 +82,8 @@ reactive_navigator:
     window: 7.5                 # [m] half side of the grid around the robot (goal beyond: the
                                 #     cell with the least path + straight distance to it)
     lookahead: 2.0              # [m] along the path to the carrot (~ the clearance reach)
+    near_cost: 2.0              # [-] a step within the footprint's circumradius + padding of an
+                                #     obstacle costs 1 + this per metre (inflation, costmap-style)
   recovery:                     # instead of standing still (README, "Recovery"); sim time
     blocked_time: 1.0           # [s] no admissible line this long -> next recovery step
     stuck_window: 20.0          # [s] moved less than stuck_distance within this -> stuck

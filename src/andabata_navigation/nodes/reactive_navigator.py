@@ -65,8 +65,10 @@ class ReactiveNavigator:
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
             float(gp('traversable_fraction')), float(gp('overhang_height')),
             float(gp('step_height')), max(float(gp('clearance_reach')), self.route_range))
-        self.route = RoutePlanner(route, half_width(self.footprint) +
-                                  float(gp('footprint_padding'))) if route.enabled else None
+        padding = float(gp('footprint_padding'))
+        self.route = RoutePlanner(route, half_width(self.footprint) + padding,
+                                  circumradius(self.footprint) + padding) \
+            if route.enabled else None
         self.route_reason = None
         self.lines_per_sector = int(gp('lines_per_sector'))
         self.close_turn = float(gp('close_turn'))

@@ -7,7 +7,11 @@ planner keeps the obstacle points of past scans in the fixed frame (an
 obstacle_memory.ObstacleMemory with a long max_age: one point store), rasterises those within
 a square `window` around the robot into a grid of `resolution` cells, blocks every cell within
 the footprint's half width + padding of one (the robot's centre cannot go there) and runs
-Dijkstra (scipy.sparse.csgraph, 8-connected) from the robot's cell. Unknown cells are free. The
+Dijkstra (scipy.sparse.csgraph, 8-connected) from the robot's cell. Like costmap_2d's
+inflation, a step into a cell within the footprint's circumradius + padding of an obstacle
+(where the local rules forbid turning in place) costs 1 + `near_cost` times its length: the
+path keeps to the middle of corridors and off corners where the polar map's rules would leave
+no line, and still takes a gap narrower than the turning circle when it is the only way. Unknown cells are free. The
 target is the goal's cell; with the goal outside the window, the reachable cell of the
 window's edge that minimises path length + straight distance to the goal. The bearing to a
 carrot `lookahead` metres along the path replaces the straight goal bearing in G: the polar map and its admissibility rules
@@ -26,7 +30,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from andabata_navigation.obstacle_memory import ObstacleMemory
 
-NAMES = ('enabled', 'max_age', 'range', 'resolution', 'window', 'lookahead')
+NAMES = ('enabled', 'max_age', 'range', 'resolution', 'window', 'lookahead', 'near_cost')
 # 8-connected grid: (row, col) offsets, one per pair of opposite neighbours
 STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))
 
@@ -39,6 +43,7 @@ class RouteParams:
     resolution: float   # [m] grid cell side (and one remembered point per cell and scan)
     window: float       # [m] half side of the square grid around the robot
     lookahead: float    # [m] along the path to the carrot
+    near_cost: float    # [-] extra cost per metre within the turning circle's reach
 
     @classmethod
     def from_dict(cls, d):
@@ -50,9 +55,10 @@ class RouteParams:
                                 sorted(have - set(NAMES)) or 'none'))
         p = cls(bool(d['enabled']), *(float(d[k]) for k in NAMES[1:]))
         if not (p.max_age > 0.0 and p.range > 0.0 and p.resolution > 0.0
-                and p.window > p.resolution and p.lookahead > 0.0):
+                and p.window > p.resolution and p.lookahead > 0.0 and p.near_cost >= 0.0):
             raise ValueError('route: need max_age > 0 s, range > 0 m, resolution > 0 m, '
-                             'window > resolution, lookahead > 0 m, got %r' % (d,))
+                             'window > resolution, lookahead > 0 m, near_cost >= 0, got %r'
+                             % (d,))
         return p
 
 
@@ -65,16 +71,22 @@ class Route:
 
 class RoutePlanner:
 
-    def __init__(self, params, clearance):
+    def __init__(self, params, clearance, turn_clearance):
         """params: RouteParams; clearance: footprint half width + padding [m] (footprint.py),
-        the distance the robot's centre keeps from an obstacle point."""
-        if not clearance >= 0.0:
-            raise ValueError('route clearance must be >= 0 m, got %r' % (clearance,))
+        the distance the robot's centre keeps from an obstacle point; turn_clearance:
+        circumradius + padding [m], within which a step costs 1 + near_cost per metre."""
+        if not 0.0 <= clearance <= turn_clearance:
+            raise ValueError('route clearance must satisfy 0 <= clearance <= turn_clearance '
+                             '[m], got %r, %r' % (clearance, turn_clearance))
         self.params, self.clearance = params, float(clearance)
         self.memory = ObstacleMemory(params.max_age, params.range, params.resolution)
-        r = int(math.floor(self.clearance / params.resolution))
+        self.disc, self.turn_disc = (self.disc_of(r) for r in (clearance, turn_clearance))
+
+    def disc_of(self, radius):
+        """Structuring element: the cells within radius [m] of the centre cell."""
+        r = int(math.floor(radius / self.params.resolution))
         yy, xx = np.mgrid[-r:r + 1, -r:r + 1]
-        self.disc = (xx ** 2 + yy ** 2) * params.resolution ** 2 <= self.clearance ** 2
+        return (xx ** 2 + yy ** 2) * self.params.resolution ** 2 <= radius ** 2
 
     def remember(self, scan_id, stamp, now, center, obstacles):
         """Stores the obstacle points (N, 2) of a map relative to center (x, y) [m] within range
@@ -83,30 +95,27 @@ class RoutePlanner:
         pts = pts[np.einsum('ij,ij->i', pts, pts) <= self.params.range ** 2]
         self.memory.remember(scan_id, stamp, now, center, pts)
 
-    def blocked(self, origin, shape):
-        """(H, W) bool grid (row = y, col = x, cell (0, 0) centred at origin): cells within
-        clearance of a remembered obstacle point."""
-        res = self.params.resolution
-        grid = np.zeros(shape, dtype=bool)
-        pts = self.memory.points()
-        if pts.size:
-            ij = np.round((pts - origin) / res).astype(np.int64)[:, ::-1]
-            ok = (ij >= 0).all(axis=1) & (ij < shape).all(axis=1)
-            grid[ij[ok, 0], ij[ok, 1]] = True
-        return ndimage.binary_dilation(grid, structure=self.disc) if grid.any() else grid
-
     def grid(self, robot):
-        """(origin (x, y) [m] of cell (0, 0), (n, n) blocked cells) of the window centred on
-        the robot's cell."""
+        """(origin (x, y) [m] of cell (0, 0), blocked, near): (n, n) bool grids (row = y,
+        col = x) of the window centred on the robot's cell: cells within clearance, and within
+        turn_clearance, of a remembered obstacle point."""
         res, half = self.params.resolution, int(round(self.params.window / self.params.resolution))
+        n = 2 * half + 1
         # Cells on multiples of resolution, as the memory's points: no second rounding.
         origin = (np.round(np.asarray(robot, dtype=float)[:2] / res) - half) * res
-        blocked = self.blocked(origin, (2 * half + 1, 2 * half + 1))
+        occupied = np.zeros((n, n), dtype=bool)
+        ij = np.round((self.memory.points() - origin) / res).astype(np.int64)[:, ::-1]
+        ij = ij[((ij >= 0) & (ij < n)).all(axis=1)]
+        occupied[ij[:, 0], ij[:, 1]] = True
+        if not ij.size:
+            return origin, occupied, occupied.copy()
+        blocked, near = (ndimage.binary_dilation(occupied, structure=d)
+                         for d in (self.disc, self.turn_disc))
         # The robot's own cell and the disc around it are free: the local rules keep it off
         # what is that close, and a start inside the dilation would leave no route at all.
         lo, hi = half - self.disc.shape[0] // 2, half + self.disc.shape[0] // 2 + 1
         blocked[lo:hi, lo:hi] &= ~self.disc
-        return origin, blocked
+        return origin, blocked, near
 
     def plan(self, robot, goal):
         """Route from robot (x, y) to goal (x, y) [m], both in the fixed frame."""
@@ -114,7 +123,7 @@ class RoutePlanner:
         gx, gy = float(goal[0]), float(goal[1])
         straight = math.atan2(gy - ry, gx - rx)
         res = self.params.resolution
-        origin, blocked = self.grid(robot)
+        origin, blocked, near = self.grid(robot)
         n = blocked.shape[0]
         half = n // 2
         gcol, grow = np.round((np.array([gx, gy]) - origin) / res).astype(int)
@@ -122,7 +131,7 @@ class RoutePlanner:
         if inside and blocked[grow, gcol]:
             return Route(straight, 'no route: the goal lies within %.2f m of a remembered '
                          'obstacle' % self.clearance, np.zeros((0, 2)))
-        dist, pred = dijkstra(self.graph(~blocked), indices=half * n + half,
+        dist, pred = dijkstra(self.graph(~blocked, 1.0 + self.params.near_cost * near), indices=half * n + half,
                               return_predecessors=True)
         if inside:
             target = grow * n + gcol
@@ -162,9 +171,10 @@ class RoutePlanner:
             return straight
         return math.atan2(d[1], d[0])
 
-    def graph(self, free):
-        """8-connected graph of the free cells of an (H, W) grid, edge lengths [m], each edge
-        both ways (csgraph's own symmetrising costs as much as the search)."""
+    def graph(self, free, cost):
+        """8-connected graph of the free cells of an (H, W) grid, each edge both ways
+        (csgraph's own symmetrising costs as much as the search), weighted by its length [m]
+        times the mean cost per metre of its two cells (H, W)."""
         h, w = free.shape
         idx = np.arange(h * w).reshape(h, w)
         rows, cols, lengths = [], [], []
@@ -174,7 +184,8 @@ class RoutePlanner:
             both = free[a] & free[b]
             rows.append(idx[a][both])
             cols.append(idx[b][both])
-            lengths.append(np.full(rows[-1].size, self.params.resolution * math.hypot(dr, dc)))
+            lengths.append(self.params.resolution * math.hypot(dr, dc) * 0.5
+                           * (cost[a][both] + cost[b][both]))
         rows, cols = np.concatenate(rows), np.concatenate(cols)
         return csr_matrix((np.tile(np.concatenate(lengths), 2),
                            (np.concatenate([rows, cols]), np.concatenate([cols, rows]))),

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from andabata_navigation.direction import DirectionChooser, sector_centres, wrap_angle
-from andabata_navigation.footprint import footprint_from_urdf, half_width
+from andabata_navigation.footprint import circumradius, footprint_from_urdf, half_width
 from andabata_navigation.labels import CELL_TRAVERSABLE
 from andabata_navigation.route import RouteParams, RoutePlanner
 
@@ -36,7 +36,7 @@ def planner(params, nav_config):
     with open(URDF) as f:
         footprint = footprint_from_urdf(f.read())
     padding = nav_config['reactive_navigator']['footprint_padding']
-    return RoutePlanner(params, half_width(footprint) + padding)
+    return RoutePlanner(params, half_width(footprint) + padding, circumradius(footprint) + padding)
 
 
 def test_route_goes_round_the_baffle_that_the_straight_bearing_points_into(planner):
@@ -109,7 +109,8 @@ def test_obstacles_are_kept_in_the_fixed_frame_for_max_age_only(planner, params)
 
 
 @pytest.mark.parametrize('change', [{'lookahead': 0.0}, {'resolution': -0.1},
-                                    {'window': 0.05}, {'max_age': 0.0}, {'range': float('nan')}])
+                                    {'window': 0.05}, {'max_age': 0.0}, {'range': float('nan')},
+                                    {'near_cost': -1.0}])
 def test_bad_params_are_refused(nav_config, change):
     d = dict(nav_config['reactive_navigator']['route'], **change)
     with pytest.raises(ValueError, match='route'):
@@ -123,5 +124,29 @@ def test_missing_or_unknown_params_are_named(nav_config):
         RouteParams.from_dict(d)
     with pytest.raises(ValueError, match='unknown .*speed'):
         RouteParams.from_dict(dict(nav_config['reactive_navigator']['route'], speed=1.0))
-    with pytest.raises(ValueError, match='clearance'):
-        RoutePlanner(RouteParams.from_dict(nav_config['reactive_navigator']['route']), -1.0)
+    params = RouteParams.from_dict(nav_config['reactive_navigator']['route'])
+    for clearance, turn in ((-1.0, 0.5), (0.5, 0.4)):
+        with pytest.raises(ValueError, match='clearance'):
+            RoutePlanner(params, clearance, turn)
+
+
+def test_route_keeps_off_a_narrow_gap_when_a_wide_one_is_near(planner):
+    # A wall across x = 3 with a channel 0.9 m wide and 2 m long on the straight line (the
+    # centre passes 0.45 m from its walls: inside the turning circle's reach) and a 3 m
+    # opening 1.5 m to the left.
+    gap = np.concatenate([wall((3.0, -5.0), (3.0, -0.45)), wall((3.0, 0.45), (3.0, 1.5)),
+                          wall((3.0, 4.5), (3.0, 6.0)), wall((2.0, 0.45), (4.0, 0.45)),
+                          wall((2.0, -0.45), (4.0, -0.45))])
+    planner.remember(1, 0.0, 0.0, (1.0, 0.0), gap - (1.0, 0.0))
+    route = planner.plan((0.0, 0.0), GOAL)
+    crossing = route.path[np.argmin(np.abs(route.path[:, 0] - 3.0)), 1]
+    assert 1.5 + planner.clearance < crossing < 4.5 - planner.clearance
+    # With near_cost 0 the shortest path takes the narrow gap; with the wide one closed, so
+    # does the route with near_cost.
+    planner.params.near_cost = 0.0
+    crossing = planner.plan((0.0, 0.0), GOAL).path
+    assert abs(crossing[np.argmin(np.abs(crossing[:, 0] - 3.0)), 1]) < 0.1
+    planner.params.near_cost = 2.0
+    planner.remember(2, 3.3, 3.3, (1.0, 0.0), wall((3.0, 1.5), (3.0, 4.5)) - (1.0, 0.0))
+    crossing = planner.plan((0.0, 0.0), GOAL).path
+    assert abs(crossing[np.argmin(np.abs(crossing[:, 0] - 3.0)), 1]) < 0.1
