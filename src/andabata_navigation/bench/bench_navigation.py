@@ -6,7 +6,8 @@ Writes one flat JSON object: navigation.map_ms (cells and obstacle points),
 navigation.direction_ms (footprint rule over 512 lines with the turning circle and the swept
 arc as reactive_navigator configures them, J = G / T; medians, vectorised core), beside it
 navigation.direction_straight_ms (the same without the swept arc) and, measured in the same
-run, navigation.baseline_map_ms and navigation.baseline_direction_ms (straightforward per-point / per-cell Python loops);
+run, navigation.baseline_map_ms and navigation.baseline_direction_ms (straightforward
+per-point / per-cell Python loops);
 navigation.parse_ms is the PointCloud2 -> numpy conversion the node does first;
 navigation.route_ms: the route planner (once per map) on the obstacle points of 36 scans
 (max_age) seen along a 10 m drive, beside navigation.baseline_route_ms (the same Dijkstra with

@@ -7,15 +7,16 @@ planner keeps the obstacle points of past scans in the fixed frame (an
 obstacle_memory.ObstacleMemory with a long max_age: one point store), rasterises those within
 a square `window` around the robot into a grid of `resolution` cells, blocks every cell within
 the footprint's half width + padding of one (the robot's centre cannot go there) and runs
-Dijkstra (scipy.sparse.csgraph, 8-connected) from the robot's cell. Like costmap_2d's
-inflation, a step into a cell within the footprint's circumradius + padding of an obstacle
-(where the local rules forbid turning in place) costs 1 + `near_cost` times its length: the
-path keeps to the middle of corridors and off corners where the polar map's rules would leave
-no line, and still takes a gap narrower than the turning circle when it is the only way. Unknown cells are free. The
-target is the goal's cell; with the goal outside the window, the reachable cell of the
-window's edge that minimises path length + straight distance to the goal. The bearing to a
-carrot `lookahead` metres along the path replaces the straight goal bearing in G: the polar map and its admissibility rules
-still decide where the robot can drive (like move_base's global and local planners).
+Dijkstra (scipy.sparse.csgraph, 8-connected) from the robot's cell; unknown cells are free.
+Like costmap_2d's inflation, a step into a cell within the footprint's circumradius + padding
+of an obstacle (where the local rules forbid turning in place) costs 1 + `near_cost` times its
+length: the path keeps to the middle of corridors and off corners where the polar map's rules
+would leave no line, and still takes a gap narrower than the turning circle when it is the
+only way. The target is the goal's cell; with the goal outside the window, the reachable cell
+of the window's edge that minimises path length + straight distance to the goal. The bearing
+to a carrot `lookahead` metres along the path replaces the straight goal bearing in G: the
+polar map and its admissibility rules still decide where the robot can drive (like
+move_base's global and local planners).
 
 No route (the goal's cell cannot be reached, or lies in a blocked cell) gives the straight
 bearing and a reason: the local rules and the recovery chain then act as without the route.
@@ -130,8 +131,8 @@ class RoutePlanner:
         if inside and blocked[grow, gcol]:
             return Route(straight, 'no route: the goal lies within %.2f m of a remembered '
                          'obstacle' % self.clearance, np.zeros((0, 2)))
-        dist, pred = dijkstra(self.graph(~blocked, 1.0 + self.params.near_cost * near), indices=half * n + half,
-                              return_predecessors=True)
+        dist, pred = dijkstra(self.graph(~blocked, 1.0 + self.params.near_cost * near),
+                              indices=half * n + half, return_predecessors=True)
         if inside:
             target = grow * n + gcol
             if not np.isfinite(dist[target]):
