@@ -29,9 +29,9 @@ from andabata_navigation.footprint import (FootprintError, circumradius, footpri
 from andabata_navigation.obstacle_memory import ObstacleMemory
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
-from andabata_navigation.route import RouteParams, RoutePlanner
 from andabata_navigation.recovery import (REVERSE, TURN, Command, RecoveryChain,
                                           RecoveryParams)
+from andabata_navigation.route import RouteParams, RoutePlanner
 from andabata_navigation.schedule import MapSchedule
 from andabata_navigation.swept_arc import SweptArc, SweptArcParams
 
