@@ -234,8 +234,9 @@ class ReactiveNavigator:
         grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y, pos.z),
                                   scan.previous)
         goal = self.goal_direction(now)
-        if self.route is not None:
-            goal = self.route_bearing(scan, now, pos, grid.obstacles, goal)
+        # G and the recovery chain aim at the route's carrot; goal_direction stays the goal's
+        target = goal if self.route is None else \
+            self.route_bearing(scan, now, pos, grid.obstacles, goal)
         grid.obstacles = self.memory.recall(scan.scan_id, scan.stamp.to_sec(), now.to_sec(),
                                             (pos.x, pos.y), grid.obstacles)
         previous = heading if self.previous is None else self.previous
@@ -248,18 +249,18 @@ class ReactiveNavigator:
             valid, mode, direction, step = False, MotionDirection.DRIVE, choice.direction, ''
         else:
             speed = self.goal.speed if self.goal.speed > 0.0 else self.v_sp
-            choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.ground,
+            choice = self.chooser.choose(grid.labels, target, heading, previous, grid.ground,
                                          grid.obstacles, cmd.goal_weight, cmd.exclude_side,
                                          speed)
-            cmd = self.recovery.update(now.to_sec(), pos.x, pos.y, heading, goal,
+            cmd = self.recovery.update(now.to_sec(), pos.x, pos.y, heading, target,
                                        self.goal.distance, self.goal.waypoint_index,
                                        choice.valid, choice.direction,
                                        not self.chooser.tight(grid.obstacles))
             if cmd.goal_weight != self.command.goal_weight or \
                     cmd.exclude_side != self.command.exclude_side:
-                choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.ground,
-                                             grid.obstacles, cmd.goal_weight, cmd.exclude_side,
-                                             speed)
+                choice = self.chooser.choose(grid.labels, target, heading, previous,
+                                             grid.ground, grid.obstacles, cmd.goal_weight,
+                                             cmd.exclude_side, speed)
             if cmd.step != self.command.step or cmd.unreachable != self.command.unreachable:
                 why = [h[1] for h in self.recovery.history[-3:] if h[1] != 'step']
                 (rospy.logwarn if cmd.step or cmd.unreachable else rospy.loginfo)(
