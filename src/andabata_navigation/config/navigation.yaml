@@ -74,7 +74,8 @@ reactive_navigator:
     resolution: 0.05            # [m] one remembered point per square this wide per scan
   route:                        # global hint: a path round the obstacles seen so far (README,
                                 #     "Route"); its carrot's bearing replaces the goal's in G
-    enabled: false              # [-] false: G uses the straight goal bearing (the paper)
+    enabled: true               # [-] false: G uses the straight goal bearing (the paper)
+                                #     (on: README, "Route": the rostests pass with it)
     max_age: 120.0              # [s] sim time obstacle points are remembered (~36 scans)
     range: 6.0                  # [m] obstacle points of a map this close to the robot are kept
                                 #     (the polar map's obstacle points, computed this far)
