@@ -108,7 +108,7 @@ class RoutePlanner:
         ij = np.round((self.memory.points() - origin) / res).astype(np.int64)[:, ::-1]
         ij = ij[((ij >= 0) & (ij < n)).all(axis=1)]
         occupied[ij[:, 0], ij[:, 1]] = 1
-        # OpenCV's dilation: ~20x faster than scipy.ndimage's on this grid
+        # OpenCV's dilation: scipy.ndimage's cost as much as the search on this grid
         blocked, near = (cv2.dilate(occupied, d).astype(bool)
                          for d in (self.disc, self.turn_disc))
         # The robot's own cell and the disc around it are free: the local rules keep it off
