@@ -207,9 +207,11 @@ def main():
         robot = yaml.safe_load(f)['robot']
     c, s = config['reactive_navigator'], config['steering_node']
     radii = paper_radii(c['tau'], c['num_radii'], c['max_radius'])
+    # as reactive_navigator: obstacle points out to the route's range when it is on
+    reach = max(c['clearance_reach'], c['route']['range'] if c['route']['enabled'] else 0.0)
     builder = PolarMapBuilder(radii, c['num_sectors'], c['nontraversable_fraction'],
                               c['traversable_fraction'], c['overhang_height'],
-                              c['step_height'], c['clearance_reach'])
+                              c['step_height'], reach)
     with open(os.path.join(HERE, '..', '..', 'andabata_description', 'urdf', 'andabata.urdf')) as f:
         footprint = footprint_from_urdf(f.read())
     pad = c['footprint_padding']
