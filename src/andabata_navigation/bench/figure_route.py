@@ -5,15 +5,16 @@ the route (before) and one with it (now), and the route replayed from the second
 Record both runs (synchronous simulator; --cloud-stride 1 keeps every classified cloud for the
 replay), then draw:
 
-    W=$(mktemp -d); rosrun andabata_bullet_sim generate_world --kind clutter --seed 4 \\
-        --out $W/clutter_4.yaml                 # a TUNING seed; its goal: the world's `goal`
-    rosrun andabata_bringup run_mission --world $W/clutter_4.yaml --mission MISSION --seed 4 \\
-        --rtf 0 --sync --keep-going --out $W/before
-    rosrun andabata_bringup run_mission ... --cloud-stride 1 --out $W/now --launch LAUNCH
-    .venv/bin/python3 src/andabata_navigation/bench/figure_route.py --world $W/clutter_4.yaml \\
-        --before $W/before --now $W/now --at 60 --out src/andabata_navigation/doc/route.png
+    W=$(mktemp -d); rosrun andabata_bullet_sim generate_world --kind clutter --seed 6 \\
+        --out $W/clutter_6.yaml                 # a TUNING seed; its goal: the world's `goal`
+    rosrun andabata_bringup run_mission --world $W/clutter_6.yaml --mission MISSION --seed 6 \\
+        --rtf 0 --sync --keep-going --out $W/before --launch OFF
+    rosrun andabata_bringup run_mission ... --cloud-stride 1 --out $W/now   # route on: shipped
+    .venv/bin/python3 src/andabata_navigation/bench/figure_route.py --world $W/clutter_6.yaml \\
+        --before $W/before --now $W/now --at 40 --out src/andabata_navigation/doc/route.png
 
-(LAUNCH: mission.launch with the parameter /reactive_navigator/route/enabled true.) The replay
+(OFF: a launch file that includes mission.launch and sets /reactive_navigator/route/enabled
+false; MISSION: one waypoint at the world's `goal`, as bench_missions writes it.) The replay
 builds each logged cloud's polar map at the robot's logged position (navigation.yaml's
 parameters), feeds its obstacle points to a RoutePlanner as reactive_navigator does, and plans
 from the robot's position at sim time --at [s after the start]: the remembered obstacle points,
