@@ -31,6 +31,7 @@ from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
 from andabata_navigation.recovery import (REVERSE, TURN, Command, RecoveryChain,
                                           RecoveryParams)
+from andabata_navigation.route import RouteParams, RoutePlanner
 from andabata_navigation.schedule import MapSchedule
 from andabata_navigation.swept_arc import SweptArc, SweptArcParams
 
@@ -56,11 +57,19 @@ class ReactiveNavigator:
                                              lambda: rospy.get_param('robot_description'))
         except FootprintError as err:
             raise ValueError('~footprint: %s' % err)
+        route = RouteParams.from_dict(gp('route'))
+        # The route remembers obstacle points farther out than the footprint rule needs.
+        self.route_range = route.range if route.enabled else 0.0
         self.builder = PolarMapBuilder(
             paper_radii(float(gp('tau')), int(gp('num_radii')), float(gp('max_radius'))),
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
             float(gp('traversable_fraction')), float(gp('overhang_height')),
-            float(gp('step_height')), float(gp('clearance_reach')))
+            float(gp('step_height')), max(float(gp('clearance_reach')), self.route_range))
+        padding = float(gp('footprint_padding'))
+        self.route = RoutePlanner(route, half_width(self.footprint) + padding,
+                                  circumradius(self.footprint) + padding) \
+            if route.enabled else None
+        self.route_reason = None
         self.lines_per_sector = int(gp('lines_per_sector'))
         self.close_turn = float(gp('close_turn'))
         self.arc, self.v_sp = self.arc_params(gp('swept_arc'))
@@ -161,7 +170,8 @@ class ReactiveNavigator:
                 if config.step_height < config.overhang_height:
                     self.builder.step_height = config.step_height
                     self.builder.overhang_height = config.overhang_height
-                self.builder.obstacle_range = min(config.clearance_reach,
+                self.builder.obstacle_range = min(max(config.clearance_reach,
+                                                      self.route_range),
                                                   float(self.builder.radii[-1]))
             except ValueError as err:
                 rospy.logerr('reactive_navigator: reconfigure rejected: %s' % err)
@@ -223,9 +233,12 @@ class ReactiveNavigator:
         heading = euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
         grid = self.builder.build(scan.points, scan.labels, (pos.x, pos.y, pos.z),
                                   scan.previous)
+        goal = self.goal_direction(now)
+        # G and the recovery chain aim at the route's carrot; goal_direction stays the goal's
+        target = goal if self.route is None else \
+            self.route_bearing(scan, now, pos, grid.obstacles, goal)
         grid.obstacles = self.memory.recall(scan.scan_id, scan.stamp.to_sec(), now.to_sec(),
                                             (pos.x, pos.y), grid.obstacles)
-        goal = self.goal_direction(now)
         previous = heading if self.previous is None else self.previous
         cmd = self.command
         if goal is None:
@@ -236,18 +249,18 @@ class ReactiveNavigator:
             valid, mode, direction, step = False, MotionDirection.DRIVE, choice.direction, ''
         else:
             speed = self.goal.speed if self.goal.speed > 0.0 else self.v_sp
-            choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.ground,
+            choice = self.chooser.choose(grid.labels, target, heading, previous, grid.ground,
                                          grid.obstacles, cmd.goal_weight, cmd.exclude_side,
                                          speed)
-            cmd = self.recovery.update(now.to_sec(), pos.x, pos.y, heading, goal,
+            cmd = self.recovery.update(now.to_sec(), pos.x, pos.y, heading, target,
                                        self.goal.distance, self.goal.waypoint_index,
                                        choice.valid, choice.direction,
                                        not self.chooser.tight(grid.obstacles))
             if cmd.goal_weight != self.command.goal_weight or \
                     cmd.exclude_side != self.command.exclude_side:
-                choice = self.chooser.choose(grid.labels, goal, heading, previous, grid.ground,
-                                             grid.obstacles, cmd.goal_weight, cmd.exclude_side,
-                                             speed)
+                choice = self.chooser.choose(grid.labels, target, heading, previous,
+                                             grid.ground, grid.obstacles, cmd.goal_weight,
+                                             cmd.exclude_side, speed)
             if cmd.step != self.command.step or cmd.unreachable != self.command.unreachable:
                 why = [h[1] for h in self.recovery.history[-3:] if h[1] != 'step']
                 (rospy.logwarn if cmd.step or cmd.unreachable else rospy.loginfo)(
@@ -268,6 +281,22 @@ class ReactiveNavigator:
         self.schedule.done(now.to_sec())
         self.publish(now, scan, index, pos, grid, choice, valid, goal, heading, previous,
                      mode, direction, step)
+
+    def route_bearing(self, scan, now, pos, obstacles, goal):
+        """The bearing to the route's carrot [rad] in place of the goal's (None: no goal);
+        remembers the map's obstacle points first."""
+        self.route.remember(scan.scan_id, scan.stamp.to_sec(), now.to_sec(), (pos.x, pos.y),
+                            obstacles)
+        if goal is None or not math.isfinite(self.goal.distance):
+            return goal
+        d = self.goal.distance
+        route = self.route.plan((pos.x, pos.y), (pos.x + d * math.cos(goal),
+                                                 pos.y + d * math.sin(goal)))
+        if route.reason != self.route_reason:
+            (rospy.logwarn if route.reason else rospy.loginfo)(
+                'reactive_navigator: %s' % (route.reason or 'route found: following its carrot'))
+            self.route_reason = route.reason
+        return route.bearing
 
     def publish(self, now, scan, index, pos, grid, choice, valid, goal, heading, previous,
                 mode, direction, step):
