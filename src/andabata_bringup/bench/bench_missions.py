@@ -65,8 +65,8 @@ def run(cmd, **kw):
                           universal_newlines=True, **kw)
 
 
-FIRST_TEST_SEED = 301   # test seeds: 301-399, never used for tuning or training (300 was seen)
-LAST_TEST_SEED = 399
+FIRST_TEST_SEED = 301   # test seeds: 301-499, never used for tuning or training (300 was seen)
+LAST_TEST_SEED = 499
 
 
 def mission_for(kind, world_file, distance):
