@@ -25,6 +25,10 @@ def _dist_to_segment(p, a, b):
     return float(np.linalg.norm(p - (a + t * (b - a))))
 
 
+class NoRoom(RuntimeError):
+    """The seed's objects do not fit in the world; the message says which."""
+
+
 class _Placer:
     def __init__(self, rng):
         self.rng = rng
@@ -41,7 +45,7 @@ class _Placer:
                 continue
             self.taken.append((x, y, radius))
             return x, y
-        raise RuntimeError('generate_world: no room left for an object of radius %g' % radius)
+        raise NoRoom('no room left for an object of radius %g m after 500 tries' % radius)
 
 
 def _r(v, n=2):
@@ -323,6 +327,10 @@ def main(argv=None):
     except Impassable as err:
         print('generate_world: --kind %s --seed %d is not passable for the robot: %s; not '
               'written (try another seed)' % (args.kind, args.seed, err), file=sys.stderr)
+        return 2
+    except NoRoom as err:
+        print('generate_world: --kind %s --seed %d: %s; not written (try another seed)'
+              % (args.kind, args.seed, err), file=sys.stderr)
         return 2
     if args.out:
         with open(args.out, 'w') as f:

@@ -113,6 +113,14 @@ def test_impassable_world_is_refused_with_exit_2(monkeypatch, capsys):
     assert 'not passable' in err and 'no route' in err
 
 
+def test_world_without_room_is_refused_with_exit_2(tmp_path, capsys):
+    # natural seed 408 draws no free place for one of its objects (found by the mission bench)
+    out = tmp_path / 'w.yaml'
+    assert generator.main(['--kind', 'natural', '--seed', '408', '--out', str(out)]) == 2
+    assert 'no room left' in capsys.readouterr().err
+    assert not out.exists()
+
+
 def test_script_writes_the_file(tmp_path):
     out = str(tmp_path / 'c.yaml')
     res = subprocess.run([sys.executable, SCRIPT, '--kind', 'clutter', '--seed', '2', '--out',
