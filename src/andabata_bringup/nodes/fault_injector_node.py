@@ -22,6 +22,7 @@ from roslib.message import get_message_class
 from std_msgs.msg import Time
 
 from andabata_bringup.faults import ScheduleError, apply_fault, load_schedule
+from andabata_bullet_sim.tcp_nodelay import advertise
 
 
 def driver_classes(topics):
@@ -60,10 +61,13 @@ class FaultInjector:
         self.order = itertools.count()
         # Publishers of the type the drivers advertise, before the first message comes: a
         # publisher made on the first message loses the next few while its subscribers connect.
+        # Published as the simulator does (no queues, Nagle off) and read without a queue limit:
+        # a relay that stalls under load slows the driver down instead of losing the oldest
+        # messages (16 joint_states lost with queues of 50 on a loaded CI machine).
         classes = driver_classes(topics)
-        self.pubs = {t: rospy.Publisher(t, c, queue_size=50) for t, c in classes.items()}
+        self.pubs = advertise([(t, c, None) for t, c in classes.items()], publish_queue=0)
         self.subs = [rospy.Subscriber('faults/in/' + t, c, self.on_message, callback_args=t,
-                                      queue_size=50) for t, c in classes.items()]
+                                      queue_size=None) for t, c in classes.items()]
         if self.schedule.start_on:
             self.subs.append(rospy.Subscriber(self.schedule.start_on, Twist, self.on_command,
                                               queue_size=10))
