@@ -12,8 +12,10 @@
   <depend>actionlib_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>std_msgs</depend>
+  <exec_depend>diagnostic_updater</exec_depend>  <!-- node_diagnostics -->
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>rospy</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

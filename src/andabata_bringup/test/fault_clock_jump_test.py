@@ -3,7 +3,9 @@
 `rosbag play --loop` through playback.launch, so that /clock goes back to the bag's start at
 each loop. After each of the first two jumps the stack must carry on from the new time: odom,
 classified clouds and maps stamped in the new loop come out (TF buffers, timers and the
-odometry start over), no node dies or prints a traceback, and the nodes say the clock went back.
+odometry start over), every node that published /diagnostics before the first jump publishes
+them again in each new loop (a stock diagnostic_updater waits for the old time to come back), no
+node dies or prints a traceback, and the nodes say the clock went back.
 """
 import os
 import signal
@@ -17,6 +19,7 @@ import unittest
 import rospy
 import rostest
 from nav_msgs.msg import Odometry
+from diagnostic_msgs.msg import DiagnosticArray
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import PointCloud2
 
@@ -42,11 +45,19 @@ class Watch:
         self.jumps = []                     # [(clock before [s], clock after [s])]
         self.after = {}                     # topic -> [stamp [s]] since the last jump
         self.resumed = []                   # per jump: the topics stamped in the new loop
+        self.diagnosed = set()              # nodes on /diagnostics before the first jump
         self.subs = [rospy.Subscriber('/clock', Clock, self.on_clock, queue_size=100)]
         for topic, kind in (('odom', Odometry), ('points/classified', PointCloud2),
                             ('traversability_map', PolarTraversabilityMap)):
             self.subs.append(rospy.Subscriber(topic, kind, self.on_output, topic,
                                               queue_size=100))
+        self.subs.append(rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diagnostics,
+                                          queue_size=100))
+
+    def expected(self):
+        """What must come again after each jump."""
+        return {'odom', 'points/classified', 'traversability_map'} | {
+            'diagnostics of ' + n for n in self.diagnosed}
 
     def on_clock(self, msg):
         t = msg.clock.to_sec()
@@ -62,10 +73,19 @@ class Watch:
             if self.jumps and msg.header.stamp.to_sec() < self.jumps[-1][0] - 1.0:
                 self.resumed[-1].add(topic)
 
+    def on_diagnostics(self, msg):
+        # status names are "<node>: <task>"
+        nodes = {s.name.split(':')[0] for s in msg.status}
+        with self.lock:
+            if not self.jumps:
+                self.diagnosed |= nodes
+            elif msg.header.stamp.to_sec() < self.jumps[-1][0] - 1.0:
+                self.resumed[-1] |= {'diagnostics of ' + n for n in nodes}
+
     def done(self):
         with self.lock:
             return len(self.resumed) > JUMPS or (len(self.resumed) == JUMPS
-                                                 and len(self.resumed[-1]) == 3)
+                                                 and self.resumed[-1] >= self.expected())
 
 
 class ClockJump(unittest.TestCase):
@@ -89,6 +109,8 @@ class ClockJump(unittest.TestCase):
             while not watch.done() and time.monotonic() < deadline and play.poll() is None:
                 time.sleep(1.0)
             exited = play.poll()
+            log.flush()
+            running = os.path.getsize(log_path)  # what the nodes said before the stop
             os.killpg(play.pid, signal.SIGINT)
             play.wait(timeout=60)
         with open(log_path, errors='replace') as f:
@@ -97,12 +119,14 @@ class ClockJump(unittest.TestCase):
         self.assertIsNone(exited, 'roslaunch ended by itself' + where)
         self.assertGreaterEqual(len(watch.jumps), JUMPS, 'the clock did not jump back %d '
                                 'times: %s%s' % (JUMPS, watch.jumps, where))
+        self.assertTrue(watch.diagnosed, 'no /diagnostics before the first jump' + where)
         for i, topics in enumerate(watch.resumed[:JUMPS]):
-            self.assertEqual(topics, {'odom', 'points/classified', 'traversability_map'},
-                             'after jump %d (%.1f -> %.1f s) only these came again%s'
+            self.assertEqual(watch.expected() - topics, set(),
+                             'after jump %d (%.1f -> %.1f s) these did not come again%s'
                              % (i + 1, watch.jumps[i][0], watch.jumps[i][1], where))
+        # while running (rospy nodes may print a traceback when they publish in the stop)
         for bad in ('process has died', 'Traceback'):
-            self.assertFalse(bad in console, '%r in the output%s' % (bad, where))
+            self.assertFalse(bad in console[:running], '%r in the output%s' % (bad, where))
         for said in ('odometry: the clock went back', 'scan_assembler: scan stamp went '
                      'backwards', 'Detected jump back in time'):
             self.assertTrue(said in console, '%r not in the output%s' % (said, where))

@@ -24,6 +24,7 @@ from geometry_msgs.msg import TransformStamped
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState, MagneticField
 
+from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.odometry import (Compass, WheelImuOdometry, euler_from_quaternion,
                                           quaternion_from_euler)
 
@@ -58,8 +59,7 @@ class OdometryNode:
         self.other_joints = None  # names of the newest joint_states without our wheel joints
         # before any callback can tick a rate
         d = rospy.get_param('~diagnostics')
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
+        self.diag = NodeDiagnostics()  # publishes every ~diagnostic_period (1 s)
         self.odom_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
             'odom', self.diag, diagnostic_updater.FrequencyStatusParam(
                 {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
@@ -74,9 +74,6 @@ class OdometryNode:
                          tcp_nodelay=True)
         rospy.Subscriber('imu/data', Imu, self.on_imu, queue_size=20, tcp_nodelay=True)
         self.diag.add('odometry', self.diagnose)
-        # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
-                                      reset=True)
 
     def start_over_if_time_went_back(self):
         """A clock that jumped back (a bag played with --loop, a restarted simulation) starts the

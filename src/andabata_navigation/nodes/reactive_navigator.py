@@ -21,6 +21,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from andabata_msgs.msg import MotionDirection, NavigationGoal, PolarTraversabilityMap
+from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.cfg import NavigatorConfig
 from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
 from andabata_navigation.direction import DirectionChooser
@@ -95,8 +96,7 @@ class ReactiveNavigator:
         self.last_direction = None   # the newest motion_direction sent
         # before any callback can tick a rate
         d = gp('diagnostics')
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
+        self.diag = NodeDiagnostics()  # publishes every ~diagnostic_period (1 s)
         self.map_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
             'traversability_map', self.diag, diagnostic_updater.FrequencyStatusParam(
                 {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
@@ -110,9 +110,6 @@ class ReactiveNavigator:
                          buff_size=2 ** 24)
         self.timer = rospy.Timer(rospy.Duration(0.02), self.on_timer, reset=True)
         self.diag.add('direction', self.diagnose)
-        # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
-                                      reset=True)
 
     def diagnose(self, stat):
         with self.lock:

@@ -21,6 +21,7 @@ from geometry_msgs.msg import Twist
 from sensor_msgs.msg import Imu, LaserScan
 
 from andabata_msgs.msg import MotionDirection, NavigationGoal
+from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.cfg import SteeringConfig
 from andabata_navigation.footprint import FootprintError, footprint_param
 from andabata_navigation.near_field import NearField, NearFieldParams, ScanError, scan_points
@@ -60,8 +61,7 @@ class SteeringNode:
         self.reason = None
         # before any callback can tick a rate
         d = rospy.get_param('~diagnostics')
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
+        self.diag = NodeDiagnostics()  # publishes every ~diagnostic_period (1 s)
         self.cmd_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
             'cmd_vel', self.diag, diagnostic_updater.FrequencyStatusParam(
                 {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
@@ -89,9 +89,6 @@ class SteeringNode:
         rate = float(rospy.get_param('~watchdog_rate'))
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_watchdog, reset=True)
         self.diag.add('watchdogs', self.diagnose)
-        # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
-                                      reset=True)
 
     def diagnose(self, stat):
         """The watchdogs' state: OK while driving or idle, ERROR with the IMU silent, else WARN

@@ -9,7 +9,6 @@ its image has subscribers: with none, nothing is received, converted or drawn.
 import sys
 import threading
 
-import diagnostic_updater
 import rospy
 from cv_bridge import CvBridge
 from diagnostic_msgs.msg import DiagnosticStatus
@@ -18,6 +17,7 @@ from sensor_msgs.msg import Image, PointCloud2
 
 from andabata_msgs.msg import MotionDirection, PolarTraversabilityMap
 from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
+from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.footprint import FootprintError, footprint_param
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.views import PolarMapView, ScanTopView
@@ -73,12 +73,8 @@ class ViewNode:
                                             {'queue_size': 1, 'buff_size': 2 ** 24}),
                                            (('odom', Odometry, self.on_odom),
                                             {'queue_size': 1})]))
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
+        self.diag = NodeDiagnostics()  # publishes every ~diagnostic_period (1 s)
         self.diag.add('views', self.diagnose)
-        # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
-                                      reset=True)
 
     def error(self, text):
         rospy.logerr_throttle(5.0, 'view_node: %s' % text)

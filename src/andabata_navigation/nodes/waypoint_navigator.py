@@ -32,6 +32,7 @@ from sensor_msgs.msg import NavSatFix, NavSatStatus
 from andabata_msgs.msg import (FollowWaypointsAction, FollowWaypointsActionGoal,
                                FollowWaypointsFeedback, FollowWaypointsGoal,
                                FollowWaypointsResult, MotionDirection, NavigationGoal, Waypoint)
+from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
                                            check_geo, check_radius_and_speed, geo_goal,
                                            goal_from_offset, resolve_waypoints, transform_point)
@@ -62,8 +63,7 @@ class WaypointNavigator:
                                     distance=float('nan'))
         # before any callback can tick a rate
         d = rospy.get_param('~diagnostics')
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
+        self.diag = NodeDiagnostics()  # publishes every ~diagnostic_period (1 s)
         self.goal_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
             'navigation_goal', self.diag, diagnostic_updater.FrequencyStatusParam(
                 {'min': self.rate, 'max': self.rate}, float(d['tolerance']), int(d['window'])))
@@ -82,9 +82,6 @@ class WaypointNavigator:
         rospy.Subscriber('gps_goal', NavSatFix, self.on_geo_goal, queue_size=1)
         self.timer = rospy.Timer(rospy.Duration(1.0 / self.rate), self.on_timer, reset=True)
         self.diag.add('mission', self.diagnose)
-        # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
-                                      reset=True)
         self.server.start()
         # actionlib's status timer (made by start()) dies when the clock jumps back (a bag
         # played with --loop): the same one, reset on such a jump

@@ -15,6 +15,7 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from sensor_msgs.msg import PointCloud2
 
 from andabata_msgs.cloud_arrays import CloudLayoutError, array_to_cloud, cloud_to_array
+from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_perception.point_classification import (NoReturnMerger, classify_points, no_return_points,
                                                       required_fields)
 from andabata_perception.traversability_forest import ModelError, TraversabilityForest
@@ -48,8 +49,7 @@ class TraversabilityClassifier(object):
         self.errors, self.last_error = 0, ''
         # before any callback can tick a rate
         d = rospy.get_param('~diagnostics')
-        self.diag = diagnostic_updater.Updater()
-        self.diag.setHardwareID('andabata')
+        self.diag = NodeDiagnostics()  # publishes every ~diagnostic_period (1 s)
         self.out_rate = diagnostic_updater.HeaderlessTopicDiagnostic(
             'points/classified', self.diag, diagnostic_updater.FrequencyStatusParam(
                 {'min': float(d['rate'][0]), 'max': float(d['rate'][1])}, 0.1, int(d['window'])))
@@ -63,9 +63,6 @@ class TraversabilityClassifier(object):
         self.expiry = threading.Thread(target=self.expire_on_wall_time, daemon=True)
         self.expiry.start()
         self.diag.add('model', self.diagnose)
-        # update() publishes every ~diagnostic_period (1 s)
-        self.diag_timer = rospy.Timer(rospy.Duration(0.25), lambda _e: self.diag.update(),
-                                      reset=True)
 
     def diagnose(self, stat):
         """The model is loaded (or the node would not run); WARN for a period with dropped clouds."""

@@ -5,13 +5,13 @@
 #include <string>
 #include <vector>
 
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <diagnostic_updater/publisher.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "andabata_perception/node_diagnostics.h"
 #include "andabata_perception/point_features.h"
 
 namespace andabata_perception
@@ -42,7 +42,7 @@ private:
   FeatureParams params_;
   std::vector<int> feature_ids_;  // which features to publish
 
-  diagnostic_updater::Updater diagnostics_;
+  NodeDiagnostics diagnostics_;
   double rate_[2];  // Hz, min and max of points/features
   std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> out_freq_;
   ros::Timer diagnostics_timer_;

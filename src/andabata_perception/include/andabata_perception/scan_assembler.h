@@ -7,7 +7,6 @@
 #include <string>
 
 #include <andabata_msgs/ScanLabels.h>
-#include <diagnostic_updater/diagnostic_updater.h>
 #include <diagnostic_updater/publisher.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -17,6 +16,7 @@
 
 #include "andabata_perception/half_turn_assembly.h"
 #include "andabata_perception/half_turn_grouper.h"
+#include "andabata_perception/node_diagnostics.h"
 #include "andabata_perception/no_return_regions.h"
 
 namespace andabata_perception
@@ -78,7 +78,7 @@ private:
   std::string last_error_;        // why the last scan was dropped
   int dropped_reported_ = 0;      // dropped_scans_ at the last diagnostics update
 
-  diagnostic_updater::Updater diagnostics_;
+  NodeDiagnostics diagnostics_;
   double scan_rate_[2], cloud_rate_[2];  // Hz, min and max
   std::unique_ptr<diagnostic_updater::HeaderlessTopicDiagnostic> scan_freq_, cloud_freq_;
 };

@@ -88,7 +88,6 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
   }
   rate_[0] = rate[0];
   rate_[1] = rate[1];
-  diagnostics_.setHardwareID("andabata");
   out_freq_.reset(new diagnostic_updater::HeaderlessTopicDiagnostic(
       "points/features", diagnostics_, diagnostic_updater::FrequencyStatusParam(&rate_[0], &rate_[1], 0.1, window)));
   diagnostics_.add("features", this, &FeatureExtractor::diagnose);

@@ -94,7 +94,6 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
   };
   readRate("scan_rate", scan_rate_);
   readRate("cloud_rate", cloud_rate_);
-  diagnostics_.setHardwareID("andabata");
   scan_freq_.reset(new diagnostic_updater::HeaderlessTopicDiagnostic(
       "scan", diagnostics_, diagnostic_updater::FrequencyStatusParam(&scan_rate_[0], &scan_rate_[1], 0.1, window)));
   cloud_freq_.reset(new diagnostic_updater::HeaderlessTopicDiagnostic(
