@@ -35,9 +35,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from andabata_navigation.labels import CELL_EMPTY, CELL_NONTRAVERSABLE, CELL_TRAVERSABLE
+from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
+                                        CELL_TRAVERSABLE)
 
 TWO_PI = 2.0 * np.pi
+assert max(CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE, CELL_TRAVERSABLE) < 4  # drop_cells
 
 
 def wrap_angle(a):
@@ -58,23 +60,26 @@ def drop_cells(labels, negative_annuli, heights=None, drop_height=np.inf):
     than 1.5 drop_height) is a drop too, whatever its label: a ditch floor seen from close by
     is flat and classified traversable."""
     labels = np.asarray(labels)
-    empty = labels == CELL_EMPTY
+    num_annuli = labels.shape[1]
     drop = np.zeros(labels.shape, dtype=bool)
-    drop[:, 1:] = empty[:, 1:] & (labels[:, :-1] == CELL_TRAVERSABLE)
+    last = min(max(int(negative_annuli), 0), num_annuli)   # drops lie in annuli 1 .. last - 1
+    if last < 2:
+        return drop
+    empty = labels == CELL_EMPTY
     # The first cell seen farther out in the same sector must not be green: a ditch ends in its
-    # far wall; ground seen beyond a gap is a blind spot of the scanner, not a drop.
-    beyond = np.full(labels.shape, CELL_EMPTY, dtype=labels.dtype)
-    nxt = np.full(labels.shape[0], CELL_EMPTY, dtype=labels.dtype)
-    for a in range(labels.shape[1] - 1, 0, -1):
-        nxt = np.where(empty[:, a], nxt, labels[:, a])
-        beyond[:, a - 1] = nxt
-    drop &= (beyond != CELL_EMPTY) & (beyond != CELL_TRAVERSABLE)
+    # far wall; ground seen beyond a gap is a blind spot of the scanner, not a drop. A running
+    # minimum from the outside of annulus * 4 + label (empty: past the last annulus, EMPTY)
+    # leaves in its two low bits the label of the first non-empty cell at or beyond each cell.
+    code = np.where(empty, num_annuli * 4 + CELL_EMPTY,
+                    4 * np.arange(num_annuli) + labels.astype(np.int64))
+    beyond = np.minimum.accumulate(code[:, ::-1], axis=1)[:, ::-1][:, 1:last] & 3
+    drop[:, 1:last] = (empty[:, 1:last] & (labels[:, :last - 1] == CELL_TRAVERSABLE)
+                       & (beyond != CELL_EMPTY) & (beyond != CELL_TRAVERSABLE))
     if heights is not None and np.isfinite(drop_height):
         h = np.asarray(heights, dtype=float)
         with np.errstate(invalid='ignore'):   # NaN (empty) compares False
-            drop[:, 1:] |= h[:, 1:] < h[:, :-1] - drop_height
-            drop[:, 2:] |= h[:, 2:] < h[:, :-2] - 1.5 * drop_height
-    drop[:, max(int(negative_annuli), 0):] = False
+            drop[:, 1:last] |= h[:, 1:last] < h[:, :last - 1] - drop_height
+            drop[:, 2:last] |= h[:, 2:last] < h[:, :last - 2] - 1.5 * drop_height
     return drop
 
 
@@ -97,8 +102,8 @@ def count_clear(labels, stops=None):
 def traversability(n, k3, k4):
     """T(i) = k3 (1 + n(i)) + k4 (n(i+1) + n(i-1) - |n(i+1) - n(i-1)|), indices circular."""
     n = np.asarray(n, dtype=float)
-    nxt = np.roll(n, -1)   # n(i + 1)
-    prv = np.roll(n, 1)    # n(i - 1)
+    nxt = np.concatenate((n[1:], n[:1]))    # n(i + 1) (np.roll costs more than T itself)
+    prv = np.concatenate((n[-1:], n[:-1]))  # n(i - 1)
     return k3 * (1.0 + n) + k4 * (nxt + prv - np.abs(nxt - prv))
 
 
@@ -117,6 +122,9 @@ def blocked_lines(obstacles, num_lines, half_width, reach):
     Each point blocks the lines within asin(half_width / rho) of its bearing: a cumulative sum
     over the start and end of those intervals marks them all at once (no loop over lines)."""
     pts = np.asarray(obstacles, dtype=float).reshape(-1, 2)
+    # Squared range first (a superset, rounding aside), then hypot, arctan2 and arcsin only
+    # on those points: most obstacle points of a map lie beyond reach.
+    pts = pts[pts[:, 0] * pts[:, 0] + pts[:, 1] * pts[:, 1] < (reach * (1.0 + 1e-9)) ** 2]
     rho = np.hypot(pts[:, 0], pts[:, 1])
     keep = rho < reach
     if not keep.any():
@@ -199,6 +207,7 @@ class DirectionChooser:
         self.negative_annuli = int(negative_annuli)
         self.negative_blocked_annuli = int(negative_blocked_annuli)
         self.k1, self.k2, self.k3, self.k4 = float(k1), float(k2), float(k3), float(k4)
+        self._lines = {}   # (num_sectors, lines_per_sector) -> sector_centres of the lines
 
     def tight(self, obstacles):
         """Whether an obstacle point lies within turn_radius (no turning in place)."""
@@ -240,7 +249,9 @@ class DirectionChooser:
         drop = drop_cells(labels, self.negative_annuli, heights, self.drop_height)
         n, _ = count_clear(labels, drop)
         t = traversability(n, self.k3, self.k4)
-        lines = sector_centres(num_sectors * k)
+        lines = self._lines.get((num_sectors, k))
+        if lines is None:
+            lines = self._lines[num_sectors, k] = sector_centres(num_sectors * k)
         g_lines = goal_match(lines, goal, heading, previous, self.k1, self.k2, goal_weight)
         blocked_l = np.zeros(lines.size, dtype=bool)
         if self.reach > 0.0:

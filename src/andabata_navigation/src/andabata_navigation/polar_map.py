@@ -30,6 +30,70 @@ def paper_radii(tau=1.0682, num_radii=10, max_radius=10.0):
     return max_radius * (tau ** j - 1.0) / (tau ** num_radii - 1.0)
 
 
+def _bearing_sector(dx, dy, num_sectors):
+    """Sector of each bearing from arctan2: the reference _SectorTable follows near edges."""
+    # atan2(-dy, -dx) + pi is the bearing in [0, 2 pi] (sector 0 starts at east); NaN
+    # bearings cast to garbage, unmapped by the annulus.
+    with np.errstate(invalid='ignore'):
+        sector = (np.arctan2(-dy, -dx) + np.pi) * (num_sectors / TWO_PI)
+        sector = sector.astype(np.int64)
+    np.minimum(sector, num_sectors - 1, out=sector)  # exactly 2 pi
+    return sector
+
+
+class _SectorTable:
+    """Sector of each point times `scale` (int64), without arctan2 (a third of the map's time).
+
+    With num_sectors a multiple of 8, the bearing is folded into the first octant (|dx|,
+    |dy|, which one is larger) and its tangent min/max compared with the tangents of the sector
+    edges there; a table turns (signs, fold, edge count) into the sector. Points within EDGE_EPS
+    of an edge (incl. the axes and diagonals) take _bearing_sector's answer: the two only
+    differ by rounding that close to an edge, so the cells are exactly arctan2's."""
+
+    EDGE_EPS = 1e-9   # [-] in tan(bearing); both methods err by < 1e-14 there
+
+    def __init__(self, num_sectors, scale):
+        self.num_sectors, self.scale = num_sectors, scale
+        per = num_sectors // 8 if num_sectors % 8 == 0 else 0
+        self.edges = np.tan(np.arange(per + 1) * (TWO_PI / num_sectors))
+        self.edges[per] = 1.0 if per else 0.0  # tan(pi / 4), not 0.9999999999999999
+        # table[negative dy, negative dx, |dy| > |dx|, edges at least EDGE_EPS below]
+        table = np.zeros((2, 2, 2, per + 1), dtype=np.int64)
+        for neg_y in (0, 1):
+            for neg_x in (0, 1):
+                quadrant = (0, 1, 3, 2)[2 * neg_y + neg_x]
+                for steep in (0, 1):
+                    for below in range(1, per + 1):
+                        inside = below - 1    # sector within the folded octant
+                        if steep != quadrant % 2:   # past the diagonal: mirrored
+                            inside = 2 * per - 1 - inside
+                        table[neg_y, neg_x, steep, below] = (quadrant * 2 * per + inside) * scale
+        self.table = table.ravel()
+        self.per = per
+
+    def sector_key(self, dx, dy):
+        if not self.per:
+            return _bearing_sector(dx, dy, self.num_sectors) * self.scale
+        ax, ay = np.abs(dx), np.abs(dy)
+        with np.errstate(invalid='ignore', divide='ignore'):
+            t = np.minimum(ax, ay)
+            t /= np.maximum(ax, ay)           # tan of the folded bearing, in [0, 1]
+        below = np.zeros(t.shape, dtype=np.uint8)
+        near = np.zeros(t.shape, dtype=np.uint8)
+        for e in self.edges:
+            np.add(below, t >= e + self.EDGE_EPS, out=below)
+            np.add(near, t > e - self.EDGE_EPS, out=near)
+        near = np.flatnonzero(near != below)
+        code = np.multiply(dy < 0, np.uint8(2 * 2 * (self.per + 1)))
+        code += np.multiply(dx < 0, np.uint8(2 * (self.per + 1)))
+        code += np.multiply(ay > ax, np.uint8(self.per + 1))
+        code += below
+        key = np.take(self.table, code)
+        if near.size:
+            key[near] = _bearing_sector(dx[near], dy[near], self.num_sectors) * self.scale
+        return key
+
+
 @dataclass
 class PolarMap:
     """Cell arrays are shaped (num_sectors, num_annuli); annulus 0 is the innermost ring."""
@@ -71,29 +135,36 @@ class _Scan:
         self.dx = pts[:, 0] - center[0]
         self.dy = pts[:, 1] - center[1]
         self.r2 = self.dx * self.dx + self.dy * self.dy
-        self.cells = builder.cell_index_of(self.dx, self.dy, self.r2)
         self.labels = lab
         self.z = pts[:, 2].astype(float, copy=False) if pts.shape[1] >= 3 else None
         n_cells = builder.num_sectors * builder.num_annuli
-        # Unmapped points and labels other than TRAVERSABLE/NONTRAVERSABLE/INDEFINITE go to a
-        # dummy cell 0 / label column NONE, dropped afterwards: no boolean indexing, which
-        # costs more than the bincounts themselves.
-        slot = self.cells + 1
+        # key = (cell + 1) * _NUM_LABELS + label, 0 for unmapped points and labels other than
+        # TRAVERSABLE/NONTRAVERSABLE/INDEFINITE (dummy cell 0 / label column NONE, dropped
+        # afterwards): one bincount over it counts every (cell, label), no boolean indexing.
         lab = lab.astype(np.int64)
-        lab[lab == POINT_NO_RETURN] = POINT_NONTRAVERSABLE
+        self.no_return = lab == POINT_NO_RETURN
+        self.any_no_return = bool(self.no_return.any())
+        if self.any_no_return:
+            lab[self.no_return] = POINT_NONTRAVERSABLE
         if lab.size and (lab.max() > _MAX_LABEL or lab.min() < 0):
             lab[(lab > _MAX_LABEL) | (lab < 0)] = POINT_NONE
-        classified = lab >= _MIN_LABEL
-        self.hist = np.bincount(slot * _NUM_LABELS + lab, minlength=(n_cells + 1) * _NUM_LABELS
-                                ).reshape(n_cells + 1, _NUM_LABELS)[1:]
+        self.key = builder.cell_key(self.dx, self.dy, self.r2, lab)
+        size = (n_cells + 1) * _NUM_LABELS
+        self.hist = np.bincount(self.key, minlength=size).reshape(n_cells + 1, _NUM_LABELS)[1:]
         if self.z is not None:
-            self.zsum = np.bincount(np.where(classified, slot, 0), weights=self.z,
-                                    minlength=n_cells + 1)[1:]
-            self.ground_sum = np.bincount(np.where(lab == POINT_TRAVERSABLE, slot, 0),
-                                          weights=self.z, minlength=n_cells + 1)[1:]
+            # z summed per (cell, label) at once: the TRAVERSABLE column is the ground, the
+            # classified columns together all points (the same sums, added in another order).
+            sums = np.bincount(self.key, weights=self.z, minlength=size).reshape(
+                n_cells + 1, _NUM_LABELS)[1:]
+            self.ground_sum = sums[:, POINT_TRAVERSABLE].copy()
+            self.zsum = sums[:, _MIN_LABEL:].sum(axis=1)
         else:
             self.zsum = np.full(n_cells, np.nan)
             self.ground_sum = np.full(n_cells, np.nan)
+
+    def cells_of(self, idx):
+        """Flat cell index (sector * num_annuli + annulus) of the points idx, -1 where unmapped."""
+        return self.key[idx] // _NUM_LABELS - 1
 
 
 class PolarMapBuilder:
@@ -134,6 +205,7 @@ class PolarMapBuilder:
         self.num_sectors = int(num_sectors)
         self.num_annuli = radii.size - 1
         self._radii2 = radii ** 2
+        self._sector_table = _SectorTable(self.num_sectors, self.num_annuli * _NUM_LABELS)
         # Exact rationals: integer comparisons keep the 15 % / 85 % edges free of rounding.
         self.nontraversable_fraction = Fraction(nontraversable_fraction).limit_denominator(10000)
         self.traversable_fraction = Fraction(traversable_fraction).limit_denominator(10000)
@@ -148,19 +220,23 @@ class PolarMapBuilder:
         return self.cell_index_of(dx, dy, dx * dx + dy * dy)
 
     def cell_index_of(self, dx, dy, r2):
-        # Annulus = number of radii at or below r, minus one: ten vectorised comparisons are
-        # cheaper than searchsorted, and NaN compares False (-> -1, unmapped).
-        annulus = np.full(r2.shape, -1, dtype=np.int32)
+        key = self.cell_key(dx, dy, r2, np.full(np.shape(r2), POINT_TRAVERSABLE))
+        return key // _NUM_LABELS - 1
+
+    def cell_key(self, dx, dy, r2, labels):
+        """(cell + 1) * _NUM_LABELS + label per point (int64), 0 where unmapped; labels must
+        lie in [0, _NUM_LABELS)."""
+        # Edges below r, counted in uint8 (ten comparisons are cheaper than searchsorted; NaN
+        # compares False): annulus = count - 1, mapped when 1 <= count <= num_annuli.
+        count = np.zeros(np.shape(r2), dtype=np.uint8)
         for edge in self._radii2:
-            annulus += r2 >= edge
-        ok = (annulus >= 0) & (annulus < self.num_annuli)
-        # atan2(-dy, -dx) + pi is the bearing in [0, 2 pi] (sector 0 starts at east); NaN
-        # bearings cast to garbage, unmapped by ok.
-        with np.errstate(invalid='ignore'):
-            sector = (np.arctan2(-dy, -dx) + np.pi) * (self.num_sectors / TWO_PI)
-            sector = sector.astype(np.int32)
-        np.minimum(sector, self.num_sectors - 1, out=sector)  # exactly 2 pi
-        return np.where(ok, sector * self.num_annuli + annulus, -1)
+            np.add(count, r2 >= edge, out=count)
+        key = self._sector_table.sector_key(dx, dy)
+        key += count * np.uint8(_NUM_LABELS)
+        key += labels
+        np.subtract(count, 1, out=count)     # unmapped (0 or num_annuli + 1) wraps above
+        key *= count < self.num_annuli
+        return key
 
     def build(self, points, labels, center, fallback=None):
         """Map of the points around center (x, y[, z]) [m]; labels are PointLabel constants.
@@ -188,8 +264,9 @@ class PolarMapBuilder:
             ground = np.where(trav > 0, gsum / trav, np.nan).reshape(shape)
         obstacles = self._obstacles(scan, ground, center)
         if old is not None and self.obstacle_range > 0.0:
-            in_unseen = old.cells >= 0
-            in_unseen[in_unseen] = unseen[old.cells[in_unseen]]
+            cells = old.cells_of(slice(None))
+            in_unseen = cells >= 0
+            in_unseen[in_unseen] = unseen[cells[in_unseen]]
             obstacles = np.concatenate([obstacles, self._obstacles(old, ground, center,
                                                                    in_unseen)])
         return PolarMap(heights=heights.reshape(shape), obstacles=obstacles, ground=ground,
@@ -208,22 +285,20 @@ class PolarMapBuilder:
             in_range &= only
         idx = np.flatnonzero(in_range & (scan.labels == POINT_NONTRAVERSABLE))
         # No-return points lie on the expected ground: obstacles whatever their height.
-        no_return = np.flatnonzero(in_range & (scan.labels == POINT_NO_RETURN))
+        no_return = np.flatnonzero(in_range & scan.no_return) if scan.any_no_return else ()
         if scan.z is not None and idx.size:
             inner = scan.r2[idx] < self._radii2[0]
             base = float(center[2]) if len(center) > 2 and np.isfinite(center[2]) else np.nan
-            # Cells without a traversable point take the ground of the cell inside them.
-            g = ground.copy()
-            prev = np.full(g.shape[0], base)
-            for a in range(g.shape[1]):
-                g[:, a] = np.where(np.isnan(g[:, a]), prev, g[:, a])
-                prev = g[:, a]
-            cells = scan.cells[idx]
-            under = np.where(inner, base, g.ravel()[np.maximum(cells, 0)])
+            # Cells without a traversable point take the ground of the nearest such cell inside
+            # them in their sector, else the robot's: flat index of that cell, -1 for none.
+            src = np.where(np.isnan(ground), -1, np.arange(ground.size).reshape(ground.shape))
+            src = np.maximum.accumulate(src, axis=1).ravel()
+            src = np.where(inner, -1, src[np.maximum(scan.cells_of(idx), 0)])
+            under = np.where(src >= 0, ground.ravel()[src], base)
             rise = scan.z[idx] - under
             with np.errstate(invalid='ignore'):   # no ground known (NaN): not an obstacle
                 idx = idx[(np.abs(rise) >= self.step_height) & (rise <= self.overhang_height)]
-        if no_return.size:
+        if len(no_return):
             idx = np.concatenate([idx, no_return])
         return np.column_stack([scan.dx[idx], scan.dy[idx]])
 
