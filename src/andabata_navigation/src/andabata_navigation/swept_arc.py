@@ -55,7 +55,7 @@ class SweptArc:
         self.circumradius = float(np.hypot(*poly.T).max()) + self.params.padding
         half = int(np.ceil(np.pi / self.params.resolution))
         self.table_deltas = np.linspace(-np.pi, np.pi, 2 * half + 1)
-        self.tables = {}   # speed [m/s] -> poses() of table_deltas
+        self.tables = {}   # speed [m/s] -> poses() of table_deltas, cos and sin of their yaw
 
     def poses(self, deltas, speed):
         """(K, steps, 3) poses (x, y, yaw change) [m, m, rad] after each step, relative to the
@@ -79,14 +79,20 @@ class SweptArc:
 
     def lookup(self, deltas, speed):
         """poses() of the tabulated heading errors nearest to deltas (wrapped) [rad]."""
+        return self._lookup(deltas, speed)[0]
+
+    def _lookup(self, deltas, speed):
+        """lookup() and the cos and sin of its yaw changes (K, steps)."""
         table = self.tables.get(speed)
         if table is None:
             if len(self.tables) > 8:   # mission speeds change rarely: keep a few
                 self.tables.clear()
-            table = self.tables[speed] = self.poses(self.table_deltas, speed)
+            poses = self.poses(self.table_deltas, speed)
+            table = self.tables[speed] = (poses, np.cos(poses[..., 2]), np.sin(poses[..., 2]))
         step = self.table_deltas[1] - self.table_deltas[0]
         wrapped = (np.asarray(deltas, dtype=float) + np.pi) % (2.0 * np.pi) - np.pi
-        return table[np.rint((wrapped + np.pi) / step).astype(np.int64)]
+        i = np.rint((wrapped + np.pi) / step).astype(np.int64)
+        return table[0][i], table[1][i], table[2][i]
 
     def inside(self, local, margin):
         """Whether points (..., 2) in base_link lie in the footprint rectangle grown by margin
@@ -101,14 +107,17 @@ class SweptArc:
         directions = np.atleast_1d(np.asarray(directions, dtype=float))
         pts = np.asarray(obstacles, dtype=float).reshape(-1, 2)
         reach = self.circumradius + abs(speed) * self.params.horizon
-        pts = pts[pts[:, 0] ** 2 + pts[:, 1] ** 2 < reach ** 2]
+        pts = pts[pts[:, 0] * pts[:, 0] + pts[:, 1] * pts[:, 1] < reach ** 2]
         if pts.size == 0 or directions.size == 0:
             return np.zeros(directions.size, dtype=bool)
         c, s = np.cos(heading), np.sin(heading)
         start = np.column_stack([c * pts[:, 0] + s * pts[:, 1], -s * pts[:, 0] + c * pts[:, 1]])
         margin = np.where(self.inside(start, self.params.padding), 0.0, self.params.padding)
-        pose = self.lookup(directions - heading, float(speed))[:, :, None, :]  # (K, steps, 1, 3)
-        dx, dy = start[:, 0] - pose[..., 0], start[:, 1] - pose[..., 1]
-        cy, sy = np.cos(pose[..., 2]), np.sin(pose[..., 2])
-        local = np.stack([cy * dx + sy * dy, -sy * dx + cy * dy], axis=-1)
-        return self.inside(local, margin).any(axis=(1, 2))
+        pose, cy, sy = self._lookup(directions - heading, float(speed))   # (K, steps, ...)
+        dx = start[:, 0] - pose[..., 0, None]                             # (K, steps, N)
+        dy = start[:, 1] - pose[..., 1, None]
+        cy, sy = cy[..., None], sy[..., None]
+        lx = cy * dx + sy * dy        # the points in base_link at each step
+        ly = cy * dy - sy * dx
+        return ((lx >= self.x0 - margin) & (lx <= self.x1 + margin) & (ly >= self.y0 - margin)
+                & (ly <= self.y1 + margin)).any(axis=(1, 2))
