@@ -11,7 +11,12 @@ per-point / per-cell Python loops);
 navigation.parse_ms is the PointCloud2 -> numpy conversion the node does first;
 navigation.route_ms: the route planner (once per map) on the obstacle points of 36 scans
 (max_age) seen along a 10 m drive, beside navigation.baseline_route_ms (the same Dijkstra with
-heapq in Python on the same blocked grid).
+heapq in Python on the same blocked grid);
+navigation.map_direction_ms: the map and the direction (with the swept arc, as direction_ms)
+of one scan measured together: issue 13's "map + direction <= 2 ms median for a 32k-point
+scan".
+Times are the thread's CPU time (time.thread_time), medians: a host loaded by other processes
+does not inflate them (on an idle host they equal the wall time).
 """
 import argparse
 import heapq
@@ -176,9 +181,9 @@ def median_ms(fn, repeats):
     fn()  # warm-up
     times = []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = time.thread_time()
         fn()
-        times.append((time.perf_counter() - t0) * 1e3)
+        times.append((time.thread_time() - t0) * 1e3)
     return statistics.median(times)
 
 
@@ -189,9 +194,9 @@ def alternating_median_ms(fns, repeats):
     times = [[] for _ in fns]
     for _ in range(repeats):
         for fn, t in zip(fns, times):
-            t0 = time.perf_counter()
+            t0 = time.thread_time()
             fn()
-            t.append((time.perf_counter() - t0) * 1e3)
+            t.append((time.thread_time() - t0) * 1e3)
     return [statistics.median(t) for t in times]
 
 
@@ -255,8 +260,12 @@ def main():
     result['navigation.route_cells'] = int(blocked.size)
     result['navigation.baseline_route_ms'] = median_ms(
         lambda: baseline_route(blocked, (half, half)), max(3, args.repeats // 40))
-    result['navigation.map_direction_ms'] = (result['navigation.map_ms']
-                                             + result['navigation.direction_ms'])
+
+    def map_and_direction():
+        m = builder.build(pts, labels, center)
+        return choosers[0].choose(m.labels, goal, heading, prev, m.ground, m.obstacles,
+                                  speed=s['v_sp'])
+    result['navigation.map_direction_ms'] = median_ms(map_and_direction, args.repeats)
     result['navigation.map_speedup'] = (result['navigation.baseline_map_ms']
                                         / result['navigation.map_ms'])
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)

@@ -298,3 +298,58 @@ def test_obstacle_within_the_turning_circle_forbids_sharp_turns(nav_config):
     chc = ch.choose(np.full((S, A), G), 3.0, 0.0, 0.0, obstacles=trunk)
     assert chc.valid and abs(chc.direction) <= c['close_turn']
     assert ch.tight(trunk) and not ch.tight(posts((1.0, 0.0, 0.1)))
+
+
+def per_cell_drops(labels, negative_annuli, heights, drop_height):
+    """drop_cells' definition (module docstring), one cell at a time."""
+    num_sectors, num_annuli = labels.shape
+    drop = np.zeros(labels.shape, dtype=bool)
+    for s in range(num_sectors):
+        for a in range(1, min(negative_annuli, num_annuli)):
+            beyond = [c for c in labels[s, a + 1:] if c != E]
+            if (labels[s, a] == E and labels[s, a - 1] == G and beyond
+                    and beyond[0] != G):
+                drop[s, a] = True
+            h = heights[s]
+            if h[a] < h[a - 1] - drop_height or (a >= 2 and h[a] < h[a - 2] - 1.5 * drop_height):
+                drop[s, a] = True
+    return drop
+
+
+def per_sector_choice(labels, goal, heading, previous, k1, k2, k3, k4):
+    """Eqs. (8)-(10) one sector at a time (the paper's rules: no admissibility, no drops)."""
+    num_sectors = len(labels)
+    width = 2.0 * math.pi / num_sectors
+    n = []
+    for row in labels:
+        count = 0
+        for c in row:
+            if c == R:
+                break
+            count += c == G
+        n.append(count)
+    best, best_j = -1, math.inf
+    for i in range(num_sectors):
+        d = float(wrap_angle((i + 0.5) * width))
+        g = (abs(float(wrap_angle(d - goal))) + k1 * abs(float(wrap_angle(d - heading)))
+             + k2 * abs(float(wrap_angle(d - previous))))
+        nn, np_ = n[(i + 1) % num_sectors], n[(i - 1) % num_sectors]
+        t = k3 * (1 + n[i]) + k4 * (nn + np_ - abs(nn - np_))
+        if g / t < best_j:
+            best, best_j = i, g / t
+    return best
+
+
+def test_vectorised_choice_and_drops_equal_their_per_cell_definitions(chooser):
+    rng = np.random.default_rng(11)
+    with np.errstate(invalid='ignore'):
+        for _ in range(200):
+            labels = rng.choice([E, G, R, I], (S, A), p=rng.dirichlet(np.ones(4)))
+            heights = np.where(rng.uniform(size=(S, A)) < 0.3, np.nan,
+                               rng.normal(0.0, 0.3, (S, A)))
+            negative_annuli = int(rng.integers(0, A + 2))
+            assert np.array_equal(drop_cells(labels, negative_annuli, heights, 0.35),
+                                  per_cell_drops(labels, negative_annuli, heights, 0.35))
+            goal, heading, previous = rng.uniform(-math.pi, math.pi, 3)
+            assert chooser.choose(labels, goal, heading, previous).sector == per_sector_choice(
+                labels, goal, heading, previous, chooser.k1, chooser.k2, chooser.k3, chooser.k4)

@@ -250,3 +250,66 @@ def test_obstacle_range_and_heights_are_checked(builder):
     off = PolarMapBuilder(builder.radii)
     m = off.build(np.array([[1.0, 0.0, 1.0]]), np.array([POINT_NONTRAVERSABLE]), (0.0, 0.0, 0))
     assert m.obstacles.shape == (0, 2)
+
+
+def per_point_map(points, labels, center, radii, num_sectors, nontraversable_fraction=0.15,
+                  traversable_fraction=0.85):
+    """The map's definition, one point and one cell at a time (counts and cell labels)."""
+    num_annuli = len(radii) - 1
+    counts = np.zeros((num_sectors, num_annuli, 5), dtype=int)
+    for (x, y), lab in zip(np.asarray(points)[:, :2].tolist(), labels.tolist()):
+        r = math.hypot(x - center[0], y - center[1])
+        if not (math.isfinite(r) and radii[0] <= r < radii[-1]):
+            continue
+        a = max(k for k in range(num_annuli) if radii[k] <= r)
+        bearing = math.atan2(y - center[1], x - center[0]) % (2.0 * math.pi)
+        s = min(int(bearing / (2.0 * math.pi / num_sectors)), num_sectors - 1)
+        counts[s, a, POINT_NONTRAVERSABLE if lab == POINT_NO_RETURN else lab] += 1
+    total = counts[..., [POINT_TRAVERSABLE, POINT_NONTRAVERSABLE, POINT_INDEFINITE]].sum(-1)
+    cells = np.full(total.shape, CELL_EMPTY)
+    for s, a in zip(*np.nonzero(total)):
+        if counts[s, a, POINT_NONTRAVERSABLE] >= nontraversable_fraction * total[s, a]:
+            cells[s, a] = CELL_NONTRAVERSABLE
+        elif counts[s, a, POINT_TRAVERSABLE] > traversable_fraction * total[s, a]:
+            cells[s, a] = CELL_TRAVERSABLE
+        else:
+            cells[s, a] = CELL_INDEFINITE
+    return total, cells
+
+
+@pytest.mark.parametrize('num_sectors', [32, 8, 64, 12])
+def test_fast_sectors_give_the_per_point_cells_on_random_scans(num_sectors):
+    # The sector comes from tangents and a table, not arctan2 (12: arctan2): same cells.
+    builder = PolarMapBuilder(PAPER_RADII, num_sectors)
+    rng = np.random.default_rng(num_sectors)
+    for _ in range(4):
+        n = 4000
+        center = rng.uniform(-5.0, 5.0, 2)
+        pts = np.column_stack([center + rng.normal(0.0, rng.uniform(1.0, 8.0), (n, 2)),
+                               rng.normal(0.0, 0.3, n)])
+        pts[rng.choice(n, 20, replace=False)] = np.nan
+        labels = rng.choice([POINT_NONE, POINT_TRAVERSABLE, POINT_NONTRAVERSABLE,
+                             POINT_INDEFINITE, POINT_NO_RETURN], n, p=[0.05, 0.7, 0.1, 0.1, 0.05])
+        m = builder.build(pts, labels, center)
+        total, cells = per_point_map(pts, labels, center, PAPER_RADII, num_sectors)
+        assert np.array_equal(m.point_counts, total)
+        assert np.array_equal(m.labels, cells)
+
+
+@pytest.mark.parametrize('num_sectors', [32, 8])
+def test_points_on_and_next_to_sector_edges_keep_their_arctan2_sector(num_sectors):
+    # Within 1e-9 of an edge (axes and diagonals included) the sector is arctan2's: exactly
+    # the cells of the arctan2 formula, edge by edge.
+    builder = PolarMapBuilder(PAPER_RADII, num_sectors)
+    edge = np.arange(num_sectors) * (2.0 * math.pi / num_sectors)
+    bearing = (edge[:, None] + np.array([0.0, -1e-13, 1e-13, -1e-9, 1e-9, -1e-6, 1e-6])).ravel()
+    rng = np.repeat([[0.8], [3.0], [9.5]], bearing.size, axis=1).ravel()
+    dx, dy = rng * np.cos(np.tile(bearing, 3)), rng * np.sin(np.tile(bearing, 3))
+    lattice = np.array([[x, y] for x in range(-6, 7) for y in range(-6, 7) if x or y], float)
+    dx, dy = np.concatenate([dx, lattice[:, 0]]), np.concatenate([dy, lattice[:, 1]])
+    sector = ((np.arctan2(-dy, -dx) + np.pi) * (num_sectors / (2.0 * math.pi))).astype(int)
+    sector = np.minimum(sector, num_sectors - 1)
+    cells = builder.cell_index(np.column_stack([dx, dy]), (0.0, 0.0))
+    mapped = cells >= 0
+    assert mapped.sum() > 0.9 * mapped.size
+    assert np.array_equal(cells[mapped] // builder.num_annuli, sector[mapped])
