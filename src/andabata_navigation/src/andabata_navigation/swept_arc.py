@@ -97,8 +97,12 @@ class SweptArc:
     def inside(self, local, margin):
         """Whether points (..., 2) in base_link lie in the footprint rectangle grown by margin
         (broadcast against local's leading axes) [m]."""
-        return ((local[..., 0] >= self.x0 - margin) & (local[..., 0] <= self.x1 + margin)
-                & (local[..., 1] >= self.y0 - margin) & (local[..., 1] <= self.y1 + margin))
+        return self.inside_xy(local[..., 0], local[..., 1], margin)
+
+    def inside_xy(self, x, y, margin):
+        """inside() of the points' coordinates x, y given apart (no stacking) [m]."""
+        return ((x >= self.x0 - margin) & (x <= self.x1 + margin)
+                & (y >= self.y0 - margin) & (y <= self.y1 + margin))
 
     def hits(self, obstacles, heading, directions, speed):
         """(K,) bool: driving toward each of directions (K,) [rad] from heading [rad] at
@@ -117,7 +121,5 @@ class SweptArc:
         dx = start[:, 0] - pose[..., 0, None]                             # (K, steps, N)
         dy = start[:, 1] - pose[..., 1, None]
         cy, sy = cy[..., None], sy[..., None]
-        lx = cy * dx + sy * dy        # the points in base_link at each step
-        ly = cy * dy - sy * dx
-        return ((lx >= self.x0 - margin) & (lx <= self.x1 + margin) & (ly >= self.y0 - margin)
-                & (ly <= self.y1 + margin)).any(axis=(1, 2))
+        # the points in base_link at each step
+        return self.inside_xy(cy * dx + sy * dy, cy * dy - sy * dx, margin).any(axis=(1, 2))
