@@ -31,7 +31,7 @@ def paper_radii(tau=1.0682, num_radii=10, max_radius=10.0):
 
 
 def _bearing_sector(dx, dy, num_sectors):
-    """Sector of each bearing from arctan2: the reference _SectorTable follows near edges."""
+    """Sector of each point (dx, dy) by arctan2: the reference _SectorTable keeps near edges."""
     # atan2(-dy, -dx) + pi is the bearing in [0, 2 pi] (sector 0 starts at east); NaN
     # bearings cast to garbage, unmapped by the annulus.
     with np.errstate(invalid='ignore'):
@@ -44,17 +44,18 @@ def _bearing_sector(dx, dy, num_sectors):
 class _SectorTable:
     """Sector of each point times `scale` (int64), without arctan2 (a third of the map's time).
 
-    With num_sectors a multiple of 8, the bearing is folded into the first octant (|dx|,
-    |dy|, which one is larger) and its tangent min/max compared with the tangents of the sector
-    edges there; a table turns (signs, fold, edge count) into the sector. Points within EDGE_EPS
-    of an edge (incl. the axes and diagonals) take _bearing_sector's answer: the two only
-    differ by rounding that close to an edge, so the cells are exactly arctan2's."""
+    With num_sectors a multiple of 8 (up to 248: the table index is a uint8), the bearing is
+    folded into the first octant (|dx|, |dy|, which one is larger) and its tangent min/max
+    compared with the tangents of the sector edges there; a table turns (signs, fold, edge
+    count) into the sector. Points within EDGE_EPS of an edge (incl. the axes and diagonals)
+    take _bearing_sector's answer: the two only differ by rounding that close to an edge, so
+    the cells are exactly arctan2's. Other sector counts use _bearing_sector throughout."""
 
     EDGE_EPS = 1e-9   # [-] in tan(bearing); both methods err by < 1e-14 there
 
     def __init__(self, num_sectors, scale):
         self.num_sectors, self.scale = num_sectors, scale
-        per = num_sectors // 8 if num_sectors % 8 == 0 else 0
+        per = num_sectors // 8 if num_sectors % 8 == 0 and num_sectors <= 248 else 0
         self.edges = np.tan(np.arange(per + 1) * (TWO_PI / num_sectors))
         self.edges[per] = 1.0 if per else 0.0  # tan(pi / 4), not 0.9999999999999999
         # table[negative dy, negative dx, |dy| > |dx|, edges at least EDGE_EPS below]
@@ -205,6 +206,8 @@ class PolarMapBuilder:
         self.num_sectors = int(num_sectors)
         self.num_annuli = radii.size - 1
         self._radii2 = radii ** 2
+        # The radii below a point are counted in uint8 while its key's annulus part fits.
+        self._count_dtype = np.uint8 if radii.size * _NUM_LABELS < 256 else np.int64
         self._sector_table = _SectorTable(self.num_sectors, self.num_annuli * _NUM_LABELS)
         # Exact rationals: integer comparisons keep the 15 % / 85 % edges free of rounding.
         self.nontraversable_fraction = Fraction(nontraversable_fraction).limit_denominator(10000)
@@ -226,16 +229,15 @@ class PolarMapBuilder:
     def cell_key(self, dx, dy, r2, labels):
         """(cell + 1) * _NUM_LABELS + label per point (int64), 0 where unmapped; labels must
         lie in [0, _NUM_LABELS)."""
-        # Edges below r, counted in uint8 (ten comparisons are cheaper than searchsorted; NaN
-        # compares False): annulus = count - 1, mapped when 1 <= count <= num_annuli.
-        count = np.zeros(np.shape(r2), dtype=np.uint8)
+        # Radii below r, counted (ten comparisons are cheaper than searchsorted; NaN compares
+        # False): annulus = count - 1, mapped when 1 <= count <= num_annuli.
+        count = np.zeros(np.shape(r2), dtype=self._count_dtype)
         for edge in self._radii2:
             np.add(count, r2 >= edge, out=count)
         key = self._sector_table.sector_key(dx, dy)
-        key += count * np.uint8(_NUM_LABELS)
+        key += count * self._count_dtype(_NUM_LABELS)
         key += labels
-        np.subtract(count, 1, out=count)     # unmapped (0 or num_annuli + 1) wraps above
-        key *= count < self.num_annuli
+        key *= (count >= 1) & (count <= self.num_annuli)
         return key
 
     def build(self, points, labels, center, fallback=None):

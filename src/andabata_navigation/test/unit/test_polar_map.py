@@ -277,10 +277,13 @@ def per_point_map(points, labels, center, radii, num_sectors, nontraversable_fra
     return total, cells
 
 
-@pytest.mark.parametrize('num_sectors', [32, 8, 64, 12])
-def test_fast_sectors_give_the_per_point_cells_on_random_scans(num_sectors):
-    # The sector comes from tangents and a table, not arctan2 (12: arctan2): same cells.
-    builder = PolarMapBuilder(PAPER_RADII, num_sectors)
+@pytest.mark.parametrize('num_sectors, radii', [
+    (32, PAPER_RADII), (8, PAPER_RADII), (64, PAPER_RADII), (12, PAPER_RADII),
+    (248, list(np.linspace(0.5, 10.0, 71))), (256, list(np.linspace(0.5, 10.0, 71)))])
+def test_fast_sectors_give_the_per_point_cells_on_random_scans(num_sectors, radii):
+    # The sector comes from tangents and a table, not arctan2 (12 and 256: arctan2), the
+    # annulus from counted radii (70 annuli: not in uint8): the same cells.
+    builder = PolarMapBuilder(radii, num_sectors)
     rng = np.random.default_rng(num_sectors)
     for _ in range(4):
         n = 4000
@@ -291,7 +294,7 @@ def test_fast_sectors_give_the_per_point_cells_on_random_scans(num_sectors):
         labels = rng.choice([POINT_NONE, POINT_TRAVERSABLE, POINT_NONTRAVERSABLE,
                              POINT_INDEFINITE, POINT_NO_RETURN], n, p=[0.05, 0.7, 0.1, 0.1, 0.05])
         m = builder.build(pts, labels, center)
-        total, cells = per_point_map(pts, labels, center, PAPER_RADII, num_sectors)
+        total, cells = per_point_map(pts, labels, center, radii, num_sectors)
         assert np.array_equal(m.point_counts, total)
         assert np.array_equal(m.labels, cells)
 
