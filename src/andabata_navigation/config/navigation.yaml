@@ -35,6 +35,7 @@ reactive_navigator:
   k2: 0.15                      # [-] (live) weight of the previous-direction difference, eq. (9)
   k3: 1.0                       # [-] (live) weight of the sector's own clear cells, eq. (10)
   k4: 0.3                       # [-] (live) weight of the neighbours' clear cells, eq. (10)
+  max_ahead: 1.0                # [s] odom, navigation_goal, points/classified stamped further ahead of the clock are dropped
   # Departures from the paper (README.md, "Departures from the paper"):
   footprint: robot_description  # costmap-style polygon [[x, y], ...] [m] in base_link, or
                                 #     robot_description: the bounding rectangle of the URDF's
@@ -122,6 +123,7 @@ steering_node:
   slow_turns: true              # [-] (live) v = v_sp max(0, cos(heading error)): turn before driving
                                 #     (not in the paper, eq. 11 keeps v = v_sp)
   watchdog_rate: 10.0           # [Hz] checks for a silent IMU (commands follow imu/data)
+  max_ahead: 1.0                # [s] motion_direction, navigation_goal stamped further ahead of the clock are dropped
   near_field:                   # safety layer at the 40 Hz scan rate (README, "Near field"; ours)
     enabled: true               # [-] false: the speed follows the maps alone (the paper)
     footprint: robot_description  # polygon [[x, y], ...] [m] in base_link, or robot_description

@@ -25,6 +25,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState, MagneticField
 
 from andabata_msgs.node_diagnostics import NodeDiagnostics
+from andabata_navigation.input_checks import stamp_problem
 from andabata_navigation.odometry import (Compass, WheelImuOdometry, euler_from_quaternion,
                                           quaternion_from_euler)
 
@@ -89,12 +90,10 @@ class OdometryNode:
     def ahead_of_clock(self, topic, stamp):
         """A message stamped further ahead of the clock than ~max_ahead (one from before the
         clock went back, or a driver's wrong stamp) would make every later one go back."""
-        if stamp - self.last_now <= self.max_ahead:
-            return False
-        rospy.logerr_throttle(5.0, '%s dropped: stamped %.3f s ahead of the clock (~max_ahead '
-                              '%.1f s)' % (topic, (stamp - self.last_now).to_sec(),
-                                           self.max_ahead.to_sec()))
-        return True
+        problem = stamp_problem(stamp.to_sec(), self.last_now.to_sec(), self.max_ahead.to_sec())
+        if problem:
+            rospy.logerr_throttle(5.0, '%s dropped: %s' % (topic, problem))
+        return bool(problem)
 
     def diagnose(self, stat):
         with self.lock:

@@ -20,13 +20,15 @@ from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
 from andabata_msgs.msg import MotionDirection, NavigationGoal, PolarTraversabilityMap
 from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.cfg import NavigatorConfig
-from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
 from andabata_navigation.direction import DirectionChooser
 from andabata_navigation.footprint import (FootprintError, circumradius, footprint_param,
                                            half_width)
+from andabata_navigation.input_checks import (frame_problem, goal_problem, label_problem,
+                                              pose_problem, stamp_problem)
 from andabata_navigation.obstacle_memory import ObstacleMemory
 from andabata_navigation.odometry import euler_from_quaternion
 from andabata_navigation.polar_map import PolarMapBuilder, cell_corners, paper_radii
@@ -86,6 +88,7 @@ class ReactiveNavigator:
         self.schedule = MapSchedule(float(gp('t_d')), int(gp('maps_per_scan')))
         self.goal_timeout = float(gp('goal_timeout'))
         self.frame_id = rospy.get_param('~frame_id')
+        self.max_ahead = float(gp('max_ahead'))
         self.corners = cell_corners(self.builder.radii, self.builder.num_sectors, steps=2)
         self.lock = threading.RLock()
         self.scan_count = 0
@@ -175,11 +178,31 @@ class ReactiveNavigator:
             self.schedule.t_d = config.t_d
         return config
 
+    def dropped(self, topic, *problems):
+        """True, with a throttled error naming them, when any of problems ('' = none) is one."""
+        problems = [p for p in problems if p]
+        if problems:
+            rospy.logerr_throttle_identical(5.0, '%s dropped: %s' % (topic, '; '.join(problems)))
+        return bool(problems)
+
+    def stamp_problem(self, msg, zero_ok=True):
+        return stamp_problem(msg.header.stamp.to_sec(), rospy.Time.now().to_sec(),
+                             self.max_ahead, zero_ok)
+
     def on_odom(self, msg):
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        if self.dropped('odom', frame_problem(msg.header.frame_id, self.frame_id)
+                        or pose_problem((p.x, p.y, p.z), (q.x, q.y, q.z, q.w)),
+                        self.stamp_problem(msg)):
+            return
         with self.lock:
             self.odom = msg
 
     def on_goal(self, msg):
+        if self.dropped('navigation_goal', goal_problem(
+                msg.active, msg.valid, msg.direction, msg.distance, msg.speed),
+                self.stamp_problem(msg)):
+            return
         with self.lock:
             self.goal, self.goal_rx = msg, rospy.Time.now()
             if not msg.active and (self.recovery.history or self.recovery.unreachable):
@@ -187,14 +210,15 @@ class ReactiveNavigator:
                 self.command = Command()
 
     def on_cloud(self, msg):
-        if msg.header.frame_id.lstrip('/') != self.frame_id:
-            rospy.logerr_throttle(5.0, 'points/classified dropped: frame %r, expected %r'
-                                  % (msg.header.frame_id, self.frame_id))
+        if self.dropped('points/classified', frame_problem(msg.header.frame_id, self.frame_id),
+                        self.stamp_problem(msg, zero_ok=False)):
             return
         try:
             points, labels = classified_points(msg)
+            problem = label_problem(labels)
         except CloudLayoutError as err:
-            rospy.logerr_throttle(5.0, 'points/classified dropped: %s' % err)
+            problem = str(err)
+        if self.dropped('points/classified', problem):
             return
         with self.lock:
             self.scan_count += 1

@@ -24,6 +24,7 @@ from andabata_msgs.msg import MotionDirection, NavigationGoal
 from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.cfg import SteeringConfig
 from andabata_navigation.footprint import FootprintError, footprint_param
+from andabata_navigation.input_checks import direction_problem, goal_problem, stamp_problem
 from andabata_navigation.near_field import NearField, NearFieldParams, ScanError, scan_points
 from andabata_navigation.odometry import check_unit_quaternion, euler_from_quaternion
 from andabata_navigation.steering import (DRIVING, MODE_DRIVE, MODE_REVERSE, MODE_TURN,
@@ -59,6 +60,7 @@ class SteeringNode:
                                  float(rospy.get_param('robot/v_max')), params)
         self.lock = threading.Lock()
         self.reason = None
+        self.max_ahead = float(rospy.get_param('~max_ahead'))
         # before any callback can tick a rate
         d = rospy.get_param('~diagnostics')
         self.diag = NodeDiagnostics()  # publishes every ~diagnostic_period (1 s)
@@ -109,10 +111,18 @@ class SteeringNode:
             p.slow_turns = config.slow_turns
         return config
 
+    def problem(self, msg):
+        """Why a stamped input is unusable ('' none): from the future of the clock."""
+        return stamp_problem(msg.header.stamp.to_sec(), rospy.Time.now().to_sec(),
+                             self.max_ahead)
+
     def on_direction(self, msg):
-        if msg.mode not in MODES:
-            rospy.logerr_throttle(5.0, 'motion_direction with unknown mode %d: stopping'
-                                  % msg.mode)
+        problem = ('unknown mode %d' % msg.mode if msg.mode not in MODES
+                   else direction_problem(msg.valid, msg.direction, msg.heading)
+                   or self.problem(msg))
+        if problem:
+            rospy.logerr_throttle_identical(5.0, 'motion_direction dropped: %s: stopping'
+                                            % problem)
             with self.lock:
                 self.steering.set_direction(False, float('nan'), msg.header.stamp.to_sec())
             return
@@ -121,6 +131,11 @@ class SteeringNode:
                                         MODES[msg.mode])
 
     def on_goal(self, msg):
+        problem = goal_problem(msg.active, msg.valid, msg.direction, msg.distance,
+                               msg.speed) or self.problem(msg)
+        if problem:
+            rospy.logerr_throttle_identical(5.0, 'navigation_goal dropped: %s' % problem)
+            return
         with self.lock:
             self.steering.set_goal(msg.active and msg.valid, msg.speed, rospy.Time.now().to_sec())
 
