@@ -34,6 +34,7 @@ feature_extractor:
   neighbours: 5              # k nearest neighbours of a point (the point itself not counted)
   search_radius: 0.5         # m: neighbours must lie this close, else the point is indefinite
   max_range: 12.0            # m: only points closer than this to the scan centre are classified
+  max_points: 500000         # a points/levelled cloud with more is dropped (a half turn has ~50,000)
   threads: 2                 # OpenMP threads over the points (the robot's two cores), 0 = OpenMP default
   search_backend: nanoflann  # k-NN search behind pcl::search::Search: kdtree (PCL's FLANN), octree (PCL's), nanoflann (fastest, README)
   octree_resolution: 0.1     # m: side of the octree's leaf voxels (octree backend only; 0.1 was its fastest on the fixture, README)

@@ -98,10 +98,13 @@ class TraversabilityClassifier(object):
     def callback(self, cloud):
         try:
             points = cloud_to_array(cloud, required=required_fields(self.forest))
-            out = classify_points(points, self.forest)
+            out, nonfinite = classify_points(points, self.forest)
         except CloudLayoutError as e:
             self.error('cloud on points/features dropped: %s' % e)
             return
+        if nonfinite:
+            self.error('%d of %d points on points/features have a NaN or infinite feature: '
+                       'labelled indefinite' % (nonfinite, len(points)))
         with self.lock:
             if self.no_return_sub.get_num_connections() == 0:
                 self.publish(self.merger.expire(float('inf')))  # no assembler: nothing to wait for

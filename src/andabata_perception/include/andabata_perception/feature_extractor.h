@@ -39,6 +39,7 @@ private:
   tf2_ros::TransformListener tf_listener_;
   std::string sensor_frame_;
   double tf_wait_;  // s
+  int max_points_;  // a larger points/levelled cloud is dropped
   FeatureParams params_;
   std::vector<int> feature_ids_;  // which features to publish
 

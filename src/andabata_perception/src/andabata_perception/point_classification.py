@@ -10,11 +10,13 @@ def required_fields(forest):
 
 
 def classify_points(points, forest):
-    """Structured array (x, y, z, label) for a structured array of the feature cloud's points.
+    """(structured array (x, y, z, label), number of valid points with a non-finite feature)
+    for a structured array of the feature cloud's points.
 
-    Points with valid == 0 (fewer than five neighbours) get INDEFINITE; the others the forest's
-    TRAVERSABLE / NONTRAVERSABLE. Raises CloudLayoutError if a needed field is missing or has
-    the wrong type."""
+    Points with valid == 0 (fewer than five neighbours) get INDEFINITE, and so do valid ones
+    with a NaN or infinite feature (the extractor never writes one: a caller names them); the
+    others the forest's TRAVERSABLE / NONTRAVERSABLE. Raises CloudLayoutError if a needed field
+    is missing or has the wrong type."""
     check_fields(points, required_fields(forest),
                  dict.fromkeys(['x', 'y', 'z'] + forest.feature_names, np.float32))
     out = np.zeros(points.shape[0], dtype=CLASSIFIED)
@@ -22,13 +24,15 @@ def classify_points(points, forest):
         out[axis] = points[axis]
     valid = points['valid'] != 0
     out['label'] = PointLabel.INDEFINITE
+    nonfinite = 0
     if valid.any():
         features = np.stack([points[n][valid] for n in forest.feature_names], axis=1)
         finite = np.isfinite(features).all(axis=1)
+        nonfinite = int(finite.size - np.count_nonzero(finite))
         labels = np.full(features.shape[0], PointLabel.INDEFINITE, dtype=np.uint32)
         labels[finite] = forest.predict(features[finite])
         out['label'][valid] = labels
-    return out
+    return out, nonfinite
 
 
 def no_return_points(points):

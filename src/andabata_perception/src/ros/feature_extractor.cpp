@@ -37,6 +37,7 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
 {
   sensor_frame_ = requiredParam<std::string>(pnh, "sensor_frame");
   tf_wait_ = requiredParam<double>(pnh, "tf_wait");
+  max_points_ = requiredParam<int>(pnh, "max_points");
   params_.neighbours = requiredParam<int>(pnh, "neighbours");
   params_.search_radius = requiredParam<double>(pnh, "search_radius");
   params_.max_range = requiredParam<double>(pnh, "max_range");
@@ -67,7 +68,7 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
     params_.wanted |= 1u << id;
   if (feature_ids_.empty() || params_.neighbours < 1 || params_.search_radius <= 0.0 || params_.max_range <= 0.0 ||
       params_.threads < 0 || params_.octree_resolution <= 0.0 || params_.context_cell <= 0.0 ||
-      params_.context_radius < params_.context_cell || tf_wait_ <= 0.0)
+      params_.context_radius < params_.context_cell || tf_wait_ <= 0.0 || max_points_ < 1)
   {
     ROS_FATAL("feature_extractor: features not empty, neighbours >= 1, search_radius > 0, max_range > 0, "
               "threads >= 0, octree_resolution > 0, context_cell > 0, context_radius >= context_cell and "
@@ -104,7 +105,10 @@ void FeatureExtractor::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& c
   pcl::PointCloud<pcl::Label> labels;
   bool labelled = false;
   std::string error;
-  if (!fromLevelledCloud(*cloud, *xyz, labels, labelled, error))
+  const std::size_t points = static_cast<std::size_t>(cloud->width) * cloud->height;
+  if (points > static_cast<std::size_t>(max_points_))
+    error = std::to_string(points) + " points, more than max_points " + std::to_string(max_points_);
+  if (!error.empty() || !fromLevelledCloud(*cloud, *xyz, labels, labelled, error))
   {
     ROS_ERROR_THROTTLE(5.0, "feature_extractor: cloud on points/levelled dropped: %s", error.c_str());
     dropped(error);

@@ -33,7 +33,8 @@ def forest():
 
 def test_valid_points_classified_indefinite_kept(forest):
     a, truth = feature_cloud_array()
-    out = classify_points(a, forest)
+    out, nonfinite = classify_points(a, forest)
+    assert nonfinite == 0
     assert out.dtype.names == ('x', 'y', 'z', 'label')
     assert out.shape == a.shape
     assert (out['x'] == a['x']).all()
@@ -47,13 +48,14 @@ def test_valid_points_classified_indefinite_kept(forest):
 def test_non_finite_features_are_indefinite(forest):
     a, _ = feature_cloud_array(20)
     a[NAMES[0]][3] = np.nan
-    out = classify_points(a, forest)
+    out, nonfinite = classify_points(a, forest)
     assert out['label'][3] == PointLabel.INDEFINITE
+    assert nonfinite == (1 if a['valid'][3] else 0)
 
 
 def test_empty_cloud_gives_empty_output(forest):
     a, _ = feature_cloud_array(0)
-    out = classify_points(a, forest)
+    out, nonfinite = classify_points(a, forest)
     assert out.shape == (0,)
     cloud = array_to_cloud(out, Header())
     assert cloud.width == 0 and [f.name for f in cloud.fields] == ['x', 'y', 'z', 'label']
