@@ -26,6 +26,7 @@ if(CATKIN_ENABLE_TESTING)
     test/fault_clock_jump_test.py
     test/fault_report_test.py
     test/fault_busy_machine_test.py
+    test/fault_internal_fuzz_test.py
     test/puddle_mission_test.py
     test/playback_test.py
     test/robot_playback_test.py
@@ -65,5 +66,6 @@ if(CATKIN_ENABLE_TESTING)
     add_rostest(test/fault_clock_jump.test)
     add_rostest(test/fault_report.test)
     add_rostest(test/fault_busy_machine.test)
+    add_rostest(test/fault_internal_fuzz.test)
   endif()
 endif()
