@@ -36,7 +36,7 @@ sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 from std_msgs.msg import Header  # noqa: E402
 
 from andabata_msgs.cloud_arrays import classified_cloud, classified_points  # noqa: E402
-from andabata_navigation.direction import DirectionChooser  # noqa: E402
+from andabata_navigation.direction import DirectionChooser, DirectionParams  # noqa: E402
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE,  # noqa: E402
                                         CELL_NONTRAVERSABLE, CELL_TRAVERSABLE,
                                         POINT_INDEFINITE, POINT_NONTRAVERSABLE,
@@ -222,11 +222,8 @@ def main():
     arc = SweptArc(footprint, robot['y_icr'], robot['v_max'],
                    SweptArcParams(c['swept_arc']['horizon'], c['swept_arc']['step'], pad,
                                   s['g'], s['slow_turns'], c['swept_arc']['resolution']))
-    choosers = [DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], half_width(footprint) + pad,
-                                 c['clearance_reach'], c['lines_per_sector'],
-                                 c['negative_annuli'], c['negative_blocked_annuli'],
-                                 c['drop_height'], radii, circumradius(footprint) + pad,
-                                 c['close_turn'], a) for a in (arc, None)]
+    choosers = [DirectionChooser(DirectionParams.from_dict(c, footprint), radii, a)
+                for a in (arc, None)]
     pts, labels = scan()
     center = (2.3, -0.8, 0.0)
     grid = builder.build(pts, labels, center)

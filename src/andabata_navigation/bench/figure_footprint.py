@@ -22,8 +22,8 @@ import yaml  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'src'))
 
-from andabata_navigation.direction import (DirectionChooser, blocked_lines,  # noqa: E402
-                                           sector_centres)
+from andabata_navigation.direction import (DirectionChooser, DirectionParams,  # noqa: E402
+                                           blocked_lines, sector_centres)
 from andabata_navigation.footprint import footprint_from_urdf, half_width  # noqa: E402
 from andabata_navigation.labels import POINT_NONTRAVERSABLE, POINT_TRAVERSABLE  # noqa: E402
 from andabata_navigation.polar_map import PolarMapBuilder, paper_radii  # noqa: E402
@@ -81,8 +81,8 @@ def main():
         for ang, ok in zip(lines[ahead], free[ahead]):
             ax.plot([0, 3 * math.cos(ang)], [0, 3 * math.sin(ang)],
                     color='green' if ok else 'lightgrey', lw=0.8)
-        chooser = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], width,
-                                   c['clearance_reach'], k)
+        chooser = DirectionChooser(DirectionParams(c['k1'], c['k2'], c['k3'], c['k4'], width,
+                                                   c['clearance_reach'], k))
         choice = chooser.choose(grid.labels, 0.0, 0.0, 0.0, grid.ground, grid.obstacles)
         if choice.valid and abs(choice.direction) < math.radians(50):
             ax.plot([0, 3 * math.cos(choice.direction)], [0, 3 * math.sin(choice.direction)],

@@ -24,7 +24,7 @@ from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
 from andabata_msgs.msg import MotionDirection, NavigationGoal, PolarTraversabilityMap
 from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.cfg import NavigatorConfig
-from andabata_navigation.direction import DirectionChooser
+from andabata_navigation.direction import DirectionChooser, DirectionParams
 from andabata_navigation.footprint import (FootprintError, circumradius, footprint_param,
                                            half_width)
 from andabata_navigation.input_checks import (frame_problem, goal_problem, label_problem,
@@ -73,13 +73,9 @@ class ReactiveNavigator:
                                   circumradius(self.footprint) + padding) \
             if route.enabled else None
         self.route_reason = None
-        self.lines_per_sector = int(gp('lines_per_sector'))
-        self.close_turn = float(gp('close_turn'))
+        self.params = rospy.get_param('~')   # on_reconfigure lays the live values over these
         self.arc, self.v_sp = self.arc_params(gp('swept_arc'))
-        self.chooser = self.make_chooser(gp('k1'), gp('k2'), gp('k3'), gp('k4'),
-                                         gp('footprint_padding'), gp('clearance_reach'),
-                                         gp('negative_annuli'), gp('negative_blocked_annuli'),
-                                         gp('drop_height'))
+        self.chooser = self.make_chooser(self.params)
         self.recovery = RecoveryChain(RecoveryParams.from_dict(gp('recovery')))
         self.command = Command()
         self.fill_from_previous = bool(gp('fill_from_previous_scan'))
@@ -146,27 +142,20 @@ class ReactiveNavigator:
                 bool(rospy.get_param(steering + 'slow_turns')), float(cfg['resolution']))
         return args, float(rospy.get_param(steering + 'v_sp'))
 
-    def make_chooser(self, k1, k2, k3, k4, padding, reach, negative_annuli,
-                     negative_blocked_annuli, drop_height):
-        if not padding >= 0.0:
-            raise ValueError('footprint_padding must be >= 0 m, got %r' % (padding,))
+    def make_chooser(self, params):
+        """The chooser of reactive_navigator's parameters params (a mapping)."""
+        direction = DirectionParams.from_dict(params, self.footprint)
         arc = None
         if self.arc is not None:
             y_icr, v_max, horizon, step, g, slow_turns, resolution = self.arc
-            arc = SweptArc(self.footprint, y_icr, v_max,
-                           SweptArcParams(horizon, step, padding, g, slow_turns, resolution))
-        return DirectionChooser(k1, k2, k3, k4, half_width(self.footprint) + padding, reach,
-                                self.lines_per_sector, negative_annuli,
-                                negative_blocked_annuli, drop_height, self.builder.radii,
-                                circumradius(self.footprint) + padding, self.close_turn, arc)
+            arc = SweptArc(self.footprint, y_icr, v_max, SweptArcParams(
+                horizon, step, float(params['footprint_padding']), g, slow_turns, resolution))
+        return DirectionChooser(direction, self.builder.radii, arc)
 
     def on_reconfigure(self, config, _level):
         with self.lock:
             try:
-                self.chooser = self.make_chooser(
-                    config.k1, config.k2, config.k3, config.k4, config.footprint_padding,
-                    config.clearance_reach, config.negative_annuli,
-                    config.negative_blocked_annuli, config.drop_height)
+                self.chooser = self.make_chooser(dict(self.params, **config))
                 if config.step_height < config.overhang_height:
                     self.builder.step_height = config.step_height
                     self.builder.overhang_height = config.overhang_height

@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from andabata_navigation.footprint import circumradius, half_width as footprint_half_width
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
                                         CELL_TRAVERSABLE)
 
@@ -169,44 +170,83 @@ class Choice:
     blocked: np.ndarray   # per sector: every line blocked
 
 
-class DirectionChooser:
+@dataclass
+class DirectionParams:
+    """The numbers of the direction rules: the paper's gains of eqs. (9)-(10) and, ours, the
+    footprint, drop-off and turning-circle rules (their defaults switch them off).
 
-    def __init__(self, k1=0.15, k2=0.15, k3=1.0, k4=0.3, half_width=0.0, reach=0.0,
-                 lines_per_sector=1, negative_annuli=0, negative_blocked_annuli=0,
-                 drop_height=float('inf'), radii=None, turn_radius=0.0,
-                 close_turn=math.pi / 4, arc=None):
-        """half_width: footprint half width + padding [m]; reach: how far ahead obstacle
-        points block a line [m] (0 = no footprint rule); radii: the map's radii [m] (for
-        drops); turn_radius: footprint circumradius + padding [m]: with an obstacle point that
-        close, turning in place would swing a corner into it, so only lines within close_turn
-        [rad] of the heading stay admissible; arc: a swept_arc.SweptArc, or None: the best
-        lines are checked along the arc steering drives until the next map."""
-        if k3 <= 0.0 or k4 < 0.0 or k1 < 0.0 or k2 < 0.0:
+    half_width: footprint half width + padding [m]; reach: how far ahead obstacle points block
+    a line [m] (0 = no footprint rule); negative_annuli, negative_blocked_annuli [-] and
+    drop_height [m]: the drop-off rules (negative_blocked_annuli needs the map's radii);
+    turn_radius: footprint circumradius + padding [m]: with an obstacle point that close,
+    turning in place would swing a corner into it, so only lines within close_turn [rad] of
+    the heading stay admissible."""
+    k1: float
+    k2: float
+    k3: float
+    k4: float
+    half_width: float = 0.0
+    reach: float = 0.0
+    lines_per_sector: int = 1
+    negative_annuli: int = 0
+    negative_blocked_annuli: int = 0
+    drop_height: float = float('inf')
+    turn_radius: float = 0.0
+    close_turn: float = math.pi / 4
+
+    @classmethod
+    def from_dict(cls, c, footprint):
+        """From reactive_navigator's parameters (navigation.yaml, or its live values) and the
+        footprint polygon [m]: half_width and turn_radius are the footprint's + padding."""
+        padding = float(c['footprint_padding'])
+        if not padding >= 0.0:
+            raise ValueError('footprint_padding must be >= 0 m, got %r' % (padding,))
+        return cls(float(c['k1']), float(c['k2']), float(c['k3']), float(c['k4']),
+                   footprint_half_width(footprint) + padding, float(c['clearance_reach']),
+                   int(c['lines_per_sector']), int(c['negative_annuli']),
+                   int(c['negative_blocked_annuli']), float(c['drop_height']),
+                   circumradius(footprint) + padding, float(c['close_turn'])).check()
+
+    def check(self):
+        if self.k3 <= 0.0 or self.k4 < 0.0 or self.k1 < 0.0 or self.k2 < 0.0:
             raise ValueError('gains must satisfy k1, k2, k4 >= 0 and k3 > 0 (got %r, %r, %r, %r)'
-                             % (k1, k2, k3, k4))
-        if min(negative_annuli, negative_blocked_annuli) < 0 or lines_per_sector < 1:
+                             % (self.k1, self.k2, self.k3, self.k4))
+        if min(self.negative_annuli, self.negative_blocked_annuli) < 0 or \
+                self.lines_per_sector < 1:
             raise ValueError('negative_annuli and negative_blocked_annuli must be >= 0 and '
                              'lines_per_sector >= 1, got %r, %r, %r'
-                             % (negative_annuli, negative_blocked_annuli, lines_per_sector))
-        if not drop_height > 0.0:
-            raise ValueError('drop_height must be > 0 m, got %r' % (drop_height,))
-        if not (half_width >= 0.0 and reach >= 0.0):
+                             % (self.negative_annuli, self.negative_blocked_annuli,
+                                self.lines_per_sector))
+        if not self.drop_height > 0.0:
+            raise ValueError('drop_height must be > 0 m, got %r' % (self.drop_height,))
+        if not (self.half_width >= 0.0 and self.reach >= 0.0):
             raise ValueError('half_width and reach must be >= 0 m, got %r, %r'
-                             % (half_width, reach))
-        if negative_blocked_annuli > 0 and radii is None:
-            raise ValueError('negative_blocked_annuli needs the map radii')
-        if not (turn_radius >= 0.0 and 0.0 < close_turn <= math.pi):
+                             % (self.half_width, self.reach))
+        if not (self.turn_radius >= 0.0 and 0.0 < self.close_turn <= math.pi):
             raise ValueError('turn_radius must be >= 0 m and close_turn in (0, pi] rad, got '
-                             '%r, %r' % (turn_radius, close_turn))
-        self.turn_radius, self.close_turn = float(turn_radius), float(close_turn)
+                             '%r, %r' % (self.turn_radius, self.close_turn))
+        return self
+
+
+class DirectionChooser:
+
+    def __init__(self, params, radii=None, arc=None):
+        """params: DirectionParams; radii: the map's radii [m] (for drops); arc: a
+        swept_arc.SweptArc, or None: the best lines are checked along the arc steering
+        drives until the next map."""
+        params.check()
+        if params.negative_blocked_annuli > 0 and radii is None:
+            raise ValueError('negative_blocked_annuli needs the map radii')
+        self.turn_radius, self.close_turn = float(params.turn_radius), float(params.close_turn)
         self.arc = arc
         self.radii = None if radii is None else np.asarray(radii, dtype=float)
-        self.half_width, self.reach = float(half_width), float(reach)
-        self.lines_per_sector = int(lines_per_sector)
-        self.drop_height = float(drop_height)
-        self.negative_annuli = int(negative_annuli)
-        self.negative_blocked_annuli = int(negative_blocked_annuli)
-        self.k1, self.k2, self.k3, self.k4 = float(k1), float(k2), float(k3), float(k4)
+        self.half_width, self.reach = float(params.half_width), float(params.reach)
+        self.lines_per_sector = int(params.lines_per_sector)
+        self.drop_height = float(params.drop_height)
+        self.negative_annuli = int(params.negative_annuli)
+        self.negative_blocked_annuli = int(params.negative_blocked_annuli)
+        self.k1, self.k2 = float(params.k1), float(params.k2)
+        self.k3, self.k4 = float(params.k3), float(params.k4)
         self._lines = {}   # (num_sectors, lines_per_sector) -> sector_centres of the lines
 
     def tight(self, obstacles):

@@ -3,8 +3,8 @@ import math
 import numpy as np
 import pytest
 
-from andabata_navigation.direction import (DirectionChooser, blocked_lines, count_clear,
-                                           drop_cells, drop_points, sector_centres,
+from andabata_navigation.direction import (DirectionChooser, DirectionParams, blocked_lines,
+                                           count_clear, drop_cells, drop_points, sector_centres,
                                            traversability, wrap_angle)
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
                                         CELL_TRAVERSABLE)
@@ -17,7 +17,7 @@ S, A = 32, 9
 @pytest.fixture
 def chooser(nav_config):
     c = nav_config['reactive_navigator']
-    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'])   # the paper's rules
+    return DirectionChooser(DirectionParams(c['k1'], c['k2'], c['k3'], c['k4']))  # the paper's
 
 
 def test_gains_come_from_yaml_with_paper_values(nav_config):
@@ -105,7 +105,7 @@ def test_non_finite_goal_raises(chooser):
 
 def test_bad_gains_raise():
     with pytest.raises(ValueError, match='k3'):
-        DirectionChooser(k3=0.0)
+        DirectionChooser(DirectionParams(0.15, 0.15, 0.0, 0.3))
 
 
 @pytest.fixture
@@ -113,11 +113,11 @@ def nav_chooser(nav_config):
     """The chooser with every rule of navigation.yaml and Andabata's footprint."""
     from andabata_navigation.polar_map import paper_radii
     c = nav_config['reactive_navigator']
-    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'],
-                            HALF_WIDTH + c['footprint_padding'], c['clearance_reach'],
-                            c['lines_per_sector'], c['negative_annuli'],
-                            c['negative_blocked_annuli'], c['drop_height'],
-                            paper_radii(c['tau'], c['num_radii'], c['max_radius']))
+    return DirectionChooser(DirectionParams(
+        c['k1'], c['k2'], c['k3'], c['k4'], HALF_WIDTH + c['footprint_padding'],
+        c['clearance_reach'], c['lines_per_sector'], c['negative_annuli'],
+        c['negative_blocked_annuli'], c['drop_height']),
+        paper_radii(c['tau'], c['num_radii'], c['max_radius']))
 
 
 def test_drop_is_an_empty_cell_after_green_with_something_seen_beyond():
@@ -161,7 +161,8 @@ def test_ditch_across_the_goal_blocks_near_sectors_and_goes_around(nav_chooser):
     assert all(c.blocked[s] for s in (29, 30, 31, 0, 1, 2))
     assert c.sector not in (29, 30, 31, 0, 1, 2)
     # The paper's rule alone (empty never stops) would drive straight in.
-    paper = DirectionChooser().choose(labels, goal, goal, goal)
+    paper = DirectionChooser(DirectionParams(0.15, 0.15, 1.0, 0.3)).choose(labels, goal, goal,
+                                                                           goal)
     assert paper.sector == 0
 
 
@@ -177,9 +178,11 @@ def test_far_drop_is_avoided_by_cost_not_blocked(nav_chooser):
 
 def test_bad_drop_parameters_raise():
     with pytest.raises(ValueError, match='negative_annuli'):
-        DirectionChooser(negative_annuli=-1)
+        DirectionChooser(DirectionParams(0.15, 0.15, 1.0, 0.3, negative_annuli=-1))
     with pytest.raises(ValueError, match='drop_height'):
-        DirectionChooser(drop_height=0.0)
+        DirectionChooser(DirectionParams(0.15, 0.15, 1.0, 0.3, drop_height=0.0))
+    with pytest.raises(ValueError, match='radii'):
+        DirectionChooser(DirectionParams(0.15, 0.15, 1.0, 0.3, negative_blocked_annuli=1))
 
 
 
@@ -289,11 +292,13 @@ def test_all_blocked_gives_no_valid_direction(nav_chooser):
 
 def test_obstacle_within_the_turning_circle_forbids_sharp_turns(nav_config):
     c = nav_config['reactive_navigator']
-    ch = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], 0.36, c['clearance_reach'], 8,
-                          turn_radius=0.5, close_turn=c['close_turn'])
+    ch = DirectionChooser(DirectionParams(c['k1'], c['k2'], c['k3'], c['k4'], 0.36,
+                                          c['clearance_reach'], 8, turn_radius=0.5,
+                                          close_turn=c['close_turn']))
     trunk = posts((0.28, -0.48, 0.1))     # right front, inside the circle the corners sweep
     # the goal lies behind: without the rule it would turn in place into the trunk
-    free = DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], 0.36, c['clearance_reach'], 8)
+    free = DirectionChooser(DirectionParams(c['k1'], c['k2'], c['k3'], c['k4'], 0.36,
+                                            c['clearance_reach'], 8))
     assert abs(free.choose(np.full((S, A), G), 3.0, 0.0, 0.0, obstacles=trunk).direction) > 1.0
     chc = ch.choose(np.full((S, A), G), 3.0, 0.0, 0.0, obstacles=trunk)
     assert chc.valid and abs(chc.direction) <= c['close_turn']

@@ -5,7 +5,8 @@ import os
 import numpy as np
 import pytest
 
-from andabata_navigation.direction import DirectionChooser, sector_centres, wrap_angle
+from andabata_navigation.direction import (DirectionChooser, DirectionParams, sector_centres,
+                                           wrap_angle)
 from andabata_navigation.footprint import circumradius, footprint_from_urdf, half_width
 from andabata_navigation.labels import CELL_TRAVERSABLE
 from andabata_navigation.route import RouteParams, RoutePlanner
@@ -59,7 +60,7 @@ def test_the_carrot_turns_the_reactive_choice_away_from_the_baffle(planner):
     # straight into the cup with the straight bearing, round it with the route's.
     planner.remember(1, 0.0, 0.0, (0.0, 0.0), BAFFLE)
     route = planner.plan((0.0, 0.0), GOAL)
-    chooser = DirectionChooser(lines_per_sector=16)
+    chooser = DirectionChooser(DirectionParams(0.15, 0.15, 1.0, 0.3, lines_per_sector=16))
     labels = np.full((32, 9), CELL_TRAVERSABLE)
     straight = chooser.choose(labels, 0.0, 0.0, 0.0).direction
     hinted = chooser.choose(labels, route.bearing, 0.0, 0.0).direction

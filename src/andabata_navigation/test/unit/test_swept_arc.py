@@ -4,7 +4,7 @@ import os
 import numpy as np
 import pytest
 
-from andabata_navigation.direction import DirectionChooser, blocked_lines
+from andabata_navigation.direction import DirectionChooser, DirectionParams, blocked_lines
 from andabata_navigation.footprint import circumradius, footprint_from_urdf, half_width
 from andabata_navigation.labels import CELL_TRAVERSABLE
 from andabata_navigation.steering import MODE_DRIVE, Steering, SteeringParams
@@ -34,10 +34,11 @@ def arc(footprint, robot, nav_config):
 def chooser(nav_config, footprint, arc=None):
     c = nav_config['reactive_navigator']
     pad = c['footprint_padding']
-    return DirectionChooser(c['k1'], c['k2'], c['k3'], c['k4'], half_width(footprint) + pad,
-                            c['clearance_reach'], c['lines_per_sector'],
-                            turn_radius=circumradius(footprint) + pad,
-                            close_turn=c['close_turn'], arc=arc)
+    return DirectionChooser(DirectionParams(c['k1'], c['k2'], c['k3'], c['k4'],
+                                            half_width(footprint) + pad, c['clearance_reach'],
+                                            c['lines_per_sector'],
+                                            turn_radius=circumradius(footprint) + pad,
+                                            close_turn=c['close_turn']), arc=arc)
 
 
 def test_straight_ahead_is_a_straight_line(arc):
