@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Fuzzed messages on the stack's internal topics (issue 15): the simulated stack at rest
 (mission.launch, no mission), and beside the real messages a second publisher sends a few bad
-ones per case: clouds without their fields, with data shorter than their size, NaN points,
-unknown frames, stamps zero, far ahead or far behind, a huge cloud; maps of the wrong size;
-NaN directions and goals; odometry with NaN or a non-unit quaternion or the wrong frame;
-impossible goals. Expected: no node dies (the same pid at the end), each case is named by a
+ones per case: clouds without their fields, with data shorter than their size, NaN features,
+unknown frames, stamps zero or far ahead, labels that are no PointLabel, a huge cloud; NaN
+directions and goals; odometry with NaN or a non-unit quaternion or the wrong frame;
+impossible goals (traversability_map is read by the view node alone: views.test). Expected: no node dies (the same pid at the end), each case is named by a
 throttled error or warning of the node that reads it, the goals are refused, and the robot
 never moves (true speed under 0.05 m/s). Cases are 6 s of sim and wall time apart, longer than
 the nodes' throttle periods, so each case gets its own message."""
@@ -118,6 +118,10 @@ CASES = [
          lambda h: short_data(feature_cloud(h, FEATURES)), [CL]),
     Case('points/features', PointCloud2, 'NaN features',
          lambda h: feature_cloud(h, FEATURES, value=NAN), [CL]),
+    Case('points/no_return', PointCloud2, 'no x, y, z fields',
+         lambda h: xyz_cloud(h, ground(50), ('a', 'b', 'c')), [CL]),
+    Case('points/no_return', PointCloud2, 'in an unknown frame',
+         lambda h: xyz_cloud(h, ground(50)), [CL], frame='nowhere'),
     Case('points/classified', PointCloud2, 'without labels',
          lambda h: xyz_cloud(h, ground(500)), [RN]),
     Case('points/classified', PointCloud2, 'labels that are no PointLabel',

@@ -14,6 +14,10 @@ first nonzero cmd_vel with `start_on: cmd_vel`), as the schedule's own:
 - stops: list of [t0, t1]: the true speed falls under stopped_speed at some time in [t0, t1]
   (a node killed at t0 is back after a time the test cannot know: the robot must have stopped,
   not stayed stopped; driving in the second before t0);
+- stops_when_silent: list of [topic, t0, within]: the topic falls silent (a gap of more than
+  SILENCE in its bag times) at or after t0, and the true speed falls under stopped_speed within
+  `within` [s] of its last message before the gap (a killed node: counted from when it is down,
+  not from the kill request, which takes a load-dependent time to act);
 - respawned: nodes that must have died and come back (metrics.json `respawns`);
 - logged: texts that must be in the nodes' output (roslaunch.log): the errors naming bad input.
 
@@ -45,21 +49,26 @@ SENSOR_RATES = (('scan', 'laser'), ('joint_states', 'joint_states'), ('imu/data'
                 ('imu/mag', 'imu'), ('gps/fix', 'gps'), ('ground_truth/odom', 'ground_truth'))
 CLOCK_SKEW = 0.2   # [s] sim: a drop applies by the injector's clock at receipt, near the stamp
 SHUTDOWN_SPREAD = 0.5   # [s] sim: the recorded topics end this close together
+SILENCE = 0.15          # [s] sim: a longer gap in a 50 Hz topic is a dead publisher (max_lag 0.1)
 
 
 def read_bag(bag_path):
-    """(the fault schedule's origin [s] or None, {sensor topic: [messages]}) of the bag."""
+    """(the fault schedule's origin [s] or None, {sensor topic: [messages]}, [bag times [s] of
+    cmd_vel]) of the bag."""
     messages = {}
     origin = None
-    wanted = ['faults/origin'] + [t for t, _ in SENSOR_RATES]
+    commands = []
+    wanted = ['faults/origin', 'cmd_vel'] + [t for t, _ in SENSOR_RATES]
     with rosbag.Bag(bag_path) as bag:
-        for topic, msg, _ in bag.read_messages(topics=wanted + ['/' + t for t in wanted]):
+        for topic, msg, t in bag.read_messages(topics=wanted + ['/' + t for t in wanted]):
             topic = topic.lstrip('/')
             if topic == 'faults/origin':
                 origin = msg.data.to_sec()
+            elif topic == 'cmd_vel':
+                commands.append(t.to_sec())
             else:
                 messages.setdefault(topic, []).append(msg)
-    return origin, messages
+    return origin, messages, commands
 
 
 def truth_track(messages, origin):
@@ -120,7 +129,7 @@ class FaultMission(unittest.TestCase):
         for text in rospy.get_param('~logged', []):
             self.assertIn(text, console, 'not logged' + where)
 
-        origin, messages = read_bag(os.path.join(out, 'mission.bag'))
+        origin, messages, commands = read_bag(os.path.join(out, 'mission.bag'))
         self.assertIsNotNone(origin, 'no faults/origin in the bag: the schedule never started'
                              + where)
         self.assertIn('ground_truth/odom', messages, 'no ground truth in the bag' + where)
@@ -145,6 +154,18 @@ class FaultMission(unittest.TestCase):
             # driving just before, or the window proves nothing
             self.assertTrue([v for t, _, _, v in track if t0 - 1.5 <= t <= t0 - 0.5 and v > 0.1],
                             'not driving before [%g, %g] s%s' % (t0, t1, where))
+        for topic, t0, within in rospy.get_param('~stops_when_silent', []):
+            self.assertEqual(topic, 'cmd_vel', 'only cmd_vel is read for silences')
+            times = [t - origin for t in commands]
+            last = next((a for a, b in zip(times, times[1:]) if a >= t0 and b - a > SILENCE),
+                        None)
+            self.assertIsNotNone(last, '%s never silent after %g s%s' % (topic, t0, where))
+            self.assertTrue([v for t, _, _, v in track if t0 - 1.5 <= t <= t0 - 0.5 and v > 0.1],
+                            'not driving before %g s%s' % (t0, where))
+            stop = [t for t, _, _, v in track if last <= t <= last + within and v <= slow]
+            self.assertTrue(stop, 'still moving %g s after the last %s (%.2f s): %s%s' % (
+                within, topic, last, [(round(t, 2), round(v, 2)) for t, _, _, v in track
+                                      if last <= t <= last + within + 0.5], where))
         for t0, t1 in rospy.get_param('~stops', []):
             self.assertTrue([v for t, _, _, v in track if t0 <= t <= t1 and v <= slow],
                             'did not stop in [%g, %g] s%s' % (t0, t1, where))

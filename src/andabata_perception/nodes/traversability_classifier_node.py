@@ -45,6 +45,7 @@ class TraversabilityClassifier(object):
         self.merger = NoReturnMerger(float(rospy.get_param('~no_return_wait')))
         self.lock = threading.Lock()
         self.frame_of_no_return = None
+        self.frame_of_features = None   # of the last points/features: no-return points must match
         self.model = model
         self.errors, self.last_error = 0, ''
         # before any callback can tick a rate
@@ -92,6 +93,12 @@ class TraversabilityClassifier(object):
             self.error('cloud on points/no_return dropped: %s' % e)
             return
         with self.lock:
+            features = self.frame_of_features
+        if features not in (None, cloud.header.frame_id):
+            self.error('cloud on points/no_return dropped: frame %r, points/features in %r'
+                       % (cloud.header.frame_id, features))
+            return
+        with self.lock:
             self.frame_of_no_return = cloud.header.frame_id
             self.publish(self.merger.add_no_return(cloud.header.stamp.to_nsec(), points))
 
@@ -106,6 +113,7 @@ class TraversabilityClassifier(object):
             self.error('%d of %d points on points/features have a NaN or infinite feature: '
                        'labelled indefinite' % (nonfinite, len(points)))
         with self.lock:
+            self.frame_of_features = cloud.header.frame_id
             if self.no_return_sub.get_num_connections() == 0:
                 self.publish(self.merger.expire(float('inf')))  # no assembler: nothing to wait for
                 self.publish([(None, cloud.header, out)])
