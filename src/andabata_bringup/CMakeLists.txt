@@ -61,6 +61,7 @@ if(CATKIN_ENABLE_TESTING)
     # Faults (issue 15): missions with a fault schedule through fault_injector.
     add_rostest(test/fault_sensor_dropouts.test)
     add_rostest(test/fault_gps_lies.test)
+    add_rostest(test/fault_gps_lost.test)
     add_rostest(test/fault_node_kills.test)
     add_rostest(test/fault_sensor_fuzz.test)
     add_rostest(test/fault_clock_jump.test)

@@ -8,8 +8,8 @@
 Each schedule runs once with run_mission (synchronous, as fast as the machine allows) in the
 rock world with the same mission as its rostest, but on test seed --seed (399: sensor noise
 nothing was tuned on nor looked at, away from the mission bench's seeds, which count up from
-its --first-seed; the rostests use seed 1). A fault is survived when the mission is reached
-with no contact. Writes reliability.faults_total, reliability.faults_survived and
+its --first-seed; the rostests use seed 1). A fault is survived when the mission ends as its
+rostest expects (reached, or failed with the expected reason) with no contact. Writes reliability.faults_total, reliability.faults_survived and
 reliability.seed.
 """
 import argparse
@@ -21,11 +21,13 @@ import tempfile
 
 import rospkg
 
-# schedule (test/faults) -> mission (test/missions), as in its fault_*.test
-FAULTS = (('sensor_dropouts.yaml', 'straight_10m.yaml'),
-          ('gps_lies.yaml', 'straight_10m.yaml'),
-          ('sensor_fuzz.yaml', 'straight_10m.yaml'),
-          ('node_kills.yaml', 'straight_25m.yaml'))
+# schedule (test/faults) -> mission (test/missions) and the reason it must end with (None:
+# reached), as in its fault_*.test
+FAULTS = (('sensor_dropouts.yaml', 'straight_10m.yaml', None),
+          ('gps_lies.yaml', 'straight_10m.yaml', None),
+          ('gps_lost.yaml', 'straight_10m.yaml', 'no_gps'),
+          ('sensor_fuzz.yaml', 'straight_10m.yaml', None),
+          ('node_kills.yaml', 'straight_25m.yaml', None))
 
 
 def run_fault(test, schedule, mission, seed, out):
@@ -53,10 +55,12 @@ def main(argv=None):
     test = os.path.join(rospkg.RosPack().get_path('andabata_bringup'), 'test')
     work = tempfile.mkdtemp(prefix='andabata_faults_')
     survived = 0
-    for schedule, mission in faults:
+    for schedule, mission, reason in faults:
         m = run_fault(test, schedule, mission, args.seed,
                       os.path.join(work, schedule.split('.')[0]))
-        ok = bool(m['success']) and m['collisions'] == 0
+        ended = bool(m['success']) if reason is None else \
+            not m['success'] and reason in m['reason']
+        ok = ended and m['collisions'] == 0
         survived += ok
         print('faults: %s: %s (%s)' % (schedule, 'survived' if ok else 'FAILED', m['reason']),
               file=sys.stderr)

@@ -5,7 +5,8 @@ sensor topics reaching the stack through fault_injector, and the mission bag rec
 Parameters (private): world, mission, faults, time_limit [s sim], navigation (navigation.yaml,
 for the proximity radius), and
 - expect: reached (all waypoints, no contact, and the robot's true final position within the
-  proximity radius of the last waypoint: a fault must not finish a mission early);
+  proximity radius of the last waypoint: a fault must not finish a mission early), or
+  `failed: TEXT` (the mission ends, no contact, its reason holds TEXT: a clear end);
 Times of the windows count from the fault schedule's origin (faults/origin in the bag: the
 first nonzero cmd_vel with `start_on: cmd_vel`), as the schedule's own:
 - stopped: list of [t0, t1] windows of sim time [s] in which the true speed stays under
@@ -88,11 +89,13 @@ def lost_messages(messages, rates, origin, schedule):
     problems = ['%s: not in the bag' % t for t, _ in SENSOR_RATES if t not in messages]
     if start > 0.05:
         problems.append('ground_truth/odom: the first message is stamped %.3f s' % start)
+    end = max(ends.values())
     for topic, rate in ((t, rates[t]) for t, _ in SENSOR_RATES if t in messages):
-        if ends[topic] < max(ends.values()) - SHUTDOWN_SPREAD - 1.0 / rate:
-            problems.append('%s: recorded until %.3f s only' % (topic, ends[topic]))
         drops = [(f.start + origin, f.start + f.duration + origin) for f in schedule.faults
                  if f.action == 'drop' and f.topic == topic]
+        dropped_at_end = [1 for t0, t1 in drops if t0 - CLOCK_SKEW <= end <= t1 + CLOCK_SKEW]
+        if ends[topic] < end - SHUTDOWN_SPREAD - 1.0 / rate and not dropped_at_end:
+            problems.append('%s: recorded until %.3f s only' % (topic, ends[topic]))
         ticks = [round(m.header.stamp.to_sec() * rate) for m in messages[topic]]
         held = set(ticks)
         if len(held) < len(ticks):
@@ -119,9 +122,14 @@ class FaultMission(unittest.TestCase):
         self.assertIsNotNone(metrics, 'no metrics.json' + where)
         self.assertEqual(mission_runs.leftovers(out), [], 'processes left running' + where)
         self.assertEqual(metrics['collisions'], 0, where)
-        self.assertEqual(rospy.get_param('~expect'), 'reached')
-        self.assertEqual(code, 0, 'mission failed: %s%s' % (metrics['reason'], where))
-        self.assertEqual(metrics['waypoints_reached'], metrics['waypoints_total'], where)
+        expect = rospy.get_param('~expect')
+        if expect == 'reached':
+            self.assertEqual(code, 0, 'mission failed: %s%s' % (metrics['reason'], where))
+            self.assertEqual(metrics['waypoints_reached'], metrics['waypoints_total'], where)
+        else:
+            self.assertTrue(expect.startswith('failed: '), 'expect: reached or failed: TEXT')
+            self.assertEqual(code, 1, 'the mission did not fail%s' % where)
+            self.assertIn(expect[len('failed: '):], metrics['reason'], where)
         for node in rospy.get_param('~respawned', []):
             self.assertIn(node, metrics['respawns'], 'not killed and respawned' + where)
         with open(os.path.join(out, 'roslaunch.log'), errors='replace') as f:
@@ -147,8 +155,9 @@ class FaultMission(unittest.TestCase):
         radius = float(rospy.get_param('~navigation/waypoint_navigator/'
                                                      'proximity_radius'))
         _, x, y, _ = track[-1]
-        self.assertLessEqual(math.hypot(x - last['east'], y - last['north']), radius + 0.5,
-                             'the mission ended away from its last waypoint' + where)
+        if expect == 'reached':
+            self.assertLessEqual(math.hypot(x - last['east'], y - last['north']), radius + 0.5,
+                                 'the mission ended away from its last waypoint' + where)
         slow = float(rospy.get_param('~stopped_speed', 0.05))
         for t0, t1 in rospy.get_param('~stopped', []) + rospy.get_param('~stops', []):
             # driving just before, or the window proves nothing
