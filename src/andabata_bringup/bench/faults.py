@@ -26,6 +26,8 @@ import rospkg
 FAULTS = (('sensor_dropouts.yaml', 'straight_10m.yaml', None),
           ('gps_lies.yaml', 'straight_10m.yaml', None),
           ('gps_lost.yaml', 'straight_10m.yaml', 'no_gps'),
+          ('compass_jump.yaml', 'straight_10m.yaml', None),
+          ('cmd_vel_flood.yaml', 'straight_10m.yaml', None),
           ('sensor_fuzz.yaml', 'straight_10m.yaml', None),
           ('node_kills.yaml', 'straight_25m.yaml', None))
 

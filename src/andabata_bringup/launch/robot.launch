@@ -63,7 +63,6 @@
       <arg name="load_robot_params" value="false"/>
       <arg name="datum_latitude" value="$(arg datum_latitude)"/>
       <arg name="datum_longitude" value="$(arg datum_longitude)"/>
-      <arg name="steering_imu" value="imu/heading"/>
       <arg name="nav_overlay" value="$(arg nav_overlay)"/>
     </include>
     <rosparam param="odometry_node/left_wheel_joints" subst_value="true">$(arg left_wheel_joints)</rosparam>

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""fault_injector: a relay between the drivers and the stack that drops, delays, corrupts or
-offsets messages, and kills nodes, on a schedule in sim time (andabata_bringup.faults).
+"""fault_injector: a relay between the drivers and the stack that drops, delays, corrupts,
+offsets or rotates messages, floods a topic as a second publisher, and kills nodes, on a
+schedule in sim time (andabata_bringup.faults).
 
 Each topic T of ~topics is read from `faults/in/T` and republished on `T` (mission.launch
 remaps the simulator's sensor topics there when its `faults` argument names a schedule file).
@@ -68,6 +69,8 @@ class FaultInjector:
         self.pubs = advertise([(t, c, None) for t, c in classes.items()], publish_queue=0)
         self.subs = [rospy.Subscriber('faults/in/' + t, c, self.on_message, callback_args=t,
                                       queue_size=None) for t, c in classes.items()]
+        self.flood_pubs = {t: rospy.Publisher(t, Twist, queue_size=10)
+                           for t in self.schedule.flood_topics()}
         if self.schedule.start_on:
             self.subs.append(rospy.Subscriber(self.schedule.start_on, Twist, self.on_command,
                                               queue_size=10))
@@ -134,6 +137,14 @@ class FaultInjector:
                 due.append(heapq.heappop(self.delayed))
         for _, _, topic, msg in due:
             self.publish(topic, msg)
+        for fault in self.schedule.due_floods(t):
+            msg = Twist()
+            try:
+                apply_fault(msg, fault)
+            except AttributeError as err:
+                rospy.logerr_throttle(5.0, 'fault_injector: %s: flood not sent' % err)
+                continue
+            self.flood_pubs[fault.topic].publish(msg)
         for fault in self.schedule.due_kills(t):
             rospy.logwarn('fault_injector: killing %s at %.1f s' % (fault.node, t))
             rosnode.kill_nodes([fault.node])

@@ -20,6 +20,10 @@ first nonzero cmd_vel with `start_on: cmd_vel`), as the schedule's own:
   `within` [s] of its last message before the gap (a killed node: counted from when it is down,
   not from the kill request, which takes a load-dependent time to act);
 - respawned: nodes that must have died and come back (metrics.json `respawns`);
+- heading_error_max: [deg] bound on |odom's yaw - the true yaw| over the whole run (a compass
+  that flips must not turn the odometry);
+- steady_heading: list of [t0, t1, deg]: the true yaw stays within deg of its value at t0 in
+  [t0, t1] (nor the robot);
 - logged: texts that must be in the nodes' output (roslaunch.log): the errors naming bad input.
 
 Nothing lost (issue 15): the simulator publishes each sensor on a fixed grid of sim time
@@ -59,7 +63,7 @@ def read_bag(bag_path):
     messages = {}
     origin = None
     commands = []
-    wanted = ['faults/origin', 'cmd_vel'] + [t for t, _ in SENSOR_RATES]
+    wanted = ['faults/origin', 'cmd_vel', 'odom'] + [t for t, _ in SENSOR_RATES]
     with rosbag.Bag(bag_path) as bag:
         for topic, msg, t in bag.read_messages(topics=wanted + ['/' + t for t in wanted]):
             topic = topic.lstrip('/')
@@ -80,6 +84,23 @@ def truth_track(messages, origin):
         track.append((msg.header.stamp.to_sec() - origin, msg.pose.pose.position.x,
                       msg.pose.pose.position.y, math.hypot(v.x, v.y)))
     return track
+
+
+def yaw(msg):
+    q = msg.pose.pose.orientation
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+def heading_errors(odom, truth, origin):
+    """[(t [s] since the origin, |odom's yaw - the true yaw| [deg])] at the stamps both have."""
+    true = {round(m.header.stamp.to_sec(), 3): yaw(m) for m in truth}
+    errors = []
+    for m in odom:
+        t = round(m.header.stamp.to_sec(), 3)
+        if t in true:
+            off = math.remainder(yaw(m) - true[t], 2.0 * math.pi)
+            errors.append((t - origin, abs(math.degrees(off))))
+    return errors
 
 
 def lost_messages(messages, rates, origin, schedule):
@@ -175,6 +196,22 @@ class FaultMission(unittest.TestCase):
             self.assertTrue(stop, 'still moving %g s after the last %s (%.2f s): %s%s' % (
                 within, topic, last, [(round(t, 2), round(v, 2)) for t, _, _, v in track
                                       if last <= t <= last + within + 0.5], where))
+        if rospy.has_param('~heading_error_max'):
+            errors = heading_errors(messages.get('odom', []), messages['ground_truth/odom'],
+                                    origin)
+            self.assertGreater(len(errors), 100, 'odom and ground truth: no common stamps' + where)
+            t, worst = max(errors, key=lambda e: e[1])
+            self.assertLessEqual(worst, float(rospy.get_param('~heading_error_max')),
+                                 "odom's yaw %.1f deg off the true yaw at %.2f s%s"
+                                 % (worst, t, where))
+        for t0, t1, bound in rospy.get_param('~steady_heading', []):
+            yaws = [(m.header.stamp.to_sec() - origin, math.degrees(yaw(m)))
+                    for m in messages['ground_truth/odom']
+                    if t0 <= m.header.stamp.to_sec() - origin <= t1]
+            self.assertTrue(yaws, 'no ground truth in [%g, %g] s%s' % (t0, t1, where))
+            turned = [(round(t, 2), round(y - yaws[0][1], 1)) for t, y in yaws
+                      if abs(math.remainder(y - yaws[0][1], 360.0)) > bound]
+            self.assertEqual(turned[:5], [], 'the robot turned in [%g, %g] s%s' % (t0, t1, where))
         for t0, t1 in rospy.get_param('~stops', []):
             self.assertTrue([v for t, _, _, v in track if t0 <= t <= t1 and v <= slow],
                             'did not stop in [%g, %g] s%s' % (t0, t1, where))

@@ -13,6 +13,7 @@ physics:
   suspension_stiffness: 3976.6  # [N/m] per prismatic suspension joint (paper)
   suspension_damping: 75.76     # [kg/s] per prismatic suspension joint (paper)
   settle_time: 1.0              # [s] physics run before t = 0 so that the robot rests on its wheels
+  cmd_conflict_window: 0.5      # [s] cmd_vel from two nodes this close in sim time: the motor driver stops until one alone has commanded this long (drive.CommandArbiter)
   cmd_timeout: 0.2              # [s] of sim time without cmd_vel before the motor driver stops (the steering's own imu_timeout / scan_timeout: a dead steering stops the robot within 0.5 s with braking)
 laser:
   rate: 40                      # [Hz] 2D scans (Hokuyo UTM-30LX-EW)

@@ -19,6 +19,7 @@ from visualization_msgs.msg import Marker
 
 from andabata_bullet_sim import config, messages
 from andabata_bullet_sim.clock_gate import ClockGate
+from andabata_bullet_sim.drive import CommandArbiter
 from andabata_bullet_sim.sim_process import SimulatorProcess
 from andabata_bullet_sim.tcp_nodelay import advertise
 from andabata_bullet_sim.wall_time import Pacer, RateMeter, wait_for_topics
@@ -71,6 +72,7 @@ class BulletSimNode:
         self.last_warn = 0.0
         topics = [t for t in TOPICS if self.labels or t[0] != 'ground_truth/scan_labels']
         self.pubs = advertise(topics, int(rospy.get_param('~publish_queue', 0)))
+        self.arbiter = CommandArbiter(float(self.sim.cfg['physics']['cmd_conflict_window']))
         rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1, tcp_nodelay=True)
         if self.synchronous:
             rospy.Subscriber('traversability_map', PolarTraversabilityMap, self._on_map,
@@ -111,8 +113,16 @@ class BulletSimNode:
 
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
+        now = self.sim.time
         if self.synchronous:
-            self.gate.answer('cmd_vel', self.sim.time, self.sim.time)
+            self.gate.answer('cmd_vel', now, now)
+        conflict = self.arbiter.on_command(now, msg._connection_header.get('callerid', ''))
+        if conflict:
+            rospy.logerr_throttle(2.0, 'bullet_sim: cmd_vel from %d nodes within %g s (%s): the '
+                                  'robot stops until one alone commands it' % (
+                                      len(conflict), self.arbiter.window, ', '.join(conflict)))
+            self.sim.command(0.0, 0.0)
+            return
         ok = self.sim.command(msg.linear.x, msg.angular.z)
         if not ok:
             now = time.monotonic()

@@ -57,7 +57,8 @@ def read_bag(path, recorded):
     robot, p = load_params()
     odo = WheelImuOdometry(robot['y_icr'], robot['wheel_radius'], p['left_wheel_joints'],
                            p['right_wheel_joints'], p['encoder_timeout'], p['max_step'],
-                           p['attitude_tau_roll_pitch'], p['attitude_tau_yaw'], p['attitude_gate'])
+                           p['attitude_tau_roll_pitch'], p['attitude_tau_yaw'], p['attitude_gate'],
+                           p['attitude_gate_hold'])
     o_t, o_xy, t_t, t_xy = [], [], [], []
     topics = ['ground_truth/odom', '/ground_truth/odom']
     topics += ['odom', '/odom'] if recorded else ['joint_states', '/joint_states', 'imu/data',

@@ -19,7 +19,8 @@ odometry_node:
   # the readings; ~ reading noise / gyro noise (0.5 deg, 1 deg vs 0.005 rad/s); 0 = readings only.
   attitude_tau_roll_pitch: 1.7  # [s]
   attitude_tau_yaw: 3.5         # [s]
-  attitude_gate: 0.17           # [rad] a reading this far from the gyro's prediction (10 sigma of the compass) is taken as it is
+  attitude_gate: 0.17           # [rad] a reading this far from the gyro's prediction (10 sigma of the compass) is ignored ...
+  attitude_gate_hold: 10.0      # [s] ... until such readings have lasted this long (then taken as they are: a compass re-initialised); the gyro drifts well under the gate in this time
   diagnostics:                  # on /diagnostics: odom rate outside [min, max] -> WARN
     rate: [25.0, 100.0]         # [Hz] one odom per imu/data message (50 Hz)
     window: 10                  # [-] the rate is measured over this many updates (~1 s each)

@@ -10,8 +10,9 @@
   <!-- A YAML of the config's layout loaded over it (e.g. andabata_tune's best_overlay.yaml);
        empty: none. -->
   <arg name="nav_overlay" default=""/>
-  <!-- The steering's heading: imu/data, or the odometry's imu/heading (compass yaw, declination). -->
-  <arg name="steering_imu" default="imu/data"/>
+  <!-- The steering's heading: the odometry's imu/heading (its filtered attitude: declination,
+       imu/mag, a flipped compass ignored), so that it agrees with odom's; imu/data bypasses it. -->
+  <arg name="steering_imu" default="imu/heading"/>
   <!-- false: something else publishes navigation_goal (tests, a teleoperation tool). -->
   <arg name="waypoint_navigator" default="true"/>
   <!-- views/polar_map, views/classified_top: drawn only while someone subscribes -->

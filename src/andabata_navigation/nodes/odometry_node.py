@@ -45,7 +45,8 @@ class OdometryNode:
                          float(rospy.get_param('~max_step')),
                          float(rospy.get_param('~attitude_tau_roll_pitch')),
                          float(rospy.get_param('~attitude_tau_yaw')),
-                         float(rospy.get_param('~attitude_gate')))
+                         float(rospy.get_param('~attitude_gate')),
+                         float(rospy.get_param('~attitude_gate_hold')))
         self.odo = WheelImuOdometry(*self.odo_args)
         self.max_ahead = rospy.Duration(float(rospy.get_param('~max_ahead')))
         self.last_now = rospy.Time.now()
@@ -98,8 +99,13 @@ class OdometryNode:
     def diagnose(self, stat):
         with self.lock:
             stale = self.odo.stale
-        stat.summary(DiagnosticStatus.WARN if stale else DiagnosticStatus.OK,
-                     'no recent joint_states: treads taken as stopped' if stale else 'ok')
+            outlier = self.odo.attitude.outlier
+        if outlier is not None:
+            stat.summary(DiagnosticStatus.WARN, 'imu/data attitude %.2f rad off the gyro rates\' '
+                         'prediction: ignored' % outlier[1])
+        else:
+            stat.summary(DiagnosticStatus.WARN if stale else DiagnosticStatus.OK,
+                         'no recent joint_states: treads taken as stopped' if stale else 'ok')
         stat.add('wheel joints', ' '.join(self.odo.left + self.odo.right))
 
     def on_joints(self, msg):
@@ -155,7 +161,15 @@ class OdometryNode:
                 return
             self.stamps.append(msg.header.stamp)
             self.publish(poses)
-        # The steering turns by this heading, so that it agrees with odom's.
+            roll, pitch, yaw = self.odo.attitude.state[1:4]
+            outlier = self.odo.attitude.outlier
+        if outlier is not None:
+            rospy.logwarn_throttle(5.0, 'imu/data: attitude %.2f rad off the gyro rates\' '
+                                   'prediction for %.1f s (attitude_gate %.2f rad): ignored for up '
+                                   'to attitude_gate_hold %.1f s' % (
+                                       outlier[1], stamp - outlier[0], self.odo.attitude.gate,
+                                       self.odo.attitude.gate_hold))
+        # The steering turns by this heading (the filtered one), so that it agrees with odom's.
         o = msg.orientation
         o.x, o.y, o.z, o.w = quaternion_from_euler(roll, pitch, yaw)
         self.pub_heading.publish(msg)

@@ -10,14 +10,18 @@ however late the stack came up in sim time on a loaded machine. Each fault is a 
 - corrupt: relayed with `field` (a dotted path, e.g. `latitude`, `orientation.w`, `ranges`)
            set to `value` (a number, `nan`, `inf` or `-inf`; an array field is filled with it);
 - offset:  relayed with `value` added to `field` (a GPS jump: latitude + 1.8e-4 deg = 20 m);
+- rotate:  relayed with the quaternion `field` (e.g. `orientation`) turned by `value` degrees
+           about the vertical (a compass that flips);
+- flood:   a second publisher of geometry_msgs/Twist on `topic` (e.g. cmd_vel: a teleop left
+           running), `rate` [Hz] of sim time, with `field` (e.g. `linear.x`) set to `value`;
 - kill:    the node named `node` is killed once at `start` (no duration).
 The faults of one topic apply in the order listed; a drop wins over everything else.
 """
 import math
 from dataclasses import dataclass
 
-MESSAGE_ACTIONS = ('drop', 'delay', 'corrupt', 'offset')
-ACTIONS = MESSAGE_ACTIONS + ('kill',)
+MESSAGE_ACTIONS = ('drop', 'delay', 'corrupt', 'offset', 'rotate')
+ACTIONS = MESSAGE_ACTIONS + ('flood', 'kill')
 
 
 class ScheduleError(ValueError):
@@ -32,8 +36,9 @@ class Fault:
     topic: str = ''
     node: str = ''
     delay: float = 0.0    # [s] delay only
-    field: str = ''       # corrupt and offset
-    value: float = 0.0    # corrupt and offset
+    field: str = ''       # corrupt, offset and rotate
+    value: float = 0.0    # corrupt, offset, rotate ([deg]) and flood
+    rate: float = 0.0     # [Hz] flood only
 
     def active(self, t):
         return self.start <= t < self.start + self.duration
@@ -68,7 +73,9 @@ def parse_schedule(data):
         raise ScheduleError('a fault schedule is a list of faults, got %r' % (data,))
     keys = {'drop': {'topic', 'duration'}, 'delay': {'topic', 'duration', 'delay'},
             'corrupt': {'topic', 'duration', 'field', 'value'},
-            'offset': {'topic', 'duration', 'field', 'value'}, 'kill': {'node'}}
+            'offset': {'topic', 'duration', 'field', 'value'},
+            'rotate': {'topic', 'duration', 'field', 'value'},
+            'flood': {'topic', 'duration', 'rate', 'field', 'value'}, 'kill': {'node'}}
     faults = []
     for k, entry in enumerate(data, start=1):
         what = 'fault %d' % k
@@ -91,6 +98,10 @@ def parse_schedule(data):
             fields['duration'] = _number(entry, 'duration', what, 0.0)
         if 'delay' in entry:
             fields['delay'] = _number(entry, 'delay', what, 0.0)
+        if 'rate' in entry:
+            fields['rate'] = _number(entry, 'rate', what, 0.0)
+            if fields['rate'] == 0.0:
+                raise ScheduleError('%s: rate must be > 0 Hz' % what)
         if 'value' in entry:
             fields['value'] = _number(entry, 'value', what, special=(action == 'corrupt'))
         faults.append(Fault(action=action, **fields))
@@ -111,6 +122,7 @@ class FaultSchedule:
         self.start_on = start_on   # '': times count from the first nonzero clock
         self.origin = None         # [s] sim time the schedule's times count from
         self._killed = set()
+        self._next_flood = {}   # fault index -> schedule time [s] of its next message
 
     def on_clock(self, now):
         """Sim time now [s]; the origin when the schedule counts from the clock."""
@@ -136,6 +148,18 @@ class FaultSchedule:
         drops = [f for f in active if f.action == 'drop']
         return drops[:1] or active
 
+    def flood_topics(self):
+        return sorted({f.topic for f in self.faults if f.action == 'flood'})
+
+    def due_floods(self, t):
+        """The floods that publish a message at t [s] (each at most once per 1 / rate)."""
+        due = []
+        for k, f in enumerate(self.faults):
+            if f.action == 'flood' and f.active(t) and t >= self._next_flood.get(k, f.start):
+                self._next_flood[k] = t + 1.0 / f.rate
+                due.append(f)
+        return due
+
     def due_kills(self, t):
         """Kills whose time has come and that were not done yet (each is returned once)."""
         due = [f for k, f in enumerate(self.faults)
@@ -155,17 +179,29 @@ def _resolve(msg, path):
     return obj, name
 
 
-def apply_fault(msg, fault):
-    """Corrupt or offset one field of msg in place (a genpy message or any object).
+def rotate_about_vertical(q, degrees):
+    """Turns a quaternion (an object with x, y, z, w) in place by `degrees` about the z axis of
+    the frame it is expressed in: Rz * q."""
+    s, c = math.sin(math.radians(degrees) / 2.0), math.cos(math.radians(degrees) / 2.0)
+    q.x, q.y, q.z, q.w = c * q.x - s * q.y, c * q.y + s * q.x, c * q.z + s * q.w, c * q.w - s * q.z
 
-    Arrays (list, tuple) are filled with `value`, or `value` is added to every element."""
+
+def apply_fault(msg, fault):
+    """Corrupt (or flood: set), offset or rotate one field of msg in place (a genpy message or
+    any object). Arrays (list, tuple) are filled with `value`, or `value` is added to every
+    element."""
     obj, name = _resolve(msg, fault.field)
     old = getattr(obj, name)
+    if fault.action == 'rotate':
+        if not all(isinstance(getattr(old, a, None), float) for a in 'xyzw'):
+            raise AttributeError('%s.%s is not a quaternion' % (type(msg).__name__, fault.field))
+        rotate_about_vertical(old, fault.value)
+        return
     if isinstance(old, (list, tuple)):
-        new = [fault.value if fault.action == 'corrupt' else v + fault.value for v in old]
+        new = [v + fault.value if fault.action == 'offset' else fault.value for v in old]
         setattr(obj, name, type(old)(new))
     elif isinstance(old, bool) or not isinstance(old, (int, float)):
         raise AttributeError('%s.%s is not a number or an array of numbers'
                              % (type(msg).__name__, fault.field))
     else:
-        setattr(obj, name, fault.value if fault.action == 'corrupt' else old + fault.value)
+        setattr(obj, name, old + fault.value if fault.action == 'offset' else fault.value)

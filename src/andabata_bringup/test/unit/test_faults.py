@@ -86,6 +86,36 @@ def test_apply_sets_fills_and_offsets():
         apply_fault(msg, Fault('corrupt', 0.0, 1.0, topic='x', field='status', value=1.0))
 
 
+def test_a_flood_publishes_at_its_rate_within_its_window():
+    schedule = FaultSchedule(parse_schedule([
+        {'action': 'flood', 'topic': 'cmd_vel', 'start': 1.0, 'duration': 1.0, 'rate': 10.0,
+         'field': 'linear.x', 'value': 1.0}]))
+    assert schedule.flood_topics() == ['cmd_vel'] and schedule.topics() == []
+    sent = [k * 0.005 for k in range(600) if schedule.due_floods(k * 0.005)]
+    assert len(sent) == 10 and sent[0] == 1.0 and sent[-1] < 2.0
+    assert all(b - a >= 0.1 - 1e-9 for a, b in zip(sent, sent[1:]))
+    twist = SimpleNamespace(linear=SimpleNamespace(x=0.0))
+    apply_fault(twist, schedule.faults[0])
+    assert twist.linear.x == 1.0
+
+
+def test_rotate_turns_a_quaternion_about_the_vertical():
+    q = SimpleNamespace(x=0.0, y=0.0, z=math.sin(0.15), w=math.cos(0.15))   # yaw 0.3 rad
+    msg = SimpleNamespace(orientation=q, latitude=1.0)
+    apply_fault(msg, Fault('rotate', 0.0, 1.0, topic='imu/data', field='orientation', value=90.0))
+    yaw = 2.0 * math.atan2(q.z, q.w)
+    assert yaw == pytest.approx(0.3 + math.pi / 2) and q.x == q.y == 0.0
+    tilted = SimpleNamespace(x=math.sin(0.1), y=0.0, z=0.0, w=math.cos(0.1))   # roll 0.2 rad
+    apply_fault(SimpleNamespace(orientation=tilted),
+                Fault('rotate', 0.0, 1.0, topic='imu/data', field='orientation', value=180.0))
+    # Rz(pi) * Rx(0.2): the same tilt seen from the other side, still a unit quaternion
+    assert math.hypot(math.hypot(tilted.x, tilted.y), math.hypot(tilted.z, tilted.w)) == \
+        pytest.approx(1.0)
+    assert (tilted.x, tilted.y) == (pytest.approx(0.0), pytest.approx(math.sin(0.1)))
+    with pytest.raises(AttributeError, match='not a quaternion'):
+        apply_fault(msg, Fault('rotate', 0.0, 1.0, topic='x', field='latitude', value=90.0))
+
+
 @pytest.mark.parametrize('schedule, text', [
     ({'action': 'drop'}, 'a list of faults'),
     ([{'action': 'explode', 'start': 1.0}], "fault 1: action 'explode'"),
@@ -97,6 +127,8 @@ def test_apply_sets_fills_and_offsets():
     ([{'action': 'offset', 'topic': 'gps/fix', 'start': 1.0, 'duration': 1.0,
        'field': 'latitude', 'value': 'nan'}], 'fault 1: value must be a finite number'),
     ([{'action': 'kill', 'node': '', 'start': 1.0}], 'fault 1: node must be a non-empty'),
+    ([{'action': 'flood', 'topic': 'cmd_vel', 'start': 1.0, 'duration': 1.0, 'rate': 0,
+       'field': 'linear.x', 'value': 1.0}], 'fault 1: rate must be > 0 Hz'),
     ({'start_on': 'cmd_vel'}, 'a mapping of exactly [faults, start_on]'),
     ({'start_on': '', 'faults': SCHEDULE}, "start_on must be a topic name, got ''"),
     ({'start_on': 'cmd_vel', 'faults': [{'action': 'drop'}]}, 'fault 1 (drop): needs exactly'),

@@ -38,3 +38,23 @@ class FirstOrderTreads:
 
     def reset(self):
         self.left = self.right = 0.0
+
+
+class CommandArbiter:
+    """The motor driver's rule for cmd_vel from more than one node (a teleop left running beside
+    the steering, a second stack): it cannot tell which is meant, so commands from two sources
+    within `window` [s] of each other stop the robot until one source alone has commanded for
+    `window`."""
+
+    def __init__(self, window):
+        if not window > 0.0:
+            raise ValueError('cmd_conflict_window must be > 0 s, got %r' % (window,))
+        self.window = float(window)
+        self.newest = {}   # source -> time [s] of its newest command
+
+    def on_command(self, t, source):
+        """A command from `source` at time t [s]; the sorted sources in conflict, or [] when
+        this one is to be obeyed. A clock that went back forgets what came after it."""
+        self.newest = {s: ts for s, ts in self.newest.items() if 0.0 <= t - ts <= self.window}
+        self.newest[source] = t
+        return sorted(self.newest) if len(self.newest) > 1 else []

@@ -37,6 +37,18 @@ def local(lat, lon):
     return dist * math.cos(direction), dist * math.sin(direction)
 
 
+def test_commands_from_two_nodes_stop_the_robot_until_one_alone_commands():
+    arbiter = drive.CommandArbiter(0.5)
+    assert [arbiter.on_command(0.02 * k, '/steering') for k in range(10)] == [[]] * 10
+    assert arbiter.on_command(0.2, '/teleop') == ['/steering', '/teleop']
+    assert arbiter.on_command(0.22, '/steering') == ['/steering', '/teleop']
+    assert arbiter.on_command(0.7, '/steering') == ['/steering', '/teleop']   # 0.5 s: still
+    assert arbiter.on_command(0.72, '/steering') == []                        # /teleop gone
+    assert arbiter.on_command(0.1, '/teleop') == []    # the clock went back: a new start
+    with pytest.raises(ValueError, match='cmd_conflict_window'):
+        drive.CommandArbiter(0.0)
+
+
 def test_gps_readings_are_where_the_navigation_puts_them():
     ideal = gps.GpsModel(36.7, -4.5, 10.0, 0.0, 0.0, 0.0, np.random.default_rng(1))
     lat, lon, alt, _ = ideal.measure(120.0, -75.0, 2.0)

@@ -88,20 +88,24 @@ class AttitudeFilter:
     tau_roll_pitch and tau_yaw [s]. White reading noise sigma is cut to about
     sigma * sqrt(dt / (2 tau)) while the gyro noise adds sigma_g * sqrt(dt tau / 2); the two
     balance at tau = sigma / sigma_g. tau = 0 passes the readings through (no gyro needed).
-    A gap longer than max_step [s], no gyro rates, or a reading more than gate [rad] away from
-    the gyro's prediction (far beyond the readings' noise: a jump the rates do not explain, e.g.
-    an IMU that publishes no rates, or a compass re-initialised) restarts from the reading."""
+    A gap longer than max_step [s] or no gyro rates restart from the reading. A reading more
+    than gate [rad] away from the gyro's prediction (far beyond the readings' noise: a jump the
+    rates do not explain) is ignored, the gyro alone carrying the attitude, until such readings
+    have lasted gate_hold [s]: a compass that flips near a steel fence for a few seconds does
+    not turn the robot, one re-initialised (a lasting jump) is followed after gate_hold."""
 
-    def __init__(self, tau_roll_pitch, tau_yaw, max_step=0.5, gate=math.inf):
-        for name, tau in (('tau_roll_pitch', tau_roll_pitch), ('tau_yaw', tau_yaw)):
+    def __init__(self, tau_roll_pitch, tau_yaw, max_step=0.5, gate=math.inf, gate_hold=0.0):
+        for name, tau in (('tau_roll_pitch', tau_roll_pitch), ('tau_yaw', tau_yaw),
+                          ('gate_hold', gate_hold)):
             if not (math.isfinite(tau) and tau >= 0.0):
                 raise ValueError('%s must be >= 0 s, got %r' % (name, tau))
         if not gate > 0.0:
             raise ValueError('gate must be > 0 rad, got %r' % (gate,))
-        self.gate = float(gate)
+        self.gate, self.gate_hold = float(gate), float(gate_hold)
         self.tau_rp, self.tau_yaw = float(tau_roll_pitch), float(tau_yaw)
         self.max_step = float(max_step)
         self.state = None   # (stamp, roll, pitch, yaw, gyro)
+        self.outlier = None  # (since [s], off [rad]) while the readings are ignored
 
     def update(self, stamp, roll, pitch, yaw, gyro=None):
         """Reading at stamp [s] (angles [rad], gyro (wx, wy, wz) [rad/s] body or None);
@@ -109,6 +113,7 @@ class AttitudeFilter:
         if gyro is not None and not all(math.isfinite(w) for w in gyro):
             raise ValueError('gyro rates %r are not finite' % (tuple(gyro),))
         prev, self.state = self.state, None
+        outlier, self.outlier = self.outlier, None
         if prev is None or gyro is None or prev[4] is None or not 0.0 <= stamp - prev[0] <= self.max_step:
             self.state = (stamp, roll, pitch, yaw, gyro)
             return roll, pitch, yaw
@@ -116,10 +121,16 @@ class AttitudeFilter:
         # Trapezoid of the body rates over the step, rates taken at the previous attitude.
         w = [0.5 * (a + b) for a, b in zip(prev[4], gyro)]
         dr, dp, dy = euler_rates(prev[1], prev[2], *w)
-        r, p, y = prev[1] + dr * dt, prev[2] + dp * dt, prev[3] + dy * dt
-        if max(abs(_wrap(roll - r)), abs(pitch - p), abs(_wrap(yaw - y))) > self.gate:
-            self.state = (stamp, roll, pitch, yaw, gyro)
-            return roll, pitch, yaw
+        r, p, y = prev[1] + dr * dt, prev[2] + dp * dt, _wrap(prev[3] + dy * dt)
+        off = max(abs(_wrap(roll - r)), abs(pitch - p), abs(_wrap(yaw - y)))
+        if off > self.gate:
+            since = stamp if outlier is None else outlier[0]
+            if stamp - since >= self.gate_hold:
+                self.state = (stamp, roll, pitch, yaw, gyro)
+                return roll, pitch, yaw
+            self.outlier = (since, off)
+            self.state = (stamp, r, p, y, gyro)
+            return r, p, y
         a_rp = dt / (self.tau_rp + dt) if dt > 0.0 or self.tau_rp > 0.0 else 1.0
         a_y = dt / (self.tau_yaw + dt) if dt > 0.0 or self.tau_yaw > 0.0 else 1.0
         r += a_rp * _wrap(roll - r)
@@ -252,7 +263,8 @@ class WheelImuOdometry:
     """
 
     def __init__(self, y_icr, wheel_radius, left_joints, right_joints, encoder_timeout=0.5,
-                 max_step=0.5, tau_roll_pitch=0.0, tau_yaw=0.0, attitude_gate=math.inf):
+                 max_step=0.5, tau_roll_pitch=0.0, tau_yaw=0.0, attitude_gate=math.inf,
+                 attitude_gate_hold=0.0):
         if not left_joints or not right_joints:
             raise ValueError('left and right wheel joint lists must not be empty')
         if not wheel_radius > 0.0:
@@ -261,7 +273,8 @@ class WheelImuOdometry:
         self.left, self.right = list(left_joints), list(right_joints)
         self.encoder_timeout = float(encoder_timeout)
         self.dr = DeadReckoning(y_icr, max_step)
-        self.attitude = AttitudeFilter(tau_roll_pitch, tau_yaw, max_step, attitude_gate)
+        self.attitude = AttitudeFilter(tau_roll_pitch, tau_yaw, max_step, attitude_gate,
+                                       attitude_gate_hold)
         self.joint_stamp = None
         self.treads = (0.0, 0.0)    # [m/s] left, right at joint_stamp
         self.pending = deque()      # (stamp, roll, pitch, yaw) waiting for their encoders

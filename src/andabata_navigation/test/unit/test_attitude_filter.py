@@ -95,3 +95,26 @@ def test_a_jump_the_gyro_does_not_explain_is_taken_as_it_is():
     assert 0.5 < y < 0.501
     with pytest.raises(ValueError, match='gate'):
         AttitudeFilter(1.0, 1.0, gate=0.0)
+    with pytest.raises(ValueError, match='gate_hold'):
+        AttitudeFilter(1.0, 1.0, gate=0.17, gate_hold=-1.0)
+
+
+def test_a_compass_that_flips_for_less_than_gate_hold_is_ignored_the_gyro_carries_the_yaw():
+    f = AttitudeFilter(1.7, 3.5, gate=0.17, gate_hold=10.0)
+    turn = 0.1   # [rad/s] the robot turns left meanwhile
+    f.update(0.0, 0.0, 0.0, 0.0, gyro=(0.0, 0.0, turn))
+    for k in range(1, 251):   # 5 s of a compass 90 deg off
+        r, p, y = f.update(k * DT, 0.0, 0.0, k * DT * turn + math.pi / 2, gyro=(0.0, 0.0, turn))
+        assert y == pytest.approx(k * DT * turn, abs=1e-9)
+        assert f.outlier[0] == DT and f.outlier[1] == pytest.approx(math.pi / 2)
+    k += 1   # the compass is back: filtered again from the gyro's yaw
+    r, p, y = f.update(k * DT, 0.0, 0.0, k * DT * turn + 0.01, gyro=(0.0, 0.0, turn))
+    assert f.outlier is None and 0.0 < y - k * DT * turn < 0.01
+
+
+def test_a_jump_that_lasts_gate_hold_is_taken_as_it_is():
+    f = AttitudeFilter(1.7, 3.5, gate=0.17, gate_hold=0.99)
+    f.update(0.0, 0.0, 0.0, 0.0, gyro=(0.0, 0.0, 0.0))
+    ys = [f.update(k * DT, 0.0, 0.0, -2.0, gyro=(0.0, 0.0, 0.0))[2] for k in range(1, 53)]
+    assert ys[49] == 0.0 and ys[50] == -2.0 and ys[51] == pytest.approx(-2.0)   # from 1 s on
+    assert f.outlier is None
