@@ -18,7 +18,8 @@ def quaternion_yaw(yaw):
 
 class SimRobot(threading.Thread):
     """Publishes /clock in steps of `step` sim seconds, `speed` times faster than wall time,
-    and at 50 Hz sim an imu/data (heading `yaw`) and joint_states (wheel speeds `wheel`)."""
+    and at 50 Hz sim an imu/data (heading `yaw`, no rates) and joint_states (wheel speeds
+    `wheel`)."""
 
     def __init__(self, step=0.01, speed=2.0):
         super().__init__(daemon=True)
@@ -62,6 +63,8 @@ class SimRobot(threading.Thread):
             m.header.frame_id = self.imu_frame
             (m.orientation.x, m.orientation.y, m.orientation.z,
              m.orientation.w) = quaternion_yaw(self.yaw)
+            # no rate estimate (sensor_msgs/Imu): the heading is set, it jumps
+            m.angular_velocity_covariance[0] = -1.0
             self.imu.publish(m)
             self.imu_stamps.append(m.header.stamp)
         if self.joints:
