@@ -31,7 +31,8 @@ if(CATKIN_ENABLE_TESTING)
     test/playback_test.py
     test/robot_playback_test.py
     test/run_mission_robustness_test.py
-    test/diagnostics_test.py)
+    test/diagnostics_test.py
+    test/missing_params_test.py)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(test)
@@ -46,6 +47,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/robot_playback.test)
   add_rostest(test/fault_injector.test)
   add_rostest(test/diagnostics.test)
+  add_rostest(test/missing_params.test)
   # Closed-loop outcomes (goal behind a rock, ditch crossing, closed fence), ~1-2 min each.
   # -DANDABATA_MISSION_TESTS=OFF (make MISSION_TESTS=OFF test) leaves them out.
   option(ANDABATA_MISSION_TESTS "register the closed-loop mission rostests" ON)

@@ -20,8 +20,7 @@ andabata_devel_python(bench/drift_mission.py)
 
 if(CATKIN_ENABLE_TESTING)
   andabata_devel_python(test/rostest/chain_test.py test/rostest/watchdog_test.py
-    test/rostest/mission_test.py test/rostest/bad_drivers_test.py test/rostest/views_test.py
-    test/rostest/missing_params_test.py)
+    test/rostest/mission_test.py test/rostest/bad_drivers_test.py test/rostest/views_test.py)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   # The ROS-free core: pytest, no master.
@@ -34,5 +33,4 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/mission.test)
   add_rostest(test/rostest/bad_drivers.test)
   add_rostest(test/rostest/views.test)
-  add_rostest(test/rostest/missing_params.test)
 endif()

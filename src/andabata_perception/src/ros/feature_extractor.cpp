@@ -3,25 +3,14 @@
 #include <stdexcept>
 
 #include "andabata_perception/cloud_conversion.h"
+#include "andabata_perception/node_parameters.h"
 
 namespace andabata_perception
 {
 
 namespace
 {
-// A missing parameter stops the node: every value lives in config/perception.yaml.
-template <typename T>
-T requiredParam(const ros::NodeHandle& pnh, const std::string& name)
-{
-  T value;
-  if (!pnh.getParam(name, value))
-  {
-    ROS_FATAL_STREAM("feature_extractor: parameter '" << pnh.resolveName(name)
-                                                      << "' missing (load config/perception.yaml)");
-    throw std::invalid_argument("missing parameter " + name);
-  }
-  return value;
-}
+const char* const kNode = "feature_extractor";
 
 std::string joined(const std::vector<std::string>& names)
 {
@@ -35,32 +24,26 @@ std::string joined(const std::vector<std::string>& names)
 FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
   : nh_(nh), tf_buffer_(ros::Duration(30.0)), tf_listener_(tf_buffer_, nh), diagnostics_(nh, pnh, pnh.getNamespace())
 {
-  sensor_frame_ = requiredParam<std::string>(pnh, "sensor_frame");
-  tf_wait_ = requiredParam<double>(pnh, "tf_wait");
-  max_points_ = requiredParam<int>(pnh, "max_points");
-  params_.neighbours = requiredParam<int>(pnh, "neighbours");
-  params_.search_radius = requiredParam<double>(pnh, "search_radius");
-  params_.max_range = requiredParam<double>(pnh, "max_range");
-  params_.threads = requiredParam<int>(pnh, "threads");
-  const auto backend = requiredParam<std::string>(pnh, "search_backend");
+  sensor_frame_ = requiredParam<std::string>(pnh, kNode, "sensor_frame");
+  tf_wait_ = requiredParam<double>(pnh, kNode, "tf_wait");
+  max_points_ = requiredParam<int>(pnh, kNode, "max_points");
+  params_.neighbours = requiredParam<int>(pnh, kNode, "neighbours");
+  params_.search_radius = requiredParam<double>(pnh, kNode, "search_radius");
+  params_.max_range = requiredParam<double>(pnh, kNode, "max_range");
+  params_.threads = requiredParam<int>(pnh, kNode, "threads");
+  const auto backend = requiredParam<std::string>(pnh, kNode, "search_backend");
   if (!parseSearchBackend(backend, params_.search_backend))
-  {
-    ROS_FATAL("feature_extractor: unknown search_backend '%s' (one of: %s)", backend.c_str(),
-              joined(searchBackendNames()).c_str());
-    throw std::invalid_argument("unknown search_backend " + backend);
-  }
-  params_.octree_resolution = requiredParam<double>(pnh, "octree_resolution");
-  params_.context_radius = requiredParam<double>(pnh, "context_radius");
-  params_.context_cell = requiredParam<double>(pnh, "context_cell");
-  const auto names = requiredParam<std::vector<std::string>>(pnh, "features");
+    throw ParameterError("feature_extractor: unknown search_backend '" + backend + "' (one of: " +
+                         joined(searchBackendNames()) + ")");
+  params_.octree_resolution = requiredParam<double>(pnh, kNode, "octree_resolution");
+  params_.context_radius = requiredParam<double>(pnh, kNode, "context_radius");
+  params_.context_cell = requiredParam<double>(pnh, kNode, "context_cell");
+  const auto names = requiredParam<std::vector<std::string>>(pnh, kNode, "features");
   for (const auto& name : names)
   {
     const int id = featureIndex(name);
     if (id < 0)
-    {
-      ROS_FATAL("feature_extractor: unknown feature '%s' in parameter 'features'", name.c_str());
-      throw std::invalid_argument("unknown feature " + name);
-    }
+      throw ParameterError("feature_extractor: unknown feature '" + name + "' in parameter 'features'");
     feature_ids_.push_back(id);
   }
   params_.wanted = 0;
@@ -69,24 +52,18 @@ FeatureExtractor::FeatureExtractor(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (feature_ids_.empty() || params_.neighbours < 1 || params_.search_radius <= 0.0 || params_.max_range <= 0.0 ||
       params_.threads < 0 || params_.octree_resolution <= 0.0 || params_.context_cell <= 0.0 ||
       params_.context_radius < params_.context_cell || tf_wait_ <= 0.0 || max_points_ < 1)
-  {
-    ROS_FATAL("feature_extractor: features not empty, neighbours >= 1, search_radius > 0, max_range > 0, "
-              "threads >= 0, octree_resolution > 0, context_cell > 0, context_radius >= context_cell and "
-              "tf_wait > 0 are required");
-    throw std::invalid_argument("bad feature_extractor parameters");
-  }
+    throw ParameterError("feature_extractor: features not empty, neighbours >= 1, search_radius > 0, "
+                         "max_range > 0, threads >= 0, octree_resolution > 0, context_cell > 0, context_radius >= "
+                         "context_cell, tf_wait > 0 and max_points >= 1 are required (config/perception.yaml)");
   ROS_INFO("feature_extractor: %d nearest neighbours within %.2f m, search backend %s (%s), %d threads",
            params_.neighbours, params_.search_radius, backend.c_str(),
            NeighbourSearch(params_.search_backend, params_.octree_resolution).search().getName().c_str(),
            params_.threads);
-  const auto rate = requiredParam<std::vector<double>>(pnh, "diagnostics/rate");
-  const int window = requiredParam<int>(pnh, "diagnostics/window");
+  const auto rate = requiredParam<std::vector<double>>(pnh, kNode, "diagnostics/rate");
+  const int window = requiredParam<int>(pnh, kNode, "diagnostics/window");
   if (rate.size() != 2 || !(rate[0] > 0.0 && rate[0] <= rate[1]) || window < 1)
-  {
-    ROS_FATAL("feature_extractor: diagnostics/rate must be [min, max] Hz with 0 < min <= max and "
-              "diagnostics/window >= 1");
-    throw std::invalid_argument("bad feature_extractor diagnostics parameters");
-  }
+    throw ParameterError("feature_extractor: diagnostics/rate must be [min, max] Hz with 0 < min <= max and "
+                         "diagnostics/window >= 1 (config/perception.yaml)");
   rate_[0] = rate[0];
   rate_[1] = rate[1];
   out_freq_.reset(new diagnostic_updater::HeaderlessTopicDiagnostic(

@@ -1,3 +1,5 @@
+#include <stdexcept>
+
 #include <ros/ros.h>
 
 #include "andabata_perception/feature_extractor.h"
@@ -5,13 +7,17 @@
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "feature_extractor");
+  // Handles outside the try: the last one to go shuts roscpp down, and its console with it,
+  // so a message logged after that (the missing parameter) would never be printed.
+  ros::NodeHandle nh, pnh("~");
   try
   {
-    andabata_perception::FeatureExtractor extractor(ros::NodeHandle(), ros::NodeHandle("~"));
+    andabata_perception::FeatureExtractor extractor(nh, pnh);
     ros::spin();
   }
-  catch (const std::exception& e)
+  catch (const std::runtime_error& e)
   {
+    ROS_FATAL("%s", e.what());
     return 1;
   }
   return 0;

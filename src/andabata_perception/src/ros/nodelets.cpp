@@ -11,13 +11,14 @@
 namespace andabata_perception
 {
 
-class ScanAssemblerNodelet : public nodelet::Nodelet
+template <class Node>
+class NodeNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
     try
     {
-      impl_.reset(new ScanAssembler(getNodeHandle(), getPrivateNodeHandle()));
+      impl_.reset(new Node(getNodeHandle(), getPrivateNodeHandle()));
     }
     catch (const std::runtime_error& e)
     {
@@ -25,17 +26,11 @@ class ScanAssemblerNodelet : public nodelet::Nodelet
       ros::requestShutdown();  // a missing parameter stops the node (here: its manager)
     }
   }
-  std::unique_ptr<ScanAssembler> impl_;
+  std::unique_ptr<Node> impl_;
 };
 
-class FeatureExtractorNodelet : public nodelet::Nodelet
-{
-  void onInit() override
-  {
-    impl_.reset(new FeatureExtractor(getNodeHandle(), getPrivateNodeHandle()));
-  }
-  std::unique_ptr<FeatureExtractor> impl_;
-};
+using ScanAssemblerNodelet = NodeNodelet<ScanAssembler>;
+using FeatureExtractorNodelet = NodeNodelet<FeatureExtractor>;
 
 }  // namespace andabata_perception
 

@@ -13,6 +13,7 @@
 #include <sensor_msgs/image_encodings.h>
 #include <tf2_eigen/tf2_eigen.h>
 
+#include "andabata_perception/node_parameters.h"
 #include "andabata_perception/scan_projection.h"
 
 namespace andabata_perception
@@ -20,16 +21,7 @@ namespace andabata_perception
 
 namespace
 {
-// Every parameter comes from config/perception.yaml: a missing one stops the node.
-template <typename T>
-T requiredParam(const ros::NodeHandle& pnh, const std::string& name)
-{
-  T value;
-  if (!pnh.getParam(name, value))
-    throw std::runtime_error("scan_assembler: parameter '" + pnh.resolveName(name) +
-                             "' not set (load config/perception.yaml)");
-  return value;
-}
+const char* const kNode = "scan_assembler";
 
 LaserScanData toScanData(const sensor_msgs::LaserScan& scan)
 {
@@ -57,37 +49,37 @@ ScanAssembler::ScanAssembler(ros::NodeHandle nh, ros::NodeHandle pnh)
   , turn_(andabata_msgs::PointLabel::NONE)
   , diagnostics_(nh, pnh, pnh.getNamespace())
 {
-  fixed_frame_ = requiredParam<std::string>(pnh, "fixed_frame");
-  joint_name_ = requiredParam<std::string>(pnh, "joint_name");
-  tf_wait_ = requiredParam<double>(pnh, "tf_wait");
-  expect_labels_ = requiredParam<bool>(pnh, "expect_labels");
-  label_wait_ = requiredParam<double>(pnh, "label_wait");
-  publish_partial_ = requiredParam<bool>(pnh, "publish_partial");
-  min_scans_ = requiredParam<int>(pnh, "min_scans");
-  max_scans_ = requiredParam<int>(pnh, "max_scans");
+  fixed_frame_ = requiredParam<std::string>(pnh, kNode, "fixed_frame");
+  joint_name_ = requiredParam<std::string>(pnh, kNode, "joint_name");
+  tf_wait_ = requiredParam<double>(pnh, kNode, "tf_wait");
+  expect_labels_ = requiredParam<bool>(pnh, kNode, "expect_labels");
+  label_wait_ = requiredParam<double>(pnh, kNode, "label_wait");
+  publish_partial_ = requiredParam<bool>(pnh, kNode, "publish_partial");
+  min_scans_ = requiredParam<int>(pnh, kNode, "min_scans");
+  max_scans_ = requiredParam<int>(pnh, kNode, "max_scans");
   if (!(tf_wait_ > 0.0) || !(label_wait_ >= 0.0) || min_scans_ < 1 || max_scans_ <= min_scans_)
-    throw std::runtime_error("scan_assembler: tf_wait must be > 0, label_wait >= 0, min_scans >= 1 and "
+    throw ParameterError("scan_assembler: tf_wait must be > 0, label_wait >= 0, min_scans >= 1 and "
                              "max_scans > min_scans (config/perception.yaml)");
-  no_return_.min_depression = requiredParam<double>(pnh, "no_return/min_depression");
-  no_return_.max_distance = requiredParam<double>(pnh, "no_return/max_distance");
-  no_return_.fit_length = requiredParam<double>(pnh, "no_return/fit_length");
-  no_return_.min_fit_points = requiredParam<int>(pnh, "no_return/min_fit_points");
-  no_return_.max_ground_slope = requiredParam<double>(pnh, "no_return/max_ground_slope");
-  no_return_.shore_tolerance = requiredParam<double>(pnh, "no_return/shore_tolerance");
-  no_return_.ground_radius = requiredParam<double>(pnh, "no_return/ground_radius");
-  no_return_.min_ground_points = requiredParam<int>(pnh, "no_return/min_ground_points");
-  no_return_.open_rows = requiredParam<int>(pnh, "no_return/open_rows");
-  no_return_.open_cols = requiredParam<int>(pnh, "no_return/open_cols");
-  no_return_.min_pixels = requiredParam<int>(pnh, "no_return/min_pixels");
+  no_return_.min_depression = requiredParam<double>(pnh, kNode, "no_return/min_depression");
+  no_return_.max_distance = requiredParam<double>(pnh, kNode, "no_return/max_distance");
+  no_return_.fit_length = requiredParam<double>(pnh, kNode, "no_return/fit_length");
+  no_return_.min_fit_points = requiredParam<int>(pnh, kNode, "no_return/min_fit_points");
+  no_return_.max_ground_slope = requiredParam<double>(pnh, kNode, "no_return/max_ground_slope");
+  no_return_.shore_tolerance = requiredParam<double>(pnh, kNode, "no_return/shore_tolerance");
+  no_return_.ground_radius = requiredParam<double>(pnh, kNode, "no_return/ground_radius");
+  no_return_.min_ground_points = requiredParam<int>(pnh, kNode, "no_return/min_ground_points");
+  no_return_.open_rows = requiredParam<int>(pnh, kNode, "no_return/open_rows");
+  no_return_.open_cols = requiredParam<int>(pnh, kNode, "no_return/open_cols");
+  no_return_.min_pixels = requiredParam<int>(pnh, kNode, "no_return/min_pixels");
   const std::string bad = checkNoReturnParams(no_return_);
   if (!bad.empty())
-    throw std::runtime_error("scan_assembler: no_return/" + bad + " (config/perception.yaml)");
+    throw ParameterError("scan_assembler: no_return/" + bad + " (config/perception.yaml)");
 
-  const int window = requiredParam<int>(pnh, "diagnostics/window");
+  const int window = requiredParam<int>(pnh, kNode, "diagnostics/window");
   const auto readRate = [&](const std::string& name, double* out) {
-    const auto rate = requiredParam<std::vector<double>>(pnh, "diagnostics/" + name);
+    const auto rate = requiredParam<std::vector<double>>(pnh, kNode, "diagnostics/" + name);
     if (rate.size() != 2 || !(rate[0] > 0.0 && rate[0] <= rate[1]) || window < 1)
-      throw std::runtime_error("scan_assembler: diagnostics/" + name + " must be [min, max] Hz with 0 < min <= max "
+      throw ParameterError("scan_assembler: diagnostics/" + name + " must be [min, max] Hz with 0 < min <= max "
                                "and diagnostics/window >= 1 (config/perception.yaml)");
     out[0] = rate[0];
     out[1] = rate[1];
