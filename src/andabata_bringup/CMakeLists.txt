@@ -7,7 +7,7 @@ catkin_package()
 
 andabata_install_python(PROGRAMS
   nodes/fault_injector_node.py
-  nodes/frame_aliases.py
+  nodes/frame_aliases_node.py
   scripts/play_when_ready
   scripts/run_mission
   scripts/urdf_for_drivers

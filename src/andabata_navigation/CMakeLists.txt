@@ -8,10 +8,10 @@ catkin_package(CATKIN_DEPENDS dynamic_reconfigure)
 
 andabata_install_python(PROGRAMS
   nodes/odometry_node.py
-  nodes/reactive_navigator.py
+  nodes/reactive_navigator_node.py
   nodes/steering_node.py
-  nodes/waypoint_navigator.py
-  nodes/send_mission.py
+  nodes/waypoint_navigator_node.py
+  nodes/send_mission_node.py
   nodes/view_node.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

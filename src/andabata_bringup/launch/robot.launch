@@ -50,7 +50,7 @@
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="publish_frequency" value="50.0"/>
     </node>
-    <node pkg="andabata_bringup" type="frame_aliases.py" name="frame_aliases">
+    <node pkg="andabata_bringup" type="frame_aliases_node.py" name="frame_aliases">
       <rosparam param="aliases" subst_value="true">
         {laser_link: $(arg laser_frame), imu_link: $(arg imu_frame), gps_link: $(arg gps_frame)}
       </rosparam>

@@ -16,7 +16,7 @@ CPP = "{section}: parameter '/{name}/{key}' not set"
 CASES = [('andabata_navigation', ['odometry_node.py'], 'odometry_node', 'odom_frame', PYTHON),
          ('andabata_navigation', ['odometry_node.py'], 'odometry_node', 'encoder_timeout', PYTHON),
          ('andabata_navigation', ['steering_node.py'], 'steering_node', 'watchdog_rate', PYTHON),
-         ('andabata_navigation', ['reactive_navigator.py'], 'reactive_navigator', 'frame_id',
+         ('andabata_navigation', ['reactive_navigator_node.py'], 'reactive_navigator', 'frame_id',
           PYTHON),
          ('andabata_perception', ['scan_assembler'], 'scan_assembler', 'min_scans', CPP),
          ('andabata_perception', ['feature_extractor'], 'feature_extractor', 'neighbours', CPP),

@@ -17,7 +17,7 @@
   <include file="$(find andabata_bringup)/launch/navigation.launch">
     <arg name="world" value="$(arg world)"/>
   </include>
-  <node pkg="andabata_navigation" type="send_mission.py" name="mission_client"
+  <node pkg="andabata_navigation" type="send_mission_node.py" name="mission_client"
         args="$(arg mission)" output="screen"/>
   <node pkg="andabata_navigation" type="drift_mission.py" name="drift_mission" required="true"
         output="screen">

@@ -33,7 +33,7 @@
        death ends the run (run_mission names it) and the steering stops on goal_timeout. -->
   <node pkg="andabata_navigation" type="odometry_node.py" name="odometry_node" output="screen"
         respawn="true" respawn_delay="2"/>
-  <node pkg="andabata_navigation" type="reactive_navigator.py" name="reactive_navigator"
+  <node pkg="andabata_navigation" type="reactive_navigator_node.py" name="reactive_navigator"
         output="screen" respawn="true" respawn_delay="2"/>
   <node pkg="andabata_navigation" type="steering_node.py" name="steering_node" output="screen"
         respawn="true" respawn_delay="2">
@@ -41,7 +41,7 @@
   </node>
   <node if="$(arg views)" pkg="andabata_navigation" type="view_node.py" name="view_node"
         output="screen"/>
-  <node if="$(arg waypoint_navigator)" pkg="andabata_navigation" type="waypoint_navigator.py"
+  <node if="$(arg waypoint_navigator)" pkg="andabata_navigation" type="waypoint_navigator_node.py"
         name="waypoint_navigator" output="screen">
     <param if="$(eval arg('datum_latitude') != '')" name="datum_latitude" type="double"
            value="$(arg datum_latitude)"/>

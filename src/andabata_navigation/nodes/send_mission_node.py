@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """send_mission: sends a mission file to waypoint_navigator and waits for the result.
 
-  rosrun andabata_navigation send_mission.py MISSION.yaml [--server follow_waypoints]
+  rosrun andabata_navigation send_mission_node.py MISSION.yaml [--server follow_waypoints]
 
 The file: waypoints: [{east: E, north: N} | {latitude: LAT, longitude: LON}, ...], optional
 proximity_radius [m] and speed [m/s]. Local waypoints are metres from the navigator's datum
