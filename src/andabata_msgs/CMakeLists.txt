@@ -30,6 +30,6 @@ catkin_package(CATKIN_DEPENDS actionlib_msgs geometry_msgs message_runtime std_m
 if(CATKIN_ENABLE_TESTING)
   # Generated Python classes import and carry the constants the stack relies on; the converter.
   catkin_run_tests_target("pytest" "${PROJECT_NAME}_unit" "pytest-${PROJECT_NAME}.xml"
-    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${PROJECT_NAME}.xml"
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/unit --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${PROJECT_NAME}.xml"
     DEPENDENCIES ${PROJECT_NAME}_generate_messages)
 endif()

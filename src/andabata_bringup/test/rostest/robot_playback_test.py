@@ -34,9 +34,9 @@ from andabata_navigation.odometry import euler_from_quaternion
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mission_runs  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-WORLD = os.path.join(HERE, 'worlds', 'rock.yaml')
-MISSION = os.path.join(HERE, 'missions', 'straight_10m.yaml')
+TEST = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # test/: worlds, missions
+WORLD = os.path.join(TEST, 'worlds', 'rock.yaml')
+MISSION = os.path.join(TEST, 'missions', 'straight_10m.yaml')
 # The simulator's topics and frames -> a Hokuyo, a phone, a GPS receiver, a motor controller.
 TOPICS = {'scan': '/hokuyo/scan', 'imu/data': '/android/imu', 'imu/mag': '/android/mag',
           'gps/fix': '/fix', 'joint_states': '/motor/joint_states'}

@@ -17,9 +17,9 @@ import rostest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mission_runs  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-WORLD = os.path.join(HERE, 'worlds', 'rock.yaml')
-MISSION = os.path.join(HERE, 'missions', 'straight_25m.yaml')
+TEST = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # test/: worlds, missions
+WORLD = os.path.join(TEST, 'worlds', 'rock.yaml')
+MISSION = os.path.join(TEST, 'missions', 'straight_25m.yaml')
 DRIVEN = 2.0   # [s] wall time the robot drives before the kill
 
 

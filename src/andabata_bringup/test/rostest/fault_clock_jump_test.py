@@ -28,9 +28,9 @@ from andabata_msgs.msg import PolarTraversabilityMap
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mission_runs  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-WORLD = os.path.join(HERE, 'worlds', 'rock.yaml')
-MISSION = os.path.join(HERE, 'missions', 'straight_10m.yaml')
+TEST = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # test/: worlds, missions
+WORLD = os.path.join(TEST, 'worlds', 'rock.yaml')
+MISSION = os.path.join(TEST, 'missions', 'straight_10m.yaml')
 RECORD = 20.0   # [s] sim time recorded: six half turns of the scanner, the first map at ~7 s
 JUMPS = 2       # loops to see through
 WAIT = 600.0    # [s] wall time the playback may take for them

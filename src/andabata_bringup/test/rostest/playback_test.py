@@ -21,9 +21,9 @@ from andabata_bringup.playback_compare import compare
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mission_runs  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-WORLD = os.path.join(HERE, 'worlds', 'rock.yaml')
-MISSION = os.path.join(HERE, 'missions', 'straight_10m.yaml')
+TEST = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # test/: worlds, missions
+WORLD = os.path.join(TEST, 'worlds', 'rock.yaml')
+MISSION = os.path.join(TEST, 'missions', 'straight_10m.yaml')
 
 
 def sensor_span(bag_path, topic='scan'):
