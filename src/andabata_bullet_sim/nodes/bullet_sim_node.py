@@ -116,6 +116,8 @@ class BulletSimNode:
         now = self.sim.time
         if self.synchronous:
             self.gate.answer('cmd_vel', now, now)
+        # rospy's documented connection header names the publishing node (fault_cmd_vel_flood
+        # .test fails if it stops doing so: it expects both names in the error).
         conflict = self.arbiter.on_command(now, msg._connection_header.get('callerid', ''))
         if conflict:
             rospy.logerr_throttle(2.0, 'bullet_sim: cmd_vel from %d nodes within %g s (%s): the '
