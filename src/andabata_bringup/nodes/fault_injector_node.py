@@ -111,7 +111,7 @@ class FaultInjector:
             elif fault not in self.bad_faults:
                 try:
                     apply_fault(msg, fault)
-                except AttributeError as err:
+                except (AttributeError, ValueError) as err:  # ValueError: a zero quaternion
                     rospy.logerr('fault_injector: %s: fault ignored' % err)
                     self.bad_faults.add(fault)
         if delay > 0.0:

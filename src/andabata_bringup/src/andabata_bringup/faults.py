@@ -20,6 +20,8 @@ The faults of one topic apply in the order listed; a drop wins over everything e
 import math
 from dataclasses import dataclass
 
+from scipy.spatial.transform import Rotation
+
 MESSAGE_ACTIONS = ('drop', 'delay', 'corrupt', 'offset', 'rotate')
 ACTIONS = MESSAGE_ACTIONS + ('flood', 'kill')
 
@@ -182,8 +184,9 @@ def _resolve(msg, path):
 def rotate_about_vertical(q, degrees):
     """Turns a quaternion (an object with x, y, z, w) in place by `degrees` about the z axis of
     the frame it is expressed in: Rz * q."""
-    s, c = math.sin(math.radians(degrees) / 2.0), math.cos(math.radians(degrees) / 2.0)
-    q.x, q.y, q.z, q.w = c * q.x - s * q.y, c * q.y + s * q.x, c * q.z + s * q.w, c * q.w - s * q.z
+    turned = (Rotation.from_euler('z', degrees, degrees=True)
+              * Rotation.from_quat((q.x, q.y, q.z, q.w)))
+    q.x, q.y, q.z, q.w = (float(c) for c in turned.as_quat())
 
 
 def apply_fault(msg, fault):

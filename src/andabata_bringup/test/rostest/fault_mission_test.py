@@ -44,6 +44,7 @@ import rostest
 import yaml
 
 from andabata_bringup.faults import load_schedule
+from andabata_navigation.odometry import euler_from_quaternion
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mission_runs  # noqa: E402
@@ -88,7 +89,7 @@ def truth_track(messages, origin):
 
 def yaw(msg):
     q = msg.pose.pose.orientation
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    return euler_from_quaternion(q.x, q.y, q.z, q.w)[2]
 
 
 def heading_errors(odom, truth, origin):
