@@ -1,5 +1,7 @@
-"""Simulator parameters: read and check the YAML of config/ (no rospy; rospkg finds the files)."""
+"""Simulator parameters: the node's, and the YAML of config/ read and checked (no rospy;
+rospkg finds the files)."""
 import copy
+import dataclasses
 import functools
 import math
 import os
@@ -39,6 +41,46 @@ def __getattr__(name):
     if name not in DEFAULT_FILES:
         raise AttributeError('module %s has no attribute %s' % (__name__, name))
     return default_file(name)
+
+
+@dataclasses.dataclass
+class NodeParameters:
+    """The simulator node's private parameters: launch-level choices, with the code defaults its
+    README lists (the tunable numbers are sim.yaml's). Files are paths, the defaults resolved."""
+    world: str
+    urdf: str
+    robot_config: str
+    sim_config: str
+    mission: str                # '' or a mission file whose start overrides the world's
+    real_time_factor: float     # 0: as fast as possible
+    publish_labels: bool
+    synchronous: bool
+    seed: int
+    noise: bool
+    sync_timeout: float         # [s] wall; None: sim.yaml's sync.timeout
+    sync_wait_for: list         # topic names
+    publish_queue: int          # tcp_nodelay.advertise()'s queue_size
+
+
+def node_parameters(get):
+    """NodeParameters from get(name, default) (rospy.get_param); ValueError on a real-time
+    factor that is negative or not finite."""
+    rtf = float(get('~real_time_factor', 1.0))
+    if not (rtf >= 0 and math.isfinite(rtf)):
+        raise ValueError('~real_time_factor must be >= 0, got %r' % rtf)
+    timeout = get('~sync_timeout', None)
+    return NodeParameters(
+        world=get('~world', '') or default_file('DEFAULT_WORLD'),
+        urdf=get('~urdf', '') or default_file('DEFAULT_URDF'),
+        robot_config=get('~robot_config', '') or default_file('DEFAULT_ROBOT_CONFIG'),
+        sim_config=get('~sim_config', '') or default_file('DEFAULT_SIM_CONFIG'),
+        mission=get('~mission', ''), real_time_factor=rtf,
+        publish_labels=bool(get('~publish_labels', False)),
+        synchronous=bool(get('~synchronous', False)), seed=int(get('~seed', 0)),
+        noise=bool(get('~noise', True)),
+        sync_timeout=None if timeout is None else float(timeout),
+        sync_wait_for=str(get('~sync_wait_for', '')).split(),
+        publish_queue=int(get('~publish_queue', 0)))
 
 
 def load_yaml(path):

@@ -15,6 +15,18 @@ from visualization_msgs.msg import Marker
 CLASS_NAMES = {getattr(ObjectClass, n): n.lower() for n in dir(ObjectClass)
                if n.isupper() and isinstance(getattr(ObjectClass, n), int)}
 
+# What the simulator node publishes: topic, type, queue size when rospy's queues are asked for
+# (~publish_queue < 0, tcp_nodelay.py); scan labels only with ~publish_labels.
+TOPICS = [('/clock', Clock, 10), ('scan', LaserScan, 50), ('joint_states', JointState, 50),
+          ('imu/data', Imu, 50), ('imu/mag', MagneticField, 50), ('gps/fix', NavSatFix, 10),
+          ('ground_truth/odom', Odometry, 50), ('ground_truth/collisions', Marker, 50),
+          ('ground_truth/scan_labels', ScanLabels, 50)]
+
+
+def topics(labels):
+    """TOPICS, without ground_truth/scan_labels unless labels."""
+    return [t for t in TOPICS if labels or t[0] != 'ground_truth/scan_labels']
+
 
 def stamp(t):
     return genpy.Time.from_sec(t)

@@ -1,5 +1,5 @@
 """The simulator node against wall time (no ROS): pacing to a real-time factor, the start-up
-wait for the stack's publishers, and the real-time factor measured for the diagnostics."""
+wait for the stack's publishers, and the diagnostics' figures (the real-time factor measured)."""
 import time
 
 
@@ -57,3 +57,30 @@ class RateMeter:
         wall0, sim0, timeouts0 = self.last
         self.last = (wall, sim_time, timeouts)
         return (sim_time - sim0) / max(wall - wall0, 1e-9), timeouts > timeouts0
+
+
+class SimulatorStatus:
+    """The diagnostics of the simulator: the real-time factor since the last report, the one
+    wanted (rtf_wanted, 0: as fast as possible), sim time and, with the synchronous mode's
+    ClockGate (gate; None when not synchronous), its holds."""
+
+    def __init__(self, wall, sim_time, rtf_wanted, gate=None):
+        self.rates = RateMeter(wall, sim_time)
+        self.rtf_wanted, self.gate = rtf_wanted, gate
+
+    def report(self, wall, sim_time, paused):
+        """(warn, summary, [(name, value)]) at wall time and sim time; warn when the gate timed
+        out since the last report."""
+        holds = [self.gate.map_holds, self.gate.lag_holds] if self.gate else []
+        timeouts = sum(h.timeouts for h in holds)
+        rate, timed_out = self.rates.report(wall, sim_time, timeouts)
+        rtf = self.rtf_wanted
+        values = [('rtf', '%.2f' % rate),
+                  ('rtf wanted', '%g' % rtf if rtf > 0 else 'as fast as possible'),
+                  ('sim time [s]', '%.1f' % sim_time)]
+        if self.gate:
+            values += [('sync: holds', sum(h.holds for h in holds)),
+                       ('sync: wall time held [s]', '%.1f' % sum(h.held for h in holds)),
+                       ('sync: timeouts', timeouts)]
+        return (timed_out, 'sync gate timed out (stack too slow)' if timed_out else
+                'paused' if paused else 'running', values)

@@ -128,3 +128,10 @@ def test_one_step_of_readings_becomes_the_messages_of_each_topic(flat_sim):
     assert set(topics) == {'joint_states', 'imu/data', 'imu/mag', 'gps/fix', 'ground_truth/odom',
                            'scan', 'ground_truth/scan_labels'}
     assert topics.count('gps/fix') == 1 and topics.count('imu/data') == topics.count('imu/mag')
+
+
+def test_the_topics_of_the_node_have_scan_labels_only_when_asked():
+    names = [t for t, _, _ in messages.topics(labels=True)]
+    assert names[0] == '/clock' and 'ground_truth/scan_labels' in names
+    assert [t for t, _, _ in messages.topics(labels=False)] == \
+        [n for n in names if n != 'ground_truth/scan_labels']

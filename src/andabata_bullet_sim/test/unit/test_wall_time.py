@@ -1,7 +1,8 @@
-"""Pacing, the start-up wait and the diagnostics' real-time factor, on a fake wall clock."""
+"""Pacing, the start-up wait and the diagnostics' figures, on a fake wall clock."""
 import pytest
 
-from andabata_bullet_sim.wall_time import Pacer, RateMeter, wait_for_topics
+from andabata_bullet_sim.clock_gate import ClockGate
+from andabata_bullet_sim.wall_time import Pacer, RateMeter, SimulatorStatus, wait_for_topics
 
 
 class Clock:
@@ -73,3 +74,22 @@ def test_rate_meter_since_the_last_report():
     assert m.report(12.0, 8.0, 0) == (pytest.approx(4.0), False)
     assert m.report(13.0, 8.5, 2) == (pytest.approx(0.5), True)
     assert m.report(14.0, 9.5, 2) == (pytest.approx(1.0), False)
+
+
+def test_simulator_status_running_paused_and_a_gate_that_timed_out():
+    status = SimulatorStatus(10.0, 0.0, 0.0)
+    assert status.report(12.0, 8.0, paused=False) == (False, 'running', [
+        ('rtf', '4.00'), ('rtf wanted', 'as fast as possible'), ('sim time [s]', '8.0')])
+    assert status.report(13.0, 8.0, paused=True)[:2] == (False, 'paused')
+    gate = ClockGate(run_on=0.1, max_lag=0.1, timeout=1.0, scan_period=0.025)
+    status = SimulatorStatus(10.0, 0.0, 2.0, gate)
+    assert status.report(11.0, 2.0, paused=False)[1:] == ('running', [
+        ('rtf', '2.00'), ('rtf wanted', '2'), ('sim time [s]', '2.0'), ('sync: holds', 0),
+        ('sync: wall time held [s]', '0.0'), ('sync: timeouts', 0)])
+    gate.map_holds.holds, gate.map_holds.held, gate.map_holds.timeouts = 3, 1.5, 1
+    gate.lag_holds.holds, gate.lag_holds.held = 2, 0.25
+    warn, text, values = status.report(12.0, 3.0, paused=True)
+    assert (warn, text) == (True, 'sync gate timed out (stack too slow)')
+    assert values[3:] == [('sync: holds', 5), ('sync: wall time held [s]', '1.8'),
+                          ('sync: timeouts', 1)]
+    assert status.report(13.0, 4.0, paused=False)[:2] == (False, 'running')  # none since
