@@ -99,10 +99,10 @@ class OdometryNode:
     def diagnose(self, stat):
         with self.lock:
             stale = self.odo.stale
-            outlier = self.odo.attitude.outlier
+            outlier = self.odo.attitude_filter.outlier
         if outlier is not None:
             stat.summary(DiagnosticStatus.WARN, 'imu/data attitude %.2f rad off the gyro rates\' '
-                         'prediction: ignored' % outlier[1])
+                         'prediction: ignored' % outlier.off)
         else:
             stat.summary(DiagnosticStatus.WARN if stale else DiagnosticStatus.OK,
                          'no recent joint_states: treads taken as stopped' if stale else 'ok')
@@ -161,14 +161,15 @@ class OdometryNode:
                 return
             self.stamps.append(msg.header.stamp)
             self.publish(poses)
-            roll, pitch, yaw = self.odo.attitude.state[1:4]
-            outlier = self.odo.attitude.outlier
+            attitude = self.odo.attitude_filter
+            roll, pitch, yaw = attitude.attitude
+            outlier = attitude.outlier
         if outlier is not None:
             rospy.logwarn_throttle(5.0, 'imu/data: attitude %.2f rad off the gyro rates\' '
                                    'prediction for %.1f s (attitude_gate %.2f rad): ignored for up '
                                    'to attitude_gate_hold %.1f s' % (
-                                       outlier[1], stamp - outlier[0], self.odo.attitude.gate,
-                                       self.odo.attitude.gate_hold))
+                                       outlier.off, stamp - outlier.since, attitude.gate,
+                                       attitude.gate_hold))
         # The steering turns by this heading (the filtered one), so that it agrees with odom's.
         o = msg.orientation
         o.x, o.y, o.z, o.w = quaternion_from_euler(roll, pitch, yaw)

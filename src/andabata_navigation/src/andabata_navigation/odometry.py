@@ -11,7 +11,7 @@ tilt-compensated with the IMU's roll and pitch: Compass); either heading is magn
 turned to true north by the magnetic declination.
 """
 import math
-from collections import deque
+from collections import deque, namedtuple
 from dataclasses import dataclass
 
 from scipy.spatial.transform import Rotation
@@ -82,6 +82,11 @@ def euler_rates(roll, pitch, wx, wy, wz):
     return (wx + (sr * wy + cr * wz) * tp, cr * wy - sr * wz, (sr * wy + cr * wz) / cp)
 
 
+# Readings ignored by the attitude filter's gate: since when [s], how far off the gyro's
+# prediction the newest was [rad].
+Outlier = namedtuple('Outlier', 'since off')
+
+
 class AttitudeFilter:
     """Complementary filter: the gyro rates carry the attitude from one IMU update to the next,
     the inclinometers (roll, pitch) and the compass (yaw) pull it back with time constants
@@ -105,7 +110,7 @@ class AttitudeFilter:
         self.tau_rp, self.tau_yaw = float(tau_roll_pitch), float(tau_yaw)
         self.max_step = float(max_step)
         self.state = None   # (stamp, roll, pitch, yaw, gyro)
-        self.outlier = None  # (since [s], off [rad]) while the readings are ignored
+        self.outlier = None  # an Outlier while the readings are ignored
 
     def update(self, stamp, roll, pitch, yaw, gyro=None):
         """Reading at stamp [s] (angles [rad], gyro (wx, wy, wz) [rad/s] body or None);
@@ -114,7 +119,8 @@ class AttitudeFilter:
             raise ValueError('gyro rates %r are not finite' % (tuple(gyro),))
         prev, self.state = self.state, None
         outlier, self.outlier = self.outlier, None
-        if prev is None or gyro is None or prev[4] is None or not 0.0 <= stamp - prev[0] <= self.max_step:
+        if (prev is None or gyro is None or prev[4] is None
+                or not 0.0 <= stamp - prev[0] <= self.max_step):
             self.state = (stamp, roll, pitch, yaw, gyro)
             return roll, pitch, yaw
         dt = stamp - prev[0]
@@ -128,7 +134,7 @@ class AttitudeFilter:
             if stamp - since >= self.gate_hold:
                 self.state = (stamp, roll, pitch, yaw, gyro)
                 return roll, pitch, yaw
-            self.outlier = (since, off)
+            self.outlier = Outlier(since, off)
             self.state = (stamp, r, p, y, gyro)
             return r, p, y
         a_rp = dt / (self.tau_rp + dt) if dt > 0.0 or self.tau_rp > 0.0 else 1.0
@@ -138,6 +144,11 @@ class AttitudeFilter:
         y = _wrap(y + a_y * _wrap(yaw - y))
         self.state = (stamp, r, p, y, gyro)
         return r, p, y
+
+    @property
+    def attitude(self):
+        """(roll, pitch, yaw) [rad] of the newest update, None before the first."""
+        return None if self.state is None else self.state[1:4]
 
 
 def tilt_compensated_yaw(field, roll, pitch, declination=0.0):
@@ -273,8 +284,8 @@ class WheelImuOdometry:
         self.left, self.right = list(left_joints), list(right_joints)
         self.encoder_timeout = float(encoder_timeout)
         self.dr = DeadReckoning(y_icr, max_step)
-        self.attitude = AttitudeFilter(tau_roll_pitch, tau_yaw, max_step, attitude_gate,
-                                       attitude_gate_hold)
+        self.attitude_filter = AttitudeFilter(tau_roll_pitch, tau_yaw, max_step, attitude_gate,
+                                              attitude_gate_hold)
         self.joint_stamp = None
         self.treads = (0.0, 0.0)    # [m/s] left, right at joint_stamp
         self.pending = deque()      # (stamp, roll, pitch, yaw) waiting for their encoders
@@ -305,7 +316,7 @@ class WheelImuOdometry:
                 raise ValueError('IMU %s is %r' % (name, value))
         if self.imu_stamp is not None and stamp < self.imu_stamp:
             raise ValueError('IMU stamp went back by %.3f s' % (self.imu_stamp - stamp))
-        attitude = self.attitude.update(float(stamp), *attitude, gyro=gyro)
+        attitude = self.attitude_filter.update(float(stamp), *attitude, gyro=gyro)
         self.imu_stamp = float(stamp)
         self.pending.append((self.imu_stamp,) + attitude)
         ready = self.imu_stamp - self.encoder_timeout

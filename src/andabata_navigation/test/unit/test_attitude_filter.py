@@ -82,7 +82,8 @@ def test_odometry_levels_with_the_filtered_attitude(robot):
     rolls = []
     for k in range(500):
         odo.on_joints(k * DT, ['l', 'r'], [0.0, 0.0])
-        q = quaternion_from_euler(rng.normal(0, 0.0087), rng.normal(0, 0.0087), rng.normal(0, 0.0175))
+        q = quaternion_from_euler(rng.normal(0, 0.0087), rng.normal(0, 0.0087),
+                                  rng.normal(0, 0.0175))
         rolls += [p.roll for p in odo.on_imu(k * DT, *q, gyro=tuple(rng.normal(0, 0.005, 3)))]
     assert np.std(rolls[100:]) < 0.0087 / 4
 
@@ -106,7 +107,8 @@ def test_a_compass_that_flips_for_less_than_gate_hold_is_ignored_the_gyro_carrie
     for k in range(1, 251):   # 5 s of a compass 90 deg off
         r, p, y = f.update(k * DT, 0.0, 0.0, k * DT * turn + math.pi / 2, gyro=(0.0, 0.0, turn))
         assert y == pytest.approx(k * DT * turn, abs=1e-9)
-        assert f.outlier[0] == DT and f.outlier[1] == pytest.approx(math.pi / 2)
+        assert f.outlier.since == DT and f.outlier.off == pytest.approx(math.pi / 2)
+        assert f.attitude == (r, p, y)
     k += 1   # the compass is back: filtered again from the gyro's yaw
     r, p, y = f.update(k * DT, 0.0, 0.0, k * DT * turn + 0.01, gyro=(0.0, 0.0, turn))
     assert f.outlier is None and 0.0 < y - k * DT * turn < 0.01
@@ -118,3 +120,12 @@ def test_a_jump_that_lasts_gate_hold_is_taken_as_it_is():
     ys = [f.update(k * DT, 0.0, 0.0, -2.0, gyro=(0.0, 0.0, 0.0))[2] for k in range(1, 53)]
     assert ys[49] == 0.0 and ys[50] == -2.0 and ys[51] == pytest.approx(-2.0)   # from 1 s on
     assert f.outlier is None
+
+
+def test_the_attitude_is_that_of_the_newest_update():
+    f = AttitudeFilter(1.7, 3.5)
+    assert f.attitude is None and f.outlier is None
+    first = f.update(0.0, 0.1, -0.2, 0.3, gyro=(0.0, 0.0, 0.0))
+    assert f.attitude == first == (0.1, -0.2, 0.3)
+    second = f.update(DT, 0.2, -0.2, 0.3, gyro=(0.0, 0.0, 0.0))
+    assert f.attitude == second and 0.1 < second[0] < 0.2
