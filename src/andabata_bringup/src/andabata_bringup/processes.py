@@ -19,18 +19,25 @@ def free_port():
 
 
 def alive(pid):
+    """Whether process pid still runs. A zombie does not: one of our children is reaped, one of
+    another parent (a node roslaunch started, not yet reaped by it) is told by /proc."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
     except PermissionError:
         return True
-    # A zombie child of ours still answers kill(0): reap it if it is ours.
+    # A zombie still answers kill(0).
     try:
         done, _ = os.waitpid(pid, os.WNOHANG)
         return done == 0
-    except ChildProcessError:
-        return True
+    except ChildProcessError:  # not ours
+        pass
+    try:
+        with open('/proc/%d/stat' % pid) as f:
+            return f.read().split(')')[-1].split()[0] != 'Z'
+    except OSError:  # gone meanwhile
+        return False
 
 
 def stop_pid(pid, sig, timeout):

@@ -6,6 +6,7 @@ import subprocess
 import time
 
 from andabata_bringup.launch_log import EVENTS_FILE, LaunchLog
+from andabata_bringup.processes import alive
 
 
 def command(args):
@@ -53,20 +54,6 @@ def wait_for_process(out, name, timeout):
                 return pid
         time.sleep(0.5)
     return None
-
-
-def alive(pid):
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    try:
-        with open('/proc/%d/stat' % pid) as f:
-            return f.read().split(')')[-1].split()[0] != 'Z'
-    except OSError:
-        return False
 
 
 def leftovers(out):

@@ -1,7 +1,11 @@
+import os
 import signal
 import socket
 import subprocess
 import sys
+import time
+
+import pytest
 
 from andabata_bringup.processes import alive, free_port, stop_pid, wait_for_publishers
 
@@ -21,6 +25,34 @@ def test_stop_pid_escalates_to_a_process_that_ignores_sigint():
     stop_pid(proc.pid, signal.SIGINT, timeout=0.5)
     assert not alive(proc.pid)
     assert proc.poll() is not None
+
+
+def test_a_zombie_is_not_alive_ours_reaped_another_parents_read_from_proc():
+    ours = subprocess.Popen([sys.executable, '-c', 'pass'])
+    os.waitid(os.P_PID, ours.pid, os.WEXITED | os.WNOWAIT)  # exited, left a zombie
+    assert not alive(ours.pid)
+    with pytest.raises(ChildProcessError):  # reaped
+        os.waitpid(ours.pid, os.WNOHANG)
+    # A child that leaves a child of its own unreaped, as a busy roslaunch may.
+    code = ('import os, sys, time; pid = os.fork()\n'
+            'if pid == 0: os._exit(0)\n'
+            'print(pid, flush=True); time.sleep(60)')
+    parent = subprocess.Popen([sys.executable, '-c', code], stdout=subprocess.PIPE)
+    try:
+        grandchild = int(parent.stdout.readline())
+        deadline = time.monotonic() + 10.0
+        while state(grandchild) != 'Z' and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert state(grandchild) == 'Z' and not alive(grandchild)
+        assert alive(parent.pid)
+    finally:
+        parent.kill()
+        parent.wait()
+
+
+def state(pid):
+    with open('/proc/%d/stat' % pid) as f:
+        return f.read().split(')')[-1].split()[0]
 
 
 def test_waiting_for_publishers_ends_when_all_are_there_or_at_the_timeout():
