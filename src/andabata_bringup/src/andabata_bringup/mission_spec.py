@@ -10,7 +10,8 @@ from typing import List, Optional, Tuple
 
 import numpy as np
 import yaml
-from geographiclib.geodesic import Geodesic
+
+from andabata_navigation.waypoints import Geo, geo_to_local
 
 
 class InputError(ValueError):
@@ -28,13 +29,6 @@ class MissionSpec:
     seed: int = 0
     rtf: float = 1.0
     extra: List[str] = field(default_factory=list)
-
-
-def geo_to_local(datum, latitude, longitude):
-    """East/north [m] of (latitude, longitude) from the datum (geodesic, WGS84)."""
-    g = Geodesic.WGS84.Inverse(datum[0], datum[1], latitude, longitude)
-    azimuth = math.radians(g['azi1'])  # clockwise from north
-    return g['s12'] * math.sin(azimuth), g['s12'] * math.cos(azimuth)
 
 
 def _number(value, what):
@@ -71,7 +65,7 @@ def load_mission(path, datum=None, default_radius=3.0, default_speed=0.3):
                 raise InputError('%s: latitude/longitude out of range' % what)
             if datum is None:
                 raise InputError('%s: geographic waypoint but the world has no GPS datum' % what)
-            points.append(geo_to_local(datum, lat, lon))
+            points.append(geo_to_local(Geo(datum[0], datum[1]), Geo(lat, lon)))
         else:
             raise InputError('%s: needs {east, north} or {latitude, longitude}, got %s'
                              % (what, sorted(wp)))

@@ -10,9 +10,9 @@ import time
 
 import numpy as np
 
-from andabata_bringup import mission_spec
 from andabata_msgs.cloud_arrays import CloudLayoutError, classified_points
 from andabata_navigation.odometry import euler_from_quaternion
+from andabata_navigation.waypoints import Geo, geo_to_local
 
 # actionlib_msgs/GoalStatus values (the message constants, spelled out so that this module
 # needs no ROS; test_recorder checks them against the message).
@@ -88,7 +88,8 @@ class MissionRecorder:
     def on_gps(self, t, status, latitude, longitude):
         if status < 0 or self.world.datum is None:
             return
-        e, n = mission_spec.geo_to_local(self.world.datum, latitude, longitude)
+        datum = Geo(*self.world.datum[:2])
+        e, n = geo_to_local(datum, Geo(latitude, longitude))
         self._gps.append((t, e, n))
 
     def arrival(self, topic, stamp):

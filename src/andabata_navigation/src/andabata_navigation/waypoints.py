@@ -40,6 +40,14 @@ def local_to_geo(datum, east, north):
     return Geo(g['lat2'], g['lon2'])
 
 
+def geo_to_local(datum, point):
+    """East/north [m] of a Geo point from the datum (geodesic from the datum): the inverse of
+    local_to_geo."""
+    g = WGS84.Inverse(datum.latitude, datum.longitude, point.latitude, point.longitude)
+    azimuth = math.radians(g['azi1'])  # clockwise from north
+    return g['s12'] * math.sin(azimuth), g['s12'] * math.cos(azimuth)
+
+
 def range_and_direction(frm, to):
     """Geodesic distance [m] and direction [rad, ccw from east] from frm to to."""
     g = WGS84.Inverse(frm.latitude, frm.longitude, to.latitude, to.longitude)

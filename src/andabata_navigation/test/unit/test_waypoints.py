@@ -3,9 +3,10 @@ import math
 import pytest
 
 from andabata_navigation.waypoints import (Geo, Mission, MissionError, ProgressMonitor,
-                                           check_radius_and_speed, geo_goal, goal_from_offset,
-                                           local_to_geo, parse_mission_file, range_and_direction,
-                                           resolve_waypoints, transform_point)
+                                           check_radius_and_speed, geo_goal, geo_to_local,
+                                           goal_from_offset, local_to_geo, parse_mission_file,
+                                           range_and_direction, resolve_waypoints,
+                                           transform_point)
 
 DATUM = Geo(36.7213, -4.4214)   # any datum; the navigator's comes from a parameter
 
@@ -16,6 +17,12 @@ def test_local_waypoint_round_trip_with_geodesics():
         dist, direction = range_and_direction(DATUM, g)
         assert dist == pytest.approx(math.hypot(east, north), abs=1e-6)
         assert direction == pytest.approx(math.atan2(north, east), abs=1e-9)
+
+
+def test_geo_to_local_inverts_local_to_geo():
+    for east, north in [(20.0, 0.0), (0.0, -35.0), (-12.0, -7.5), (100.0, 250.0), (0.0, 0.0)]:
+        assert geo_to_local(DATUM, local_to_geo(DATUM, east, north)) == \
+            pytest.approx((east, north), abs=1e-6)
 
 
 def test_goal_direction_is_ccw_from_east():
@@ -51,6 +58,7 @@ def test_impossible_fix_reaches_nothing(lat, lon):
     with pytest.raises(MissionError, match='GPS fix'):
         m.update(Geo(lat, lon))
     assert m.index == 0 and not m.finished
+
 
 def test_resolve_rejects_naming_the_entry():
     good = ('local', 0.0, 0.0, 5.0, 5.0)
