@@ -5,13 +5,14 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from actionlib_msgs.msg import GoalStatus
-from sensor_msgs.msg import PointCloud2, PointField
+from std_msgs.msg import Header
 
 from andabata_bringup import recorder as rec
 from andabata_bringup.launch_log import LaunchLog
 from andabata_bringup.mission_log import MissionLog, PolarMap
 from andabata_bringup.outcome import Limits, MissionMonitor
 from andabata_bringup.recorder import MissionRecorder, cloud_header, cloud_points
+from andabata_msgs.cloud_arrays import classified_cloud
 
 STARTUP = {'goal_timeout': 60.0, 'clock_stall_timeout': 30.0, 'playback_drain': 5.0,
            'respawn_wait': 15.0}
@@ -173,18 +174,9 @@ def test_the_watch_ends_runs_that_go_wrong():
 
 
 def cloud_message(points, labels):
-    msg = PointCloud2(height=1, width=len(points), point_step=16, row_step=16 * len(points))
-    msg.fields = [PointField(name=n, offset=4 * i, datatype=PointField.FLOAT32, count=1)
-                  for i, n in enumerate('xyz')]
-    msg.fields.append(PointField(name='label', offset=12, datatype=PointField.UINT32, count=1))
-    data = np.zeros(len(points), dtype=[('x', '<f4'), ('y', '<f4'), ('z', '<f4'),
-                                        ('label', '<u4')])
-    data['x'], data['y'], data['z'] = np.asarray(points, np.float32).T
-    data['label'] = labels
-    msg.data = data.tobytes()
-    msg.header.stamp.secs, msg.header.stamp.nsecs = 12, 500000000
-    msg.header.frame_id = 'odom'
-    return msg
+    header = Header(frame_id='odom')
+    header.stamp.secs, header.stamp.nsecs = 12, 500000000
+    return classified_cloud(np.asarray(points, np.float64), labels, header)
 
 
 def test_clouds_are_read_from_the_message_and_from_its_bytes():

@@ -14,19 +14,18 @@ from geometry_msgs.msg import TransformStamped
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 
-from andabata_msgs.cloud_arrays import array_to_cloud
+from andabata_msgs.cloud_arrays import CLASSIFIED, array_to_cloud
 
 T, N = PointLabel.TRAVERSABLE, PointLabel.NONTRAVERSABLE
-XYZL = np.dtype([('x', np.float32), ('y', np.float32), ('z', np.float32), ('label', np.uint32)])
-XYZ = np.dtype([('x', np.float32), ('y', np.float32), ('z', np.float32)])
 
 
-def cloud(xy, labels, stamp, dtype=XYZL):
-    a = np.zeros(len(xy), dtype)
+def cloud(xy, labels, stamp, with_labels=True):
+    """A cloud in CLASSIFIED's layout at z = 0, or its x, y, z alone (no labels)."""
+    a = np.zeros(len(xy), CLASSIFIED)
     a['x'], a['y'] = np.asarray(xy)[:, 0], np.asarray(xy)[:, 1]
-    if 'label' in dtype.names:
-        a['label'] = labels
-    return array_to_cloud(a, Header(frame_id='odom', stamp=stamp))
+    a['label'] = labels
+    return array_to_cloud(a if with_labels else a[['x', 'y', 'z']],
+                          Header(frame_id='odom', stamp=stamp))
 
 
 class LabelRecorderCheck(unittest.TestCase):
@@ -52,7 +51,7 @@ class LabelRecorderCheck(unittest.TestCase):
         truth, pred = [T, T, N, N], [N, T, T, N]
         # No label on points/features (publish_labels off), then other points: both skipped.
         s1, s2, s3 = rospy.Time(1.0), rospy.Time(2.0), rospy.Time(10.0)
-        features.publish(cloud(xy, truth, s1, XYZ))
+        features.publish(cloud(xy, truth, s1, with_labels=False))
         rospy.sleep(0.2)
         classified.publish(cloud(xy, pred, s1))
         features.publish(cloud(xy, truth, s2))

@@ -18,9 +18,9 @@ from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import PointCloud2
 from std_msgs.msg import Header
 
-from andabata_msgs.cloud_arrays import array_to_cloud, cloud_to_array
+from andabata_msgs.cloud_arrays import CLASSIFIED, array_to_cloud, cloud_to_array
 
-LEVELLED = np.dtype([('x', np.float32), ('y', np.float32), ('z', np.float32), ('label', np.uint32)])
+LEVELLED = CLASSIFIED  # points/levelled has the same fields: x, y, z, the simulator's label
 
 
 class PipelineCheck(unittest.TestCase):

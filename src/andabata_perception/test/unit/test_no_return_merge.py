@@ -15,7 +15,7 @@ def classified(n, label=PointLabel.TRAVERSABLE, x0=0.0):
 
 
 def no_return(n, x0=100.0):
-    raw = np.zeros(n, dtype=[('x', np.float32), ('y', np.float32), ('z', np.float32), ('label', np.uint32)])
+    raw = np.zeros(n, dtype=CLASSIFIED)  # points/no_return has the same fields
     raw['x'] = x0 + np.arange(n)
     return no_return_points(raw)
 
