@@ -16,17 +16,19 @@
   <arg name="imu_frame" default="imu_link"/>
   <arg name="gps_frame" default="gps_link"/>
   <!-- Joint names in the drivers' joint_states: the scanner's rotating mount (the URDF's
-       laser_rotation is renamed to it for robot_state_publisher) and the wheel encoders. -->
+       laser_rotation is renamed to it for robot_state_publisher) and the wheel encoders
+       (a list, e.g. [a, b]; empty: navigation.yaml's odometry_node entries, the URDF's). -->
   <arg name="rotation_joint" default="laser_rotation"/>
-  <arg name="left_wheel_joints" default="[front_left_wheel, rear_left_wheel]"/>
-  <arg name="right_wheel_joints" default="[front_right_wheel, rear_right_wheel]"/>
+  <arg name="left_wheel_joints" default=""/>
+  <arg name="right_wheel_joints" default=""/>
   <!-- Origin of local (east/north) waypoints [deg]; empty: the first good GPS fix. -->
   <arg name="datum_latitude" default=""/>
   <arg name="datum_longitude" default=""/>
   <!-- Heading: imu (imu/data's orientation) or mag (imu/mag, tilt-compensated); both taken as
-       magnetic and turned to true north by the declination [rad, east positive]. -->
-  <arg name="yaw_source" default="imu"/>
-  <arg name="magnetic_declination" default="0.0"/>
+       magnetic and turned to true north by the declination [rad, east positive]. Empty:
+       navigation.yaml's (imu, 0). -->
+  <arg name="yaw_source" default=""/>
+  <arg name="magnetic_declination" default=""/>
   <!-- true only to replay a bag with rosbag play clock (the proof without hardware). -->
   <arg name="use_sim_time" default="false"/>
   <arg name="perception" default="true"/>
@@ -65,10 +67,15 @@
       <arg name="datum_longitude" value="$(arg datum_longitude)"/>
       <arg name="nav_overlay" value="$(arg nav_overlay)"/>
     </include>
-    <rosparam param="odometry_node/left_wheel_joints" subst_value="true">$(arg left_wheel_joints)</rosparam>
-    <rosparam param="odometry_node/right_wheel_joints" subst_value="true">$(arg right_wheel_joints)</rosparam>
+    <!-- Over navigation.yaml only when given: its values are the defaults. -->
+    <rosparam if="$(eval left_wheel_joints != '')" param="odometry_node/left_wheel_joints"
+              subst_value="true">$(arg left_wheel_joints)</rosparam>
+    <rosparam if="$(eval right_wheel_joints != '')" param="odometry_node/right_wheel_joints"
+              subst_value="true">$(arg right_wheel_joints)</rosparam>
     <param name="odometry_node/imu_frame" value="$(arg imu_frame)"/>
-    <param name="odometry_node/yaw_source" value="$(arg yaw_source)"/>
-    <param name="odometry_node/magnetic_declination" value="$(arg magnetic_declination)"/>
+    <param if="$(eval yaw_source != '')" name="odometry_node/yaw_source"
+           value="$(arg yaw_source)"/>
+    <param if="$(eval magnetic_declination != '')" name="odometry_node/magnetic_declination"
+           type="double" value="$(arg magnetic_declination)"/>
   </group>
 </launch>
