@@ -48,7 +48,7 @@ class BulletSimNode:
         self.loop = SteppingLoop(self.sim, Pacer(p.real_time_factor), self.gate,
                                  lambda topic, msg: pubs[topic].publish(msg), p.publish_labels)
         self.driver = MotorDriver(float(sim_cfg['physics']['cmd_conflict_window']),
-                                  self.sim.command)
+                                  self.sim.command, lambda: self.sim.time)
         rospy.Subscriber('cmd_vel', Twist, self._on_cmd, queue_size=1, tcp_nodelay=True)
         if self.gate:
             rospy.Subscriber('traversability_map', PolarTraversabilityMap, self._on_map,
@@ -80,13 +80,13 @@ class BulletSimNode:
 
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
-        now = self.sim.time
         if self.gate:
+            now = self.sim.time
             self.gate.answer('cmd_vel', now, now)
         # rospy's documented connection header names the publishing node (fault_cmd_vel_flood
         # .test fails if it stops doing so: it expects both names in the error).
         error, warning = self.driver.on_command(
-            now, msg._connection_header.get('callerid', ''), msg.linear.x, msg.angular.z)
+            msg._connection_header.get('callerid', ''), msg.linear.x, msg.angular.z)
         if error:
             rospy.logerr_throttle(2.0, 'bullet_sim: ' + error)
         if warning:

@@ -5,6 +5,7 @@ w = (v_r - v_l) / (2 y_icr); (3)-(4) invert them; (5)-(6) scale both setpoints b
 factor when a tread would exceed v_max, which keeps the turning radius v / w.
 """
 import math
+import threading
 import time
 
 
@@ -64,27 +65,34 @@ class CommandArbiter:
 class MotorDriver:
     """cmd_vel as the motor driver takes it: commands from two sources stop the robot
     (CommandArbiter, `window` [s]), the core's command(v, w) stops it on a non-finite one
-    (False); the warning of those comes at most every WARN_EVERY of wall time (clock)."""
+    (False); the warning of those comes at most every WARN_EVERY of wall time (clock).
+
+    Each publisher's commands arrive on a thread of its own: the sim time (sim_time()) is read,
+    the rule applied and the core commanded under one lock, else a command decided on an older
+    time than another's would forget that one (CommandArbiter forgets what is newer than t),
+    and a stop could reach the core before the command it overrules."""
 
     WARN_EVERY = 5.0  # [s] wall
 
-    def __init__(self, window, command, clock=time.monotonic):
+    def __init__(self, window, command, sim_time, clock=time.monotonic):
         self.arbiter = CommandArbiter(window)
-        self.command, self.clock = command, clock
+        self.command, self.sim_time, self.clock = command, sim_time, clock
+        self.lock = threading.Lock()
         self.last_warn = 0.0  # wall time [s] of the last warning
 
-    def on_command(self, t, source, v, w):
-        """A cmd_vel (v [m/s], w [rad/s]) from `source` at sim time t [s]: (error, warning),
-        the texts to log, each None when there is none."""
-        conflict = self.arbiter.on_command(t, source)
-        if conflict:
-            self.command(0.0, 0.0)
-            return ('cmd_vel from %d nodes within %g s (%s): the robot stops until one alone '
-                    'commands it' % (len(conflict), self.arbiter.window, ', '.join(conflict)),
-                    None)
-        if not self.command(v, w):
-            now = self.clock()
-            if now - self.last_warn > self.WARN_EVERY:
-                self.last_warn = now
-                return None, 'ignoring non-finite cmd_vel (%r, %r); robot stops' % (v, w)
-        return None, None
+    def on_command(self, source, v, w):
+        """A cmd_vel (v [m/s], w [rad/s]) from `source`: (error, warning), the texts to log,
+        each None when there is none."""
+        with self.lock:
+            conflict = self.arbiter.on_command(self.sim_time(), source)
+            if conflict:
+                self.command(0.0, 0.0)
+                return ('cmd_vel from %d nodes within %g s (%s): the robot stops until one '
+                        'alone commands it' % (len(conflict), self.arbiter.window,
+                                               ', '.join(conflict)), None)
+            if not self.command(v, w):
+                now = self.clock()
+                if now - self.last_warn > self.WARN_EVERY:
+                    self.last_warn = now
+                    return None, 'ignoring non-finite cmd_vel (%r, %r); robot stops' % (v, w)
+            return None, None

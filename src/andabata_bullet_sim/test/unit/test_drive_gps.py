@@ -51,23 +51,27 @@ def test_commands_from_two_nodes_stop_the_robot_until_one_alone_commands():
 
 def test_the_motor_driver_stops_for_two_sources_and_warns_of_non_finite_commands(flat_sim):
     sim = flat_sim()
-    wall = [100.0]
-    driver = drive.MotorDriver(0.5, sim.command, clock=lambda: wall[0])
-    assert driver.on_command(0.0, '/steering', 0.3, 0.1) == (None, None)
+    t, wall = [0.0], [100.0]
+    driver = drive.MotorDriver(0.5, sim.command, lambda: t[0], clock=lambda: wall[0])
+
+    def command(at, source, v, w):
+        t[0] = at
+        return driver.on_command(source, v, w)
+    assert command(0.0, '/steering', 0.3, 0.1) == (None, None)
     assert sim.cmd == (0.3, 0.1)
-    error, warning = driver.on_command(0.1, '/teleop', 0.5, 0.0)
+    error, warning = command(0.1, '/teleop', 0.5, 0.0)
     assert error == ('cmd_vel from 2 nodes within 0.5 s (/steering, /teleop): the robot stops '
                      'until one alone commands it') and warning is None
     assert sim.cmd == (0.0, 0.0)
-    assert driver.on_command(0.7, '/steering', 0.3, 0.1) == (None, None)   # /teleop gone
+    assert command(0.7, '/steering', 0.3, 0.1) == (None, None)   # /teleop gone
     nan = float('nan')
-    assert driver.on_command(0.72, '/steering', nan, 0.1) == (
+    assert command(0.72, '/steering', nan, 0.1) == (
         None, 'ignoring non-finite cmd_vel (nan, 0.1); robot stops')
     assert sim.cmd == (0.0, 0.0)
     wall[0] += 4.9
-    assert driver.on_command(0.74, '/steering', nan, 0.1) == (None, None)  # said 4.9 s ago
+    assert command(0.74, '/steering', nan, 0.1) == (None, None)  # said 4.9 s ago
     wall[0] += 0.2
-    assert driver.on_command(0.76, '/steering', 0.1, nan)[1].startswith('ignoring non-finite')
+    assert command(0.76, '/steering', 0.1, nan)[1].startswith('ignoring non-finite')
 
 
 def test_gps_readings_are_where_the_navigation_puts_them():
