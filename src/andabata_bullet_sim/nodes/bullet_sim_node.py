@@ -80,13 +80,13 @@ class BulletSimNode:
 
     # --- callbacks ------------------------------------------------------------------------
     def _on_cmd(self, msg):
-        if self.gate:
-            now = self.sim.time
-            self.gate.answer('cmd_vel', now, now)
         # rospy's documented connection header names the publishing node (fault_cmd_vel_flood
         # .test fails if it stops doing so: it expects both names in the error).
-        error, warning = self.driver.on_command(
-            msg._connection_header.get('callerid', ''), msg.linear.x, msg.angular.z)
+        source = msg._connection_header.get('callerid', '')
+        if self.gate and self.driver.answers_for_stack(source):
+            now = self.sim.time
+            self.gate.answer('cmd_vel', now, now)
+        error, warning = self.driver.on_command(source, msg.linear.x, msg.angular.z)
         if error:
             rospy.logerr_throttle(2.0, 'bullet_sim: ' + error)
         if warning:

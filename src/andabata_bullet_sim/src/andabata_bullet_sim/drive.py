@@ -79,6 +79,17 @@ class MotorDriver:
         self.command, self.sim_time, self.clock = command, sim_time, clock
         self.lock = threading.Lock()
         self.last_warn = 0.0  # wall time [s] of the last warning
+        self.first = None     # the source that commanded first (the stack's steering)
+
+    def answers_for_stack(self, source):
+        """Whether `source` is the one that commanded first. Only its commands answer the
+        synchronous clock gate: were a second publisher's counted too, the clock would run on
+        while the steering lags, until the steering looked silent to the two-source rule and
+        the other's commands were obeyed (fault_cmd_vel_flood at a load of 30)."""
+        with self.lock:
+            if self.first is None:
+                self.first = source
+            return source == self.first
 
     def on_command(self, source, v, w):
         """A cmd_vel (v [m/s], w [rad/s]) from `source`: (error, warning), the texts to log,

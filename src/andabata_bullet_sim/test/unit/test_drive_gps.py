@@ -74,6 +74,13 @@ def test_the_motor_driver_stops_for_two_sources_and_warns_of_non_finite_commands
     assert command(0.76, '/steering', 0.1, nan)[1].startswith('ignoring non-finite')
 
 
+def test_only_the_first_commander_answers_the_clock_gate():
+    driver = drive.MotorDriver(0.5, lambda v, w: True, lambda: 0.0)
+    assert driver.answers_for_stack('/steering')
+    assert not driver.answers_for_stack('/fault_injector')
+    assert driver.answers_for_stack('/steering')
+
+
 def test_gps_readings_are_where_the_navigation_puts_them():
     ideal = gps.GpsModel(36.7, -4.5, 10.0, 0.0, 0.0, 0.0, np.random.default_rng(1))
     lat, lon, alt, _ = ideal.measure(120.0, -75.0, 2.0)
