@@ -24,7 +24,6 @@ and sim.rtf_closed_loop (median real-time factor of all runs).
 """
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
@@ -33,31 +32,7 @@ import tempfile
 import numpy as np
 
 from andabata_bringup.metrics import path_length  # noqa: F401  (documents the ratio's source)
-from andabata_bringup.world_view import load_world_view, points_in_polygon
-
-
-def free_goal(world, distance, clearance=2.5):
-    """A goal `distance` m from the start, away from hazards and inside the world."""
-    x0, y0, yaw = world.start or (0.0, 0.0, 0.0)
-    xmin, xmax, ymin, ymax = world.extent
-    for k in range(16):
-        # Straight ahead first, then alternately left and right of it.
-        angle = yaw + (k + 1) // 2 * (math.pi / 8) * (1 if k % 2 else -1)
-        goal = np.array([x0 + distance * math.cos(angle), y0 + distance * math.sin(angle)])
-        if not (xmin + 3 < goal[0] < xmax - 3 and ymin + 3 < goal[1] < ymax - 3):
-            continue
-        ok = True
-        for o in world.obstacles:
-            if o.cls == 'puddle':
-                continue
-            grown = o.polygon + clearance * (o.polygon - o.polygon.mean(axis=0)) / np.maximum(
-                np.linalg.norm(o.polygon - o.polygon.mean(axis=0), axis=1, keepdims=True), 1e-9)
-            if points_in_polygon(goal[None], grown)[0]:
-                ok = False
-                break
-        if ok:
-            return goal
-    return None
+from andabata_bringup.world_view import load_world_view, mission_goal
 
 
 def run(cmd, **kw):
@@ -67,16 +42,6 @@ def run(cmd, **kw):
 
 FIRST_TEST_SEED = 301   # test seeds: 301-499, never used for tuning or training (300 was seen)
 LAST_TEST_SEED = 499
-
-
-def mission_for(kind, world_file, distance):
-    """(east, north) goal of the mission in a generated world, or None."""
-    if kind == 'clutter':
-        import yaml
-        with open(world_file) as f:
-            goal = yaml.safe_load(f).get('goal')
-        return None if goal is None else np.array([goal['x'], goal['y']])
-    return free_goal(load_world_view(world_file), distance)
 
 
 def run_kind(kind, count, args, work):
@@ -94,7 +59,7 @@ def run_kind(kind, count, args, work):
         if gen.returncode != 0 or not os.path.isfile(world_file):
             raise RuntimeError('generate_world --kind %s --seed %d failed:\n%s'
                                % (kind, seed, gen.stdout))
-        goal = mission_for(kind, world_file, args.distance)
+        goal = mission_goal(load_world_view(world_file), args.distance)
         if goal is None:
             print('bench_missions: %s seed %d: no free goal, skipped' % (kind, seed),
                   file=sys.stderr)

@@ -18,7 +18,7 @@ import sys
 import tempfile
 import time
 
-from andabata_evaluate import cluster, evaluate, grid
+from andabata_evaluate import cluster, grid
 
 
 def one_pass(runs, out, workers, options):
@@ -42,7 +42,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     work = args.work or tempfile.mkdtemp(prefix='bench_scale_')
     runs = grid.make_grid(kinds=['natural'], seeds=range(301, 301 + args.missions))
-    options = dict(distance=args.distance, free_goal=evaluate.free_goal, wall_limit=1800.0)
+    options = dict(distance=args.distance, wall_limit=1800.0)
     result = {'eval.scale_missions': len(runs), 'eval.scale_cores': cluster.default_workers()}
     for workers, name in ((1, '1worker'), (2, '2workers')):
         rows, wall, load = one_pass(runs, os.path.join(work, name), workers, options)

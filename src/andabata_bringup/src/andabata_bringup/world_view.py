@@ -4,6 +4,7 @@ The simulator owns the world file format; `from_sim_world` adapts its loaded wor
 small, plotting- and geometry-friendly view, so the metrics and figures can be tested on
 hand-built worlds without pybullet.
 """
+import math
 from dataclasses import dataclass, field
 from typing import List, Optional, Tuple
 
@@ -36,6 +37,7 @@ class WorldView:
     obstacles: List[Obstacle] = field(default_factory=list)
     datum: Optional[Tuple[float, float]] = None  # latitude, longitude of the origin [deg]
     start: Optional[Tuple[float, float, float]] = None  # x, y [m], yaw [rad]
+    goal: Optional[Tuple[float, float]] = None  # the world's own mission goal, x, y [m]
 
     def height_at(self, x, y):
         """Terrain height [m] at points (nearest grid cell; 0 on flat worlds)."""
@@ -173,9 +175,10 @@ def from_sim_world(world, terrain=None):
         extent = (terrain.x0, terrain.x0 + (nx - 1) * terrain.res,
                   terrain.y0, terrain.y0 + (ny - 1) * terrain.res)
     start = world.start
+    goal = None if world.goal is None else (world.goal['x'], world.goal['y'])
     return WorldView(extent=extent, heights=heights, obstacles=obstacles,
                      datum=(world.datum['latitude'], world.datum['longitude']),
-                     start=(start['x'], start['y'], start['yaw']))
+                     start=(start['x'], start['y'], start['yaw']), goal=goal)
 
 
 def load_world_view(path):
@@ -191,3 +194,34 @@ def load_world_view(path):
     except sim_world.WorldError as err:
         raise InputError('world file %s' % err)
     return from_sim_world(world, terrain)
+
+
+def free_goal(world, distance, clearance=2.5):
+    """A goal `distance` m from the start, `clearance` m from every hazard and 3 m inside the
+    extent: straight ahead first, then alternately left and right of it by pi/8; None if none.
+    """
+    x0, y0, yaw = world.start or (0.0, 0.0, 0.0)
+    xmin, xmax, ymin, ymax = world.extent
+    for k in range(16):
+        angle = yaw + (k + 1) // 2 * (math.pi / 8) * (1 if k % 2 else -1)
+        goal = np.array([x0 + distance * math.cos(angle), y0 + distance * math.sin(angle)])
+        if not (xmin + 3 < goal[0] < xmax - 3 and ymin + 3 < goal[1] < ymax - 3):
+            continue
+        if not any(points_in_polygon(goal[None], _grown(o.polygon, clearance))[0]
+                   for o in world.obstacles if o.cls != 'puddle'):
+            return goal
+    return None
+
+
+def _grown(polygon, margin):
+    """The polygon with each vertex moved `margin` m away from its centroid."""
+    out = polygon - polygon.mean(axis=0)
+    return polygon + margin * out / np.maximum(np.linalg.norm(out, axis=1, keepdims=True), 1e-9)
+
+
+def mission_goal(world, distance):
+    """(x, y) [m] of a one-waypoint mission in a world: its own goal (generated clutter and
+    forest worlds have one), else `free_goal`'s; None if there is neither."""
+    if world.goal is not None:
+        return np.array(world.goal, dtype=float)
+    return free_goal(world, distance)

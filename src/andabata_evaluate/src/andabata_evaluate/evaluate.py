@@ -10,7 +10,6 @@ Exit status: 0 every run left a report (whatever the missions' outcomes), 1 some
 (every finished run is kept; the same command resumes).
 """
 import argparse
-import importlib.util
 import os
 import sys
 
@@ -18,17 +17,6 @@ from andabata_evaluate import cluster, grid, summary
 from andabata_evaluate.runner import is_finished, read_row
 
 EXIT_OK, EXIT_SOME_FAILED, EXIT_INPUT, EXIT_INTERRUPTED = 0, 1, 2, 130
-
-
-def free_goal(world_file, distance):
-    """The natural worlds' goal rule of andabata_bringup's mission bench (its one place)."""
-    import rospkg
-    path = os.path.join(rospkg.RosPack().get_path('andabata_bringup'), 'bench',
-                        'bench_missions.py')
-    spec = importlib.util.spec_from_file_location('bench_missions', path)
-    bench = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(bench)
-    return bench.free_goal(bench.load_world_view(world_file), distance)
 
 
 def add_grid_arguments(parser):
@@ -39,7 +27,7 @@ def add_grid_arguments(parser):
     parser.add_argument('--mission', default='auto',
                         help="mission file for every world, or 'auto': the world's own goal "
                              "(clutter, forest), else --distance m ahead in the first free "
-                             "direction (natural; the rule of bench_missions.py)")
+                             "direction (natural; andabata_bringup.world_view.free_goal)")
     parser.add_argument('--distance', type=float, default=20.0,
                         help="goal distance of 'auto' missions without a world goal [m]")
     parser.add_argument('--noise-seeds', default='0',
@@ -68,8 +56,7 @@ def grid_from_args(args, launch_args=(), launch=''):
 
 
 def run_options(args):
-    return dict(wall_limit=args.wall_limit, time_limit=args.time_limit, distance=args.distance,
-                free_goal=free_goal)
+    return dict(wall_limit=args.wall_limit, time_limit=args.time_limit, distance=args.distance)
 
 
 def run_grid(client, runs, out, args, title):

@@ -17,7 +17,8 @@ import signal
 import subprocess
 import time
 
-import yaml
+from andabata_bringup.mission_spec import InputError
+from andabata_bringup.world_view import load_world_view, mission_goal
 
 PR_SET_PDEATHSIG = 1
 EXIT_INPUT = 2   # run_mission and generate_world: bad input, nothing started
@@ -65,23 +66,16 @@ def _world_file(out, run, tool):
     return path, None
 
 
-def auto_goal(world_file, distance, free_goal):
-    """(east, north) of an `auto` mission: the world's own goal, else `free_goal`'s choice."""
-    with open(world_file) as f:
-        goal = (yaml.safe_load(f) or {}).get('goal')
-    if goal is not None:
-        return float(goal['x']), float(goal['y'])
-    goal = free_goal(world_file, distance)
-    return None if goal is None else (float(goal[0]), float(goal[1]))
-
-
-def _mission_file(out, run, world_file, distance, free_goal):
+def _mission_file(out, run, world_file, distance):
     if run.mission != 'auto':
         return run.mission, None
     name = os.path.splitext(os.path.basename(world_file))[0]
     path = os.path.join(out, 'missions', '%s_%s.yaml' % (name, int(distance)))
     if not os.path.isfile(path):
-        goal = auto_goal(world_file, distance, free_goal)
+        try:
+            goal = mission_goal(load_world_view(world_file), distance)
+        except InputError as err:
+            return None, 'refused: %s' % err
         if goal is None:
             return None, 'no free goal %.0f m from the start' % distance
         write_atomic(path, '# auto mission of %s\nwaypoints:\n  - {east: %.2f, north: %.2f}\n'
@@ -105,8 +99,7 @@ def run_mission_command(run, world_file, mission_file, out_dir, tool, time_limit
     return cmd + list(run.launch_args)
 
 
-def execute_run(run, out, wall_limit=3600.0, time_limit=None, distance=20.0, free_goal=None,
-                tool=('rosrun',)):
+def execute_run(run, out, wall_limit=3600.0, time_limit=None, distance=20.0, tool=('rosrun',)):
     """Runs one mission (unless finished) and returns its table row (never raises for a
     mission's failure: the row says why)."""
     tool = list(tool)
@@ -115,7 +108,7 @@ def execute_run(run, out, wall_limit=3600.0, time_limit=None, distance=20.0, fre
         return read_row(out, run)
     world_file, problem = _world_file(out, run, tool)
     if problem is None:
-        mission_file, problem = _mission_file(out, run, world_file, distance, free_goal)
+        mission_file, problem = _mission_file(out, run, world_file, distance)
     if problem is not None:
         return record_failure(out, run, problem, refused=problem.startswith('refused'))
     partial = os.path.join(out, 'runs', '.partial', '%s.%d' % (run.run_id, os.getpid()))

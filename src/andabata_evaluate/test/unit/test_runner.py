@@ -58,6 +58,26 @@ def test_a_run_that_hangs_past_the_wall_limit_is_stopped_and_the_runner_moves_on
         assert os.path.isfile(os.path.join(out, 'failures', run.run_id + '.json'))
 
 
+def test_an_auto_mission_goes_to_the_world_s_goal_else_ahead_and_a_bad_world_is_refused(
+        tmp_path):
+    # A stand-in for run_mission that leaves no report: only the mission the runner wrote counts.
+    out = str(tmp_path / 'eval')
+    worlds = {'goal': 'extent: [50, 50]\nterrain: {type: flat}\ngoal: {x: 12.5, y: -3.0}\n',
+              'open': 'extent: [50, 50]\nterrain: {type: flat}\nstart: {x: -5, y: 2, yaw: 0}\n',
+              'bad': 'extent: [50, 50]\nterrain: {type: lava}\n'}
+    for name, text in worlds.items():
+        (tmp_path / (name + '.yaml')).write_text(text)
+    runs = make_grid(world_files=[str(tmp_path / (n + '.yaml')) for n in worlds])
+    rows = [execute_run(run, out, distance=10.0, tool=(sys.executable, '-c', 'pass'))
+            for run in runs]
+    missions = {n: (tmp_path / 'eval' / 'missions' / (n + '_10.yaml')) for n in worlds}
+    assert '{east: 12.50, north: -3.00}' in missions['goal'].read_text()
+    assert '{east: 5.00, north: 2.00}' in missions['open'].read_text()
+    assert not missions['bad'].exists()
+    assert rows[2]['reason'].startswith('refused: world file') and rows[2]['refused']
+    assert 'without a report' in rows[0]['reason']
+
+
 def test_flatten_keeps_every_metrics_key():
     flat = flatten({'a': 1, 'latency_ms': {'map': {'median': 2, 'n': 3}}, 'l': [1, 2]})
     assert flat == {'a': 1, 'latency_ms.map.median': 2, 'latency_ms.map.n': 3, 'l': '[1, 2]'}
