@@ -9,6 +9,8 @@ physics:
   terrain_skirt: 15.0           # [m] the terrain goes on this far beyond the world's extent at its edge heights (laser range)
   friction: 1.0                 # [-] Coulomb coefficient of wheels and of terrain (pybullet multiplies them)
   slip_regularisation: 0.25     # [m/s] slip speed below which wheel friction is viscous (>= 0.22 at 100 Hz, for stability)
+  stiction_time: 0.2            # [s] slip integrated this long adds its own friction: a slow slip stops (no creep down a slope)
+  stiction_cap: 3.0             # [-] ... up to this many slip_regularisation of slip: static friction ~0.95 friction
   wheel_max_torque: 30.0        # [N m] per wheel motor
   suspension_stiffness: 3976.6  # [N/m] per prismatic suspension joint (paper)
   suspension_damping: 75.76     # [kg/s] per prismatic suspension joint (paper)

@@ -84,6 +84,8 @@ class Robot:
         self._motors = None  # the wheel and spin motor targets last sent to Bullet
         self._pose = None  # base_pose() of the current step
         self._parked = False
+        # per wheel: slip integrated over time [m], the stiction of _tyre_forces()
+        self._slip_integral = [(0.0, 0.0, 0.0)] * 4
 
     def base_pose(self):
         """Position (3,), rotation matrix and quaternion of the base_link frame in the world."""
@@ -110,6 +112,7 @@ class Robot:
             pb.resetJointState(r, j, 0.0, 0.0, physicsClientId=c)
         self.treads.reset()
         self._motors = None
+        self._slip_integral = [(0.0, 0.0, 0.0)] * 4
 
     def stop_spin(self):
         pb.resetJointState(self.uid, self.spin_j, 0.0, 0.0, physicsClientId=self.cid)
@@ -161,27 +164,37 @@ class Robot:
             for j in self.wheel_j:
                 pb.changeDynamics(r, j, lateralFriction=ph['friction'] if parked else 0.0,
                                   physicsClientId=c)
-        if not parked:
+        if parked:
+            self._slip_integral = [(0.0, 0.0, 0.0)] * 4
+        else:
             self._tyre_forces()
         self._pose = None  # the caller steps the simulation next
 
     def _tyre_forces(self):
-        """Isotropic, regularised Coulomb friction of the wheels on the terrain.
+        """Isotropic, regularised Coulomb friction of the wheels on the terrain, with stiction.
 
         Bullet's multibody friction clamps two directions separately (a pyramid), which makes
-        skid steering turn erratically; an isotropic law F = -mu N s / sqrt(|s|^2 + eps^2) on
-        the slip velocity s gives the ICR of a square skid-steer base at (a^2 + b^2) / b.
-        The normal forces are those of the previous step.
+        skid steering turn erratically; an isotropic law F = -mu N u / sqrt(|u|^2 + eps^2)
+        gives the ICR of a square skid-steer base at (a^2 + b^2) / b. With u the slip velocity
+        s alone, a slow slip is viscous: any tread motion let the robot creep down a slope at
+        ~eps sin(slope) (1.7 cm/s on 4 deg), turning in place or driving across it. So u = s
+        + z / tau, z the slip integrated over the last steps (a tyre's bristle deflection),
+        |z| at most stiction_cap eps tau: standing slip dies out, a sliding tyre keeps mu N
+        along its slip. The normal forces are those of the previous step.
         """
         c, r = self.cid, self.uid
         cps = [cp for cp in pb.getContactPoints(bodyA=r, physicsClientId=c)
                if cp[2] in self.terrain_uids]
-        if not cps:
-            return
-        mu = self.physics['friction']
-        eps2 = self.physics['slip_regularisation'] ** 2
+        ph = self.physics
+        mu = ph['friction']
+        eps2 = ph['slip_regularisation'] ** 2
+        tau = ph['stiction_time']
+        z_max = ph['stiction_cap'] * ph['slip_regularisation'] * tau
+        dt = 1.0 / ph['rate']
         states = pb.getLinkStates(r, self.wheel_j, computeLinkVelocity=1, physicsClientId=c)
-        for cp in cps:  # scalar arithmetic: numpy is slower than Python on 3-vectors
+        slips = []   # (wheel, contact, slip velocity); scalar arithmetic: numpy is slower
+        strongest = {}   # wheel -> (normal force, slip, normal) of its strongest contact
+        for cp in cps:
             k = self.wheel_index.get(cp[3])
             if k is None or cp[9] <= 0.0:
                 continue
@@ -196,7 +209,26 @@ class Robot:
             vy += wz * rx - wx * rz
             vz += wx * ry - wy * rx
             vn = vx * nx + vy * ny + vz * nz
-            sx, sy, sz = vx - vn * nx, vy - vn * ny, vz - vn * nz
-            g = -mu * cp[9] / math.sqrt(sx * sx + sy * sy + sz * sz + eps2)
-            pb.applyExternalForce(r, cp[3], (g * sx, g * sy, g * sz), cp[5], pb.WORLD_FRAME,
+            s = (vx - vn * nx, vy - vn * ny, vz - vn * nz)
+            slips.append((k, cp, s))
+            if cp[9] > strongest.get(k, (0.0,))[0]:
+                strongest[k] = (cp[9], s, (nx, ny, nz))
+        for k in range(4):   # a wheel off the ground forgets its stiction
+            if k not in strongest:
+                self._slip_integral[k] = (0.0, 0.0, 0.0)
+                continue
+            _, (sx, sy, sz), (nx, ny, nz) = strongest[k]
+            zx, zy, zz = self._slip_integral[k]
+            zx, zy, zz = zx + sx * dt, zy + sy * dt, zz + sz * dt
+            zn = zx * nx + zy * ny + zz * nz   # in the contact plane
+            zx, zy, zz = zx - zn * nx, zy - zn * ny, zz - zn * nz
+            norm = math.sqrt(zx * zx + zy * zy + zz * zz)
+            if norm > z_max:
+                zx, zy, zz = zx * z_max / norm, zy * z_max / norm, zz * z_max / norm
+            self._slip_integral[k] = (zx, zy, zz)
+        for k, cp, (sx, sy, sz) in slips:
+            zx, zy, zz = self._slip_integral[k]
+            ux, uy, uz = sx + zx / tau, sy + zy / tau, sz + zz / tau
+            g = -mu * cp[9] / math.sqrt(ux * ux + uy * uy + uz * uz + eps2)
+            pb.applyExternalForce(r, cp[3], (g * ux, g * uy, g * uz), cp[5], pb.WORLD_FRAME,
                                   physicsClientId=c)

@@ -192,6 +192,35 @@ def test_robot_climbs_a_moderate_slope(tmp_path):
     sim.close()
 
 
+def ramp_sim(tmp_path, slope_deg, start):
+    """A plane rising along +x at slope_deg; start: the world's start mapping."""
+    x = np.arange(101) * 0.2
+    np.save(str(tmp_path / 'ramp.npy'), np.tile(x * math.tan(math.radians(slope_deg)), (51, 1)))
+    p = tmp_path / 'ramp.yaml'
+    p.write_text('extent: [20, 10]\nterrain: {type: heightmap, file: ramp.npy, resolution: 0.2}\n'
+                 'start: %s\n' % start)
+    return Simulator(world.load_world(str(p)), config.DEFAULT_URDF, config.load_robot_config(),
+                     config.load_sim_config(), noise=False)
+
+
+@pytest.mark.parametrize('v, w', [(0.0, 0.02), (0.0, 0.05), (0.3, 0.0)])
+def test_no_creep_down_a_cross_slope_while_the_treads_move(tmp_path, v, w):
+    # Facing across an 8 deg slope: a slow turn in place or driving straight on must not slide
+    # the robot downhill (viscous tyre friction alone crept ~3.5 cm/s here: 0.35 m in 10 s).
+    sim = ramp_sim(tmp_path, 8.0, '{x: 0, y: -3, yaw: 1.5708}')
+    for _ in range(sim.rate):
+        sim.step()
+    x0 = sim.ground_truth()['position'][0]
+    for _ in range(10 * sim.rate):
+        sim.command(v, w)
+        sim.step()
+    g = sim.ground_truth()
+    assert abs(g['position'][0] - x0) < 0.06   # downhill is -x
+    if v:
+        assert g['position'][1] > -0.5   # it drove on: 3 m at 0.3 m/s
+    sim.close()
+
+
 def test_labels_of_objects_and_puddles():
     sim = make_sim([{'class': 'box', 'x': 0.0, 'y': 2.0, 'size': [6, 0.5, 2.0]},
                     {'class': 'puddle', 'x': 0.0, 'y': -2.0, 'radius': 1.5}])
