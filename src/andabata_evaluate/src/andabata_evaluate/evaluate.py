@@ -86,7 +86,7 @@ def main(argv=None):
                         help='extra mission.launch arguments for every run')
     args = parser.parse_args(argv)
     try:
-        runs = grid_from_args(args, args.launch_args, args.launch)
+        runs = grid_from_args(args, grid.with_overlay_checked(args.launch_args), args.launch)
     except grid.GridError as err:
         print('andabata_evaluate: %s' % err, file=sys.stderr)
         return EXIT_INPUT

@@ -75,6 +75,20 @@ def check_launch_args(args):
     return tuple(args)
 
 
+def with_overlay_checked(args):
+    """The launch arguments a user gave, a nav_overlay file checked and made absolute (the
+    runs start elsewhere): a missing one would fail every run in roslaunch, one by one."""
+    out = []
+    for a in check_launch_args(args):
+        name, value = ARG.match(a).groups()
+        if name == 'nav_overlay' and value:
+            if not os.path.isfile(value):
+                raise GridError('nav_overlay file not found: %s' % value)
+            a = 'nav_overlay:=' + os.path.abspath(value)
+        out.append(a)
+    return tuple(out)
+
+
 def make_grid(kinds=(), seeds=(), world_files=(), mission='auto', noise_seeds=(0,),
               launch_args=(), launch=''):
     """Every combination of world x noise seed, in a stable order."""

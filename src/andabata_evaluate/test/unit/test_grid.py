@@ -1,6 +1,6 @@
 import pytest
 
-from andabata_evaluate.grid import GridError, Run, make_grid, parse_seeds
+from andabata_evaluate.grid import GridError, Run, make_grid, parse_seeds, with_overlay_checked
 
 
 def test_parse_seeds():
@@ -52,3 +52,13 @@ def test_world_files_of_the_same_name_are_refused(tmp_path):
         (tmp_path / d / 'w.yaml').write_text('x: 1\n')
     with pytest.raises(GridError, match='share a name'):
         make_grid(world_files=[str(tmp_path / 'a' / 'w.yaml'), str(tmp_path / 'b' / 'w.yaml')])
+
+
+
+def test_a_users_nav_overlay_must_exist_and_is_made_absolute(tmp_path, monkeypatch):
+    with pytest.raises(GridError, match='nav_overlay file not found: /nonexistent.yaml'):
+        with_overlay_checked(['nav_overlay:=/nonexistent.yaml'])
+    (tmp_path / 'o.yaml').write_text('steering_node: {g: 1.2}\n')
+    monkeypatch.chdir(tmp_path)
+    assert with_overlay_checked(['nav_overlay:=o.yaml', 'x:=1']) == (
+        'nav_overlay:=%s' % (tmp_path / 'o.yaml'), 'x:=1')
