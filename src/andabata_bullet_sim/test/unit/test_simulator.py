@@ -170,16 +170,21 @@ def test_terrain_goes_on_beyond_the_world_extent():
     sim.close()
 
 
-def test_robot_climbs_a_moderate_slope(tmp_path):
-    x = np.arange(101) * 0.2
-    h = np.tile(np.clip(x - 6.0, 0, None) * math.tan(math.radians(12)), (51, 1))
-    np.save(str(tmp_path / 'ramp.npy'), h[::-1])
+def ramp_sim(tmp_path, heights, start):
+    """Terrain heights (101,) [m] along x at 0.2 m, the same across y; start: the world's start
+    mapping."""
+    np.save(str(tmp_path / 'ramp.npy'), np.tile(heights, (51, 1)))
     p = tmp_path / 'ramp.yaml'
     p.write_text('extent: [20, 10]\nterrain: {type: heightmap, file: ramp.npy, resolution: 0.2}\n'
-                 'start: {x: -7, y: 0, yaw: 0}\n')
-    w = world.load_world(str(p))
-    sim = Simulator(w, config.DEFAULT_URDF, config.load_robot_config(), config.load_sim_config(),
-                    noise=False)
+                 'start: %s\n' % start)
+    return Simulator(world.load_world(str(p)), config.DEFAULT_URDF, config.load_robot_config(),
+                     config.load_sim_config(), noise=False)
+
+
+def test_robot_climbs_a_moderate_slope(tmp_path):
+    x = np.arange(101) * 0.2
+    sim = ramp_sim(tmp_path, np.clip(x - 6.0, 0, None) * math.tan(math.radians(12)),
+                   '{x: -7, y: 0, yaw: 0}')
     g = drive_for(sim, 30)  # 12 m at 0.4 m/s, 8 of them up the 12 deg ramp starting at x = -4
     assert g['position'][0] > 3.5
     assert g['position'][2] > 1.4
@@ -192,22 +197,12 @@ def test_robot_climbs_a_moderate_slope(tmp_path):
     sim.close()
 
 
-def ramp_sim(tmp_path, slope_deg, start):
-    """A plane rising along +x at slope_deg; start: the world's start mapping."""
-    x = np.arange(101) * 0.2
-    np.save(str(tmp_path / 'ramp.npy'), np.tile(x * math.tan(math.radians(slope_deg)), (51, 1)))
-    p = tmp_path / 'ramp.yaml'
-    p.write_text('extent: [20, 10]\nterrain: {type: heightmap, file: ramp.npy, resolution: 0.2}\n'
-                 'start: %s\n' % start)
-    return Simulator(world.load_world(str(p)), config.DEFAULT_URDF, config.load_robot_config(),
-                     config.load_sim_config(), noise=False)
-
-
 @pytest.mark.parametrize('v, w', [(0.0, 0.02), (0.0, 0.05), (0.3, 0.0)])
 def test_no_creep_down_a_cross_slope_while_the_treads_move(tmp_path, v, w):
     # Facing across an 8 deg slope: a slow turn in place or driving straight on must not slide
     # the robot downhill (viscous tyre friction alone crept ~3.5 cm/s here: 0.35 m in 10 s).
-    sim = ramp_sim(tmp_path, 8.0, '{x: 0, y: -3, yaw: 1.5708}')
+    sim = ramp_sim(tmp_path, np.arange(101) * 0.2 * math.tan(math.radians(8)),
+                   '{x: 0, y: -3, yaw: 1.5708}')
     for _ in range(sim.rate):
         sim.step()
     x0 = sim.ground_truth()['position'][0]
