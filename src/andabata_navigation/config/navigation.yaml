@@ -59,6 +59,9 @@ reactive_navigator:
                                 #     is an obstacle point (misclassified flat ground is not)
   overhang_height: 1.5          # [m] (live) ... and no higher than this (a canopy the robot
                                 #     drives under is not; the robot is 0.81 m tall)
+  sensor_frame: laser_link      # [-] URDF link of the scanner's optical centre: an obstacle point
+                                #     below its ground moves to where its ray crossed the ground,
+                                #     over the hole (README, "Ditch rims"); '' = where it lies
   negative_annuli: 4            # [-] (live) empty cell right after a green one, with points beyond,
                                 #     within this many innermost annuli (r < 4.18 m) -> drop-off,
                                 #     stops n(i) like red; 0 = paper (empty never stops)

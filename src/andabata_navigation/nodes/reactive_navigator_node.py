@@ -26,7 +26,7 @@ from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.cfg import NavigatorConfig
 from andabata_navigation.direction import DirectionChooser, DirectionParams
 from andabata_navigation.footprint import (FootprintError, circumradius, footprint_param,
-                                           half_width)
+                                           half_width, link_origin_from_urdf)
 from andabata_navigation.input_checks import (frame_problem, goal_problem, label_problem,
                                               pose_problem, stamp_problem)
 from andabata_navigation.obstacle_memory import ObstacleMemory
@@ -60,6 +60,12 @@ class ReactiveNavigator:
                                              lambda: rospy.get_param('robot_description'))
         except FootprintError as err:
             raise ValueError('~footprint: %s' % err)
+        sensor_frame = str(gp('sensor_frame'))
+        try:
+            sensor_height = float(link_origin_from_urdf(rospy.get_param('robot_description'),
+                                                        sensor_frame)[2]) if sensor_frame else 0.0
+        except FootprintError as err:
+            raise ValueError('~sensor_frame: %s' % err)
         route = RouteParams.from_dict(gp('route'))
         # The route remembers obstacle points farther out than the footprint rule needs.
         self.route_range = route.range if route.enabled else 0.0
@@ -67,7 +73,8 @@ class ReactiveNavigator:
             paper_radii(float(gp('tau')), int(gp('num_radii')), float(gp('max_radius'))),
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
             float(gp('traversable_fraction')), float(gp('overhang_height')),
-            float(gp('step_height')), max(float(gp('clearance_reach')), self.route_range))
+            float(gp('step_height')), max(float(gp('clearance_reach')), self.route_range),
+            sensor_height)
         padding = float(gp('footprint_padding'))
         self.route = RoutePlanner(route, half_width(self.footprint) + padding,
                                   circumradius(self.footprint) + padding) \

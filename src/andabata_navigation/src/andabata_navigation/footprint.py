@@ -5,6 +5,7 @@ in: every collision shape of every link, placed by the chain of joint origins at
 projected onto the ground plane and the footprint is the bounding rectangle of them all. On
 Andabata that is the chassis box (0.67 m long) and the wheels, which collide as spheres of the
 wheel radius at y = +-0.23 m, hence 0.66 m wide: what touches a post in the simulator.
+The same joint chain gives the scanner's height (link_origin_from_urdf).
 """
 import math
 import xml.etree.ElementTree as ET
@@ -61,9 +62,9 @@ def _shape_corners(geometry):
     return signs * half
 
 
-def footprint_from_urdf(urdf_text, base_link='base_link'):
-    """Bounding rectangle of the collision geometry of every link below base_link, projected
-    onto the ground: counter-clockwise (4, 2) array [m] in base_link."""
+def _link_poses(urdf_text, base_link):
+    """(links by name, [(link name, 4x4 pose in base_link at q = 0)] of base_link and every
+    link below it) of a URDF text."""
     try:
         root = ET.fromstring(urdf_text)
     except ET.ParseError as err:
@@ -78,10 +79,21 @@ def footprint_from_urdf(urdf_text, base_link='base_link'):
             raise FootprintError('joint %r without parent or child' % joint.get('name'))
         children.setdefault(parent.get('link'), []).append(
             (child.get('link'), _transform(joint.find('origin'))))
-    points = []
+    poses = []
     stack = [(base_link, np.eye(4))]
     while stack:
         name, pose = stack.pop()
+        poses.append((name, pose))
+        stack.extend((child, pose @ t) for child, t in children.get(name, []))
+    return links, poses
+
+
+def footprint_from_urdf(urdf_text, base_link='base_link'):
+    """Bounding rectangle of the collision geometry of every link below base_link, projected
+    onto the ground: counter-clockwise (4, 2) array [m] in base_link."""
+    links, poses = _link_poses(urdf_text, base_link)
+    points = []
+    for name, pose in poses:
         for collision in links[name].findall('collision') if name in links else []:
             geometry = collision.find('geometry')
             if geometry is None:
@@ -89,12 +101,19 @@ def footprint_from_urdf(urdf_text, base_link='base_link'):
             t = pose @ _transform(collision.find('origin'))
             corners = _shape_corners(geometry)
             points.append((t[:3, :3] @ corners.T).T + t[:3, 3])
-        stack.extend((child, pose @ t) for child, t in children.get(name, []))
     if not points:
         raise FootprintError('no collision geometry below link %r' % base_link)
     xy = np.concatenate(points)[:, :2]
     (x0, y0), (x1, y1) = xy.min(axis=0), xy.max(axis=0)
     return np.array([[x1, y1], [x0, y1], [x0, y0], [x1, y0]])
+
+
+def link_origin_from_urdf(urdf_text, link, base_link='base_link'):
+    """Origin (x, y, z) [m] of link in base_link at q = 0 (e.g. the scanner's optical centre)."""
+    for name, pose in _link_poses(urdf_text, base_link)[1]:
+        if name == link:
+            return pose[:3, 3].copy()
+    raise FootprintError('robot description has no link %r below %r' % (link, base_link))
 
 
 def check_footprint(polygon):

@@ -4,6 +4,7 @@ The grid is world-aligned: sector i spans [i, i+1) * 2 pi / num_sectors counter-
 east, so sector edges fall on east, north, west and south. Annulus a spans [r_{a+1}, r_{a+2});
 points inside the central circle r < r_1 or beyond the last radius are not mapped.
 """
+import math
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -180,11 +181,18 @@ class PolarMapBuilder:
     obstacle; a post, a fence or a bough at 0.4 m is; a canopy the robot drives under is not.
     Without z (2D points) every nontraversable point in range is an obstacle. NO_RETURN points
     (water, a drop-off: expected ground that gave no return) are obstacles at any height and
-    count as nontraversable in their cell, so such a cell is never green."""
+    count as nontraversable in their cell, so such a cell is never green.
+
+    sensor_height [m]: the scanner's optical centre above base_link (0 = unknown). With it, a
+    point below its ground by d is moved to where its ray crossed that ground, r h / (h + d)
+    from the centre (h: the scanner above that ground): the rim of a ditch lies inside the
+    scanner's blind radius, its floor and far wall are what the scan holds, and the ray
+    passed over the hole there. The centre stands for the ray's origin; when the robot has
+    driven toward the point since, the crossing still lies over the hole, only farther in."""
 
     def __init__(self, radii, num_sectors=32, nontraversable_fraction=0.15,
                  traversable_fraction=0.85, overhang_height=1.5, step_height=0.2,
-                 obstacle_range=0.0):
+                 obstacle_range=0.0, sensor_height=0.0):
         radii = np.asarray(radii, dtype=float)
         if radii.ndim != 1 or radii.size < 2 or np.any(np.diff(radii) <= 0) or radii[0] <= 0:
             raise ValueError('radii must be positive and strictly increasing, got %r' % (radii,))
@@ -199,6 +207,9 @@ class PolarMapBuilder:
         if not 0.0 <= obstacle_range <= radii[-1]:
             raise ValueError('obstacle_range must lie in [0, %g] m, got %r'
                              % (radii[-1], obstacle_range))
+        if not (math.isfinite(sensor_height) and sensor_height >= 0.0):
+            raise ValueError('sensor_height must be >= 0 m, got %r' % (sensor_height,))
+        self.sensor_height = float(sensor_height)
         self.overhang_height = float(overhang_height)
         self.step_height = float(step_height)
         self.obstacle_range = float(obstacle_range)
@@ -286,8 +297,7 @@ class PolarMapBuilder:
         if only is not None:
             in_range &= only
         idx = np.flatnonzero(in_range & (scan.labels == POINT_NONTRAVERSABLE))
-        # No-return points lie on the expected ground: obstacles whatever their height.
-        no_return = np.flatnonzero(in_range & scan.no_return) if scan.any_no_return else ()
+        scale = np.ones(idx.size)
         if scan.z is not None and idx.size:
             inner = scan.r2[idx] < self._radii2[0]
             base = float(center[2]) if len(center) > 2 and np.isfinite(center[2]) else np.nan
@@ -299,10 +309,21 @@ class PolarMapBuilder:
             under = np.where(src >= 0, ground.ravel()[src], base)
             rise = scan.z[idx] - under
             with np.errstate(invalid='ignore'):   # no ground known (NaN): not an obstacle
-                idx = idx[(np.abs(rise) >= self.step_height) & (rise <= self.overhang_height)]
-        if len(no_return):
+                keep = (np.abs(rise) >= self.step_height) & (rise <= self.overhang_height)
+            idx, rise, under = idx[keep], rise[keep], under[keep]
+            if self.sensor_height > 0.0 and np.isfinite(base):
+                # below the ground: where the ray crossed it (class docstring)
+                h = base + self.sensor_height - under
+                with np.errstate(divide='ignore', invalid='ignore'):
+                    scale = np.where((rise < 0.0) & (h > 0.0), h / (h - rise), 1.0)
+            else:
+                scale = np.ones(idx.size)
+        # No-return points lie on the expected ground: obstacles whatever their height.
+        if scan.any_no_return:
+            no_return = np.flatnonzero(in_range & scan.no_return)
             idx = np.concatenate([idx, no_return])
-        return np.column_stack([scan.dx[idx], scan.dy[idx]])
+            scale = np.concatenate([scale, np.ones(no_return.size)])
+        return np.column_stack([scan.dx[idx] * scale, scan.dy[idx] * scale])
 
     def label_cells(self, total, trav, nontrav):
         """Paper rules: empty; >= 15 % nontraversable -> red; > 85 % traversable -> green;

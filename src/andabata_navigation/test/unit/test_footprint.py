@@ -5,7 +5,7 @@ import pytest
 
 from andabata_navigation.footprint import (FootprintError, check_footprint, circumradius,
                                            footprint_from_urdf, footprint_param, front_reach,
-                                           half_width)
+                                           half_width, link_origin_from_urdf)
 
 URDF = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..',
                     'andabata_description', 'urdf', 'andabata.urdf')
@@ -29,6 +29,14 @@ def test_transforms_are_chained():
     fp = footprint_from_urdf(urdf)
     assert np.allclose(fp.min(axis=0), [0.9, 0.3], atol=1e-6)
     assert np.allclose(fp.max(axis=0), [1.1, 0.7], atol=1e-6)
+
+
+def test_the_scanner_stands_on_its_column():
+    with open(URDF) as f:
+        urdf = f.read()
+    assert np.allclose(link_origin_from_urdf(urdf, 'laser_link'), [0.0, 0.0, 0.73])
+    with pytest.raises(FootprintError, match="no link 'lidar'"):
+        link_origin_from_urdf(urdf, 'lidar')
 
 
 @pytest.mark.parametrize('text, words', [

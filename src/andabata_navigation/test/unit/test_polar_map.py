@@ -242,11 +242,35 @@ def test_obstacles_on_a_slope_take_the_ground_of_the_cell_inside(builder):
     assert np.allclose(m.obstacles, [pts[4, :2]])
 
 
+def test_points_below_the_ground_move_to_where_their_ray_crossed_it(builder):
+    # A ditch 0.64 m deep whose near rim lies 1.0 m east:
+    # the scan holds its floor and far wall, 2.0-2.4 m out; the rays crossed the ground over
+    # the hole, h r / (h + d) from the robot, h = 0.73 m the scanner above that ground.
+    center = (0.0, 0.0, 0.2)
+    ground = [polar(center, 5.0, r, 0.2) for r in (0.8, 0.9, 1.0)]
+    ditch = [polar(center, 5.0, r, 0.2 - 0.64) for r in (2.0, 2.2)] + \
+        [polar(center, 5.0, 2.4, 0.2 - 0.3)]
+    post = [polar(center, 5.0, 2.3, 0.9)]
+    pts = np.array(ground + ditch + post)
+    labels = np.array([POINT_TRAVERSABLE] * 3 + [POINT_NONTRAVERSABLE] * 4)
+    rays = PolarMapBuilder(builder.radii, step_height=0.2, obstacle_range=2.5,
+                           sensor_height=0.73)
+    r = np.hypot(*rays.build(pts, labels, center).obstacles.T)
+    expect = [0.73 * 2.0 / 1.37, 0.73 * 2.2 / 1.37, 0.73 * 2.4 / 1.03, 2.3]  # post: as it is
+    assert sorted(r) == pytest.approx(sorted(expect))
+    assert all(x > 1.0 for x in r)   # over the hole, never on the ground before its rim
+    # Without the scanner's height the floor points are obstacles where they lie.
+    r = np.hypot(*builder.build(pts, labels, center).obstacles.T)
+    assert sorted(r) == pytest.approx([2.0, 2.2, 2.3, 2.4])
+
+
 def test_obstacle_range_and_heights_are_checked(builder):
     with pytest.raises(ValueError, match='step_height'):
         PolarMapBuilder(builder.radii, overhang_height=0.5, step_height=0.6)
     with pytest.raises(ValueError, match='obstacle_range'):
         PolarMapBuilder(builder.radii, obstacle_range=20.0)
+    with pytest.raises(ValueError, match='sensor_height'):
+        PolarMapBuilder(builder.radii, sensor_height=float('nan'))
     off = PolarMapBuilder(builder.radii)
     m = off.build(np.array([[1.0, 0.0, 1.0]]), np.array([POINT_NONTRAVERSABLE]), (0.0, 0.0, 0))
     assert m.obstacles.shape == (0, 2)
