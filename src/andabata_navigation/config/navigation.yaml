@@ -139,6 +139,9 @@ steering_node:
                                 #     (behind its rear, reversing) in the corridor -> v = 0 that way
     slow_distance: 1.5          # [m] ... closer than this -> v scaled linearly down to 0
     memory: 3.4                 # [s] points of each 2D scan are kept this long (half turn 3.3 s)
+    sweep_memory: 10.0          # [s] > 0: ... or, with the plane's azimuth from TF, until the plane
+                                #     has swept pi in odom since (turning against the head's spin
+                                #     takes longer), up to this long; 0 = memory alone
     moving_margin: 4.5          # [m] the corridor is this much wider each side for moving points:
                                 #     a walker of up to 1.36 m/s is seen once before reaching it
     match_radius: 0.5           # [m] a point with no point in its own or a neighbouring square of

@@ -82,7 +82,8 @@ class SteeringNode:
             self.near_field = NearField(footprint, NearFieldParams(
                 *(float(nf[k]) for k in ('min_height', 'max_height', 'padding', 'stop_distance',
                                          'slow_distance', 'memory', 'moving_margin',
-                                         'match_radius', 'revisit', 'reference_memory'))))
+                                         'match_radius', 'revisit', 'reference_memory',
+                                         'sweep_memory'))))
             self.fixed_frame, self.base_frame = str(nf['fixed_frame']), str(nf['base_frame'])
             self.tf = tf2_ros.Buffer(rospy.Duration(10.0))
             self.tf_listener = tf2_ros.TransformListener(self.tf)
@@ -171,8 +172,10 @@ class SteeringNode:
         inv = np.linalg.inv(base)
         in_base = world @ inv[:3, :3].T + inv[:3, 3]
         pose = (base[0, 3], base[1, 3], np.arctan2(base[1, 0], base[0, 0]))
+        # the scan plane's direction in the fixed frame: the laser's y axis, mid-scan
+        plane = laser[0][:3, 1] + laser[1][:3, 1]
         with self.lock:
-            self.near_field.add_scan(mid.to_sec(), in_base, pose)
+            self.near_field.add_scan(mid.to_sec(), in_base, pose, np.arctan2(plane[1], plane[0]))
             forward, backward = self.near_field.limits(pose)
             self.steering.set_near_field(first.to_sec(), forward, backward)
         if (forward < 1.0) != self.blocked:

@@ -5,7 +5,11 @@ where that map saw it. The 2D scans come at 40 Hz, but each is one vertical plan
 spinning head turns by pi in 3.3 s, so no azimuth is seen more often than once per half turn.
 This layer keeps the obstacle points of the 2D scans of the last `memory` seconds (a half turn:
 the newest view of every azimuth, and the plane comes back to an azimuth only then, so a walker
-leaves a trail no longer than that) in the fixed frame, and at each scan looks for them in the
+leaves a trail no longer than that) in the fixed frame - or, with `sweep_memory` and the plane's
+azimuth given, until the plane has swept pi in the fixed frame since (head spin plus the
+robot's turn: turning against the spin, a half turn of the head leaves azimuths unseen, and a
+post forgotten after 3.4 s was driven onto in clutter 431), at least `revisit` and at most
+`sweep_memory` s - and at each scan looks for them in the
 corridor the footprint sweeps driving straight on (forward or backward): within `stop_distance`
 of its front (rear) the robot must not move that way, up to `slow_distance` its speed is scaled
 down linearly.
@@ -41,6 +45,9 @@ from andabata_navigation.footprint import check_footprint
 
 
 CELL = 0.05  # [m] obstacle points are kept one per square of this side
+# [rad] beyond pi the plane must sweep before a scan is forgotten: the robot's own motion since
+# shifts the bearing of a point it saw by up to ~0.1 rad at 2 m per 0.2 m driven
+SWEEP_MARGIN = 0.1
 
 
 class ScanError(ValueError):
@@ -83,6 +90,7 @@ class NearFieldParams:
     match_radius: float = 0.5    # [m] a point with no older one this close is moving...
     revisit: float = 1.0         # [s] ...among those at least this old...
     reference_memory: float = 10.0  # [s] ...and at most this old
+    sweep_memory: float = 0.0    # [s] > 0: points kept until the plane swept pi, up to this long
 
 
 class NearField:
@@ -106,14 +114,18 @@ class NearField:
                              'match_radius > 0 and moving_margin >= 0, got %r, %r, %r, %r, %r'
                              % (p.revisit, p.memory, p.reference_memory, p.match_radius,
                                 p.moving_margin))
+        if p.sweep_memory != 0.0 and not p.revisit < p.sweep_memory <= p.reference_memory:
+            raise ValueError('near field: need sweep_memory 0 (off) or revisit < sweep_memory '
+                             '<= reference_memory, got %r' % (p.sweep_memory,))
         self.front = float(poly[:, 0].max())
         self.rear = float(-poly[:, 0].min())
         self.half_width = float(np.abs(poly[:, 1]).max()) + p.padding
         # points farther than this from base_link cannot be in either corridor
         self.reach = float(np.hypot(max(self.front, self.rear) + p.slow_distance,
                                     self.half_width + p.moving_margin))
-        # [(stamp [s], (M, 2) obstacle points in the fixed frame, (M,) moving)], oldest first,
-        # the last memory s, points out to 2 reach (the reference of _moving)
+        # [(stamp [s], (M, 2) obstacle points in the fixed frame, (M,) moving, plane azimuth
+        # [rad] unwrapped, NaN unknown)], oldest first, points out to 2 reach (the reference
+        # of _moving)
         self.scans = []
         self.pending = 0     # the newest scans not yet in the reference grid (< revisit old)
         # Reference of _moving: per square of side match_radius / 2, the newest stamp of a scan
@@ -124,10 +136,12 @@ class NearField:
         side = int(np.ceil((4.0 * self.reach + 3.0 * p.reference_memory) / self.ref_cell))
         self.ref = np.full((side, side), -np.inf)
 
-    def add_scan(self, stamp, points, pose):
+    def add_scan(self, stamp, points, pose, plane_azimuth=None):
         """One 2D scan: points (N, 3) [m] in base_link at its time (non-finite rows are ignored),
-        pose (x, y, yaw) of base_link in the fixed frame then. A stamp older than the newest
-        (time went back: a restarted bag or simulation) forgets what came before."""
+        pose (x, y, yaw) of base_link in the fixed frame then, plane_azimuth [rad] the
+        direction of the scan plane in the fixed frame (None: unknown, `memory` alone). A stamp
+        older than the newest (time went back: a restarted bag or simulation) forgets what
+        came before."""
         pts = np.asarray(points, dtype=float).reshape(-1, 3)
         keep = (np.all(np.isfinite(pts), axis=1)
                 & (pts[:, 2] >= self.params.min_height) & (pts[:, 2] <= self.params.max_height)
@@ -144,14 +158,30 @@ class NearField:
             self.ref[:] = -np.inf
         # scans that became revisit old join the reference (in order: newer stamps overwrite)
         while self.pending and self.scans[-self.pending][0] <= stamp - self.params.revisit:
-            t, w, _ = self.scans[-self.pending]
+            t, w = self.scans[-self.pending][:2]
             self.ref[self._ref_index(w)] = t
             self.pending -= 1
-        self.scans.append((float(stamp), world, self._moving(stamp, world)))
+        azimuth = np.nan if plane_azimuth is None else float(plane_azimuth)
+        if self.scans and np.isfinite(self.scans[-1][3]):   # unwrapped: the sweep is a range
+            last = self.scans[-1][3]
+            azimuth = last + (azimuth - last + np.pi) % (2.0 * np.pi) - np.pi
+        self.scans.append((float(stamp), world, self._moving(stamp, world), azimuth))
         self.pending += 1
-        old = stamp - self.params.memory
-        while self.scans[0][0] < old:   # in the reference grid already (revisit < memory)
-            self.scans.pop(0)
+        # forgotten scans are in the reference grid already (older than revisit)
+        del self.scans[:self._forgotten(stamp)]
+
+    def _forgotten(self, stamp):
+        """How many of the oldest scans to forget at stamp (module docstring)."""
+        p = self.params
+        t = np.array([scan[0] for scan in self.scans])
+        a = np.array([scan[3] for scan in self.scans])
+        if p.sweep_memory <= 0.0 or not np.all(np.isfinite(a)):
+            return int(np.count_nonzero(t < stamp - p.memory))
+        # azimuth swept from each scan on (the plane moves continuously: the range of them all)
+        swept = (np.maximum.accumulate(a[::-1]) - np.minimum.accumulate(a[::-1]))[::-1]
+        forget = (t < stamp - p.sweep_memory) | ((swept >= np.pi + SWEEP_MARGIN)
+                                                & (t <= stamp - p.revisit))
+        return int(np.argmin(forget)) if not forget.all() else len(forget)
 
     def _ref_index(self, world, offset=(0, 0)):
         ij = np.floor(world / self.ref_cell).astype(np.int64) + offset
@@ -173,8 +203,8 @@ class NearField:
         them are moving (M,)."""
         if not self.scans:
             return np.zeros((0, 2)), np.zeros(0, bool)
-        pts = np.concatenate([w for _, w, _ in self.scans])
-        moving = np.concatenate([m for _, _, m in self.scans])
+        pts = np.concatenate([scan[1] for scan in self.scans])
+        moving = np.concatenate([scan[2] for scan in self.scans])
         x, y, yaw = pose
         c, s = np.cos(yaw), np.sin(yaw)
         dx, dy = pts[:, 0] - x, pts[:, 1] - y

@@ -24,7 +24,8 @@ def config_params(nav_config, **change):
     c = dict(nav_config['steering_node']['near_field'], **change)
     return NearFieldParams(*(c[k] for k in ('min_height', 'max_height', 'padding', 'stop_distance',
                                             'slow_distance', 'memory', 'moving_margin',
-                                            'match_radius', 'revisit', 'reference_memory')))
+                                            'match_radius', 'revisit', 'reference_memory',
+                                            'sweep_memory')))
 
 
 @pytest.fixture
@@ -139,7 +140,8 @@ def test_new_points_count_in_a_wider_corridor_static_ones_and_grass_do_not(footp
     ({'min_height': 1.6}, 'min_height'), ({'stop_distance': 2.0}, 'stop_distance'),
     ({'memory': 0.0}, 'memory'), ({'padding': -0.1}, 'padding'),
     ({'revisit': 5.0}, 'revisit'), ({'match_radius': 0.0}, 'match_radius'),
-    ({'reference_memory': 2.0}, 'reference_memory')])
+    ({'reference_memory': 2.0}, 'reference_memory'), ({'sweep_memory': 0.5}, 'sweep_memory'),
+    ({'sweep_memory': 20.0}, 'sweep_memory')])
 def test_bad_params_are_refused(footprint, change, words):
     with pytest.raises(ValueError, match=words):
         NearField(footprint, NearFieldParams(**change))
@@ -226,12 +228,14 @@ def plane_scan(t, pose, posts, reach=15.0, heights=np.arange(0.3, 1.25, 0.1)):
 
 
 def drive(nf, posts, t0, t1, pose, v=0.0, omega=0.0):
-    """Scans from t0 to t1 [s] while the robot drives at v [m/s] and turns at omega [rad/s];
-    returns the forward factors of every scan and the last pose."""
+    """Scans from t0 to t1 [s] while the robot drives at v [m/s] and turns at omega [rad/s]
+    (each with its plane's azimuth in the fixed frame); returns the forward factors of every
+    scan and the last pose."""
     x, y, yaw = pose
     factors = []
     for t in np.arange(t0, t1, SCAN_PERIOD):
-        nf.add_scan(t, plane_scan(t, (x, y, yaw), posts), (x, y, yaw))
+        nf.add_scan(t, plane_scan(t, (x, y, yaw), posts), (x, y, yaw),
+                    yaw + math.pi * t / HALF_TURN)
         factors.append(nf.limits((x, y, yaw))[0])
         x, y = x + v * SCAN_PERIOD * math.cos(yaw), y + v * SCAN_PERIOD * math.sin(yaw)
         yaw += omega * SCAN_PERIOD
@@ -266,3 +270,24 @@ def test_posts_stay_static_while_the_robot_turns_in_place(footprint, nav_config,
     # facing between two posts (0.65 m to either side), the way ahead is clear
     factors, _ = drive(nf, posts, t, t + 0.5, pose)
     assert factors.min() == 1.0
+
+
+@pytest.mark.parametrize('sweep_memory, remembered', [(10.0, True), (0.0, False)])
+def test_a_post_is_kept_until_the_plane_has_swept_past_it_again(footprint, nav_config,
+                                                               sweep_memory, remembered):
+    """Clutter 431: turning in place against the head's spin the plane sweeps the fixed frame
+    at 0.95 - 0.8 rad/s, so after a full turn the post ahead has not been seen again; a memory
+    of 3.4 s had forgotten it and the robot drove onto it."""
+    nf = NearField(footprint, config_params(nav_config, sweep_memory=sweep_memory))
+    posts = np.array([[1.5, 0.0, 0.1]])                  # 1.5 m ahead, seen at t = 0, 3.3, 6.6 s
+    _, pose = drive(nf, posts, 0.0, 6.7, (0.0, 0.0, 0.0))
+    t = 6.7 + 2 * math.pi / 0.8
+    _, pose = drive(nf, posts, 6.7, t, pose, omega=-0.8)  # facing it again, 7.9 s after
+    assert (nf.limits(pose)[0] < 0.7) == remembered      # (1.07 m - stop 0.5) / 1 m: 0.57
+    # Standing, the head sweeps pi in 3.3 s: the post is seen again (or gone) by then.
+    drive(nf, posts, t, t + 4.0, pose)
+    assert nf.limits(pose)[0] < 0.7
+    gone = NearField(footprint, config_params(nav_config, sweep_memory=sweep_memory))
+    drive(gone, posts, 0.0, 0.1, (0.0, 0.0, 0.0))        # seen once, then it is gone
+    factors, _ = drive(gone, np.zeros((0, 3)), 0.1, 4.0, (0.0, 0.0, 0.0))
+    assert factors[0] < 0.7 and factors[-1] == 1.0
