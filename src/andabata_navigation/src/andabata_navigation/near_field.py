@@ -3,16 +3,17 @@
 The polar map is built from one 3D scan per 3.3 s: a person walking at 1.3 m/s is 4 m from
 where that map saw it. The 2D scans come at 40 Hz, but each is one vertical plane that the
 spinning head turns by pi in 3.3 s, so no azimuth is seen more often than once per half turn.
-This layer keeps the obstacle points of the 2D scans of the last `memory` seconds (a half turn:
-the newest view of every azimuth, and the plane comes back to an azimuth only then, so a walker
-leaves a trail no longer than that) in the fixed frame - or, with `sweep_memory` and the plane's
-azimuth given, until the plane has swept pi in the fixed frame since (head spin plus the
-robot's turn: turning against the spin, a half turn of the head leaves azimuths unseen, and a
-post forgotten after 3.4 s was driven onto in clutter 431), at least `revisit` and at most
-`sweep_memory` s - and at each scan looks for them in the
-corridor the footprint sweeps driving straight on (forward or backward): within `stop_distance`
-of its front (rear) the robot must not move that way, up to `slow_distance` its speed is scaled
-down linearly.
+This layer keeps the obstacle points of the recent 2D scans in the fixed frame and at each scan
+looks for them in the corridor the footprint sweeps driving straight on (forward or backward):
+within `stop_distance` of its front (rear) the robot must not move that way, up to
+`slow_distance` its speed is scaled down linearly.
+
+A scan is kept until the plane has seen every azimuth again, so a walker leaves a trail of about
+one view: with the plane's azimuth in the fixed frame given (and `sweep_memory` > 0), until the
+plane has swept pi (+ SWEEP_MARGIN) since, at least `revisit` and at most `sweep_memory` s;
+otherwise for `memory` s (a half turn). The plane sweeps the fixed frame with the head's spin
+plus the robot's turn: turning in place against the spin it takes far longer than a half turn,
+and a post forgotten after a fixed 3.4 s was driven onto (clutter test world 431).
 
 A person walking across the line meets the robot from the side: by the time they are in the
 corridor it is too late to stop, and the plane sees them only once per half turn. So points
