@@ -13,11 +13,12 @@ a few centimetres wide: 11.25 deg apart, centre lines miss it from 2 m on.
 
 Admissibility (ours; the paper has none), from the robot's footprint as in costmap_2d: a line
 is blocked when an obstacle point (PolarMapBuilder: nontraversable points standing above their
-ground or, where their ray crossed it, below it; plus the near edge of drop-off cells) lies in the corridor the footprint sweeps along
-it, i.e. ahead of the robot (within `reach`) and closer to the line than the footprint's half
-width + padding; a point nearer than that half width blocks every line within 90 deg of it,
-and a point within the circle the footprint sweeps turning in place (circumradius + padding)
-leaves only the lines within `close_turn` of the heading (the robot drives on past it).
+ground or, where their ray crossed it, below it; plus the near edge of drop-off cells) lies in
+the corridor the footprint sweeps along it, i.e. ahead of the robot (within `reach`) and closer
+to the line than the footprint's half width + padding; a point nearer than that half width
+blocks every line within 90 deg of it, and a point within the circle the footprint sweeps
+turning in place (circumradius + padding) leaves only the lines within `close_turn` of the
+heading (the robot drives on past it).
 A sector is blocked when all its lines are.
 Negative obstacles (ours): a *drop* cell is an EMPTY cell in the innermost `negative_annuli`
 annuli that directly follows a green cell of its sector and whose first non-empty cell beyond
