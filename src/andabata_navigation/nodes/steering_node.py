@@ -172,10 +172,14 @@ class SteeringNode:
         inv = np.linalg.inv(base)
         in_base = world @ inv[:3, :3].T + inv[:3, 3]
         pose = (base[0, 3], base[1, 3], np.arctan2(base[1, 0], base[0, 0]))
-        # the scan plane's direction in the fixed frame: the laser's y axis, mid-scan
+        # A (near) vertical scan plane sees two azimuths only: its direction in the fixed frame
+        # (the laser's y axis, mid-scan) tells the near field when it has swept past a point.
+        # A horizontal one sees them all in every scan: no direction, the memory alone.
         plane = laser[0][:3, 1] + laser[1][:3, 1]
+        vertical = abs(laser[0][2, 2]) < 0.5   # plane normal (laser z) within 30 deg of level
+        azimuth = np.arctan2(plane[1], plane[0]) if vertical else None
         with self.lock:
-            self.near_field.add_scan(mid.to_sec(), in_base, pose, np.arctan2(plane[1], plane[0]))
+            self.near_field.add_scan(mid.to_sec(), in_base, pose, azimuth)
             forward, backward = self.near_field.limits(pose)
             self.steering.set_near_field(first.to_sec(), forward, backward)
         if (forward < 1.0) != self.blocked:
