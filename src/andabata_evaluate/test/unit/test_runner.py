@@ -50,7 +50,9 @@ def test_a_run_that_hangs_past_the_wall_limit_is_stopped_and_the_runner_moves_on
     hang = (sys.executable, '-c', 'import time; time.sleep(600)')
     start = time.time()
     rows = [execute_run(run, out, wall_limit=2, tool=hang) for run in (first, second)]
-    assert time.time() - start < 120
+    # Stopped, not waited out: each stand-in would sleep 600 s (no tighter bound: on a loaded
+    # host the two runs' set-up alone once took 184 s of wall time in CI).
+    assert time.time() - start < 600
     for run, row in zip((first, second), rows):
         assert not row['success'] and row['evaluation_failure']
         assert row['reason'] == 'wall-time limit 2 s'
