@@ -310,14 +310,12 @@ class PolarMapBuilder:
             rise = scan.z[idx] - under
             with np.errstate(invalid='ignore'):   # no ground known (NaN): not an obstacle
                 keep = (np.abs(rise) >= self.step_height) & (rise <= self.overhang_height)
-            idx, rise, under = idx[keep], rise[keep], under[keep]
+            idx, rise, under, scale = idx[keep], rise[keep], under[keep], scale[keep]
             if self.sensor_height > 0.0 and np.isfinite(base):
                 # below the ground: where the ray crossed it (class docstring)
                 h = base + self.sensor_height - under
                 with np.errstate(divide='ignore', invalid='ignore'):
                     scale = np.where((rise < 0.0) & (h > 0.0), h / (h - rise), 1.0)
-            else:
-                scale = np.ones(idx.size)
         # No-return points lie on the expected ground: obstacles whatever their height.
         if scan.any_no_return:
             no_return = np.flatnonzero(in_range & scan.no_return)
