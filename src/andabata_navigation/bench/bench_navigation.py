@@ -42,7 +42,7 @@ from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE,  # noqa: E4
                                         POINT_INDEFINITE, POINT_NONTRAVERSABLE,
                                         POINT_TRAVERSABLE)
 from andabata_navigation.footprint import (circumradius, footprint_from_urdf,  # noqa: E402
-                                           half_width, link_origin_from_urdf)
+                                           half_width, sensor_height)
 from andabata_navigation.polar_map import PolarMapBuilder, paper_radii  # noqa: E402
 from andabata_navigation.route import RouteParams, RoutePlanner  # noqa: E402
 from andabata_navigation.swept_arc import SweptArc, SweptArcParams  # noqa: E402
@@ -216,10 +216,10 @@ def main():
     with open(os.path.join(HERE, '..', '..', 'andabata_description', 'urdf', 'andabata.urdf')) as f:
         urdf = f.read()
     footprint = footprint_from_urdf(urdf)
-    sensor_height = link_origin_from_urdf(urdf, c['sensor_frame'])[2] if c['sensor_frame'] else 0.0
     builder = PolarMapBuilder(radii, c['num_sectors'], c['nontraversable_fraction'],
                               c['traversable_fraction'], c['overhang_height'],
-                              c['step_height'], reach, sensor_height)
+                              c['step_height'], reach,
+                              sensor_height(urdf, c['sensor_frame']))
     pad = c['footprint_padding']
     arc = SweptArc(footprint, robot['y_icr'], robot['v_max'],
                    SweptArcParams(c['swept_arc']['horizon'], c['swept_arc']['step'], pad,

@@ -26,7 +26,7 @@ from andabata_msgs.node_diagnostics import NodeDiagnostics
 from andabata_navigation.cfg import NavigatorConfig
 from andabata_navigation.direction import DirectionChooser, DirectionParams
 from andabata_navigation.footprint import (FootprintError, circumradius, footprint_param,
-                                           half_width, link_origin_from_urdf)
+                                           half_width, sensor_height)
 from andabata_navigation.input_checks import (frame_problem, goal_problem, label_problem,
                                               pose_problem, stamp_problem)
 from andabata_navigation.obstacle_memory import ObstacleMemory
@@ -62,8 +62,8 @@ class ReactiveNavigator:
             raise ValueError('~footprint: %s' % err)
         sensor_frame = str(gp('sensor_frame'))
         try:
-            sensor_height = float(link_origin_from_urdf(rospy.get_param('robot_description'),
-                                                        sensor_frame)[2]) if sensor_frame else 0.0
+            height = sensor_height(
+                rospy.get_param('robot_description') if sensor_frame else '', sensor_frame)
         except FootprintError as err:
             raise ValueError('~sensor_frame: %s' % err)
         route = RouteParams.from_dict(gp('route'))
@@ -74,7 +74,7 @@ class ReactiveNavigator:
             int(gp('num_sectors')), float(gp('nontraversable_fraction')),
             float(gp('traversable_fraction')), float(gp('overhang_height')),
             float(gp('step_height')), max(float(gp('clearance_reach')), self.route_range),
-            sensor_height)
+            height)
         padding = float(gp('footprint_padding'))
         self.route = RoutePlanner(route, half_width(self.footprint) + padding,
                                   circumradius(self.footprint) + padding) \

@@ -116,6 +116,13 @@ def link_origin_from_urdf(urdf_text, link, base_link='base_link'):
     raise FootprintError('robot description has no link %r below %r' % (link, base_link))
 
 
+def sensor_height(urdf_text, sensor_frame, base_link='base_link'):
+    """Height [m] of link sensor_frame above base_link (the polar map's `sensor_height`);
+    0 (unknown) for an empty sensor_frame."""
+    return float(link_origin_from_urdf(urdf_text, sensor_frame, base_link)[2]) \
+        if sensor_frame else 0.0
+
+
 def check_footprint(polygon):
     """A costmap-style footprint [[x, y], ...] (>= 3 points, metres, around the origin) as a
     (V, 2) float array; FootprintError names the problem."""
