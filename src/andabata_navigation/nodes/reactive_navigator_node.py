@@ -252,8 +252,9 @@ class ReactiveNavigator:
                                   scan.previous)
         goal = self.goal_direction(now)
         # G and the recovery chain aim at the route's carrot; goal_direction stays the goal's
-        target = goal if self.route is None else \
-            self.route_bearing(scan, now, pos, grid.obstacles, goal)
+        target, reach = (goal, math.inf) if self.route is None else \
+            self.route_carrot(scan, now, pos, grid.obstacles, goal)
+        band = self.route.params.carrot_band if self.route is not None else 0.0
         grid.obstacles = self.memory.recall(scan.scan_id, scan.stamp.to_sec(), now.to_sec(),
                                             (pos.x, pos.y), grid.obstacles)
         previous = heading if self.previous is None else self.previous
@@ -268,7 +269,7 @@ class ReactiveNavigator:
             speed = self.goal.speed if self.goal.speed > 0.0 else self.v_sp
             choice = self.chooser.choose(grid.labels, target, heading, previous, grid.ground,
                                          grid.obstacles, cmd.goal_weight, cmd.exclude_side,
-                                         speed)
+                                         speed, reach, band)
             cmd = self.recovery.update(now.to_sec(), pos.x, pos.y, heading, target,
                                        self.goal.distance, self.goal.waypoint_index,
                                        choice.valid, choice.direction,
@@ -277,7 +278,7 @@ class ReactiveNavigator:
                     cmd.exclude_side != self.command.exclude_side:
                 choice = self.chooser.choose(grid.labels, target, heading, previous,
                                              grid.ground, grid.obstacles, cmd.goal_weight,
-                                             cmd.exclude_side, speed)
+                                             cmd.exclude_side, speed, reach, band)
             if cmd.step != self.command.step or cmd.unreachable != self.command.unreachable:
                 why = [h[1] for h in self.recovery.history[-3:] if h[1] != 'step']
                 (rospy.logwarn if cmd.step or cmd.unreachable else rospy.loginfo)(
@@ -299,13 +300,13 @@ class ReactiveNavigator:
         self.publish(now, scan, index, pos, grid, choice, valid, goal, heading, previous,
                      mode, direction, step)
 
-    def route_bearing(self, scan, now, pos, obstacles, goal):
-        """The bearing to the route's carrot [rad] in place of the goal's (None: no goal);
-        remembers the map's obstacle points first."""
+    def route_carrot(self, scan, now, pos, obstacles, goal):
+        """(bearing [rad] to the route's carrot in place of the goal's (None: no goal), its
+        reach [m]: route.Route); remembers the map's obstacle points first."""
         self.route.remember(scan.scan_id, scan.stamp.to_sec(), now.to_sec(), (pos.x, pos.y),
                             obstacles)
         if goal is None or not math.isfinite(self.goal.distance):
-            return goal
+            return goal, math.inf
         d = self.goal.distance
         route = self.route.plan((pos.x, pos.y), (pos.x + d * math.cos(goal),
                                                  pos.y + d * math.sin(goal)))
@@ -313,7 +314,7 @@ class ReactiveNavigator:
             (rospy.logwarn if route.reason else rospy.loginfo)(
                 'reactive_navigator: %s' % (route.reason or 'route found: following its carrot'))
             self.route_reason = route.reason
-        return route.bearing
+        return route.bearing, route.reach
 
     def publish(self, now, scan, index, pos, grid, choice, valid, goal, heading, previous,
                 mode, direction, step):

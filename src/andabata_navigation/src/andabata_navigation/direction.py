@@ -21,6 +21,8 @@ turning in place (circumradius + padding) leaves only the lines within `close_tu
 heading (the robot drives on past it) and those the footprint's box (+ padding) can turn to
 in place without covering a point (`turn_limits`: a post behind a corner stops the turn that
 way only).
+Toward the route's visible carrot (route.py) the lines within its band need be clear only
+as far as the carrot (`carrot_reach` < `reach`): a bend round a gap is taken one leg at a time.
 A sector is blocked when all its lines are.
 Negative obstacles (ours): a *drop* cell is an EMPTY cell in the innermost `negative_annuli`
 annuli that directly follows a green cell of its sector and whose first non-empty cell beyond
@@ -311,7 +313,8 @@ class DirectionChooser:
                 return
 
     def choose(self, labels, goal, heading, previous, heights=None, obstacles=None,
-               goal_weight=1.0, exclude_side=0, speed=0.0):
+               goal_weight=1.0, exclude_side=0, speed=0.0, carrot_reach=math.inf,
+               carrot_band=0.0):
         """Direction on a map of cell labels (num_sectors, num_annuli); angles in rad.
 
         heights: optional mean height of each cell's ground (traversable points) [m] for the
@@ -321,7 +324,9 @@ class DirectionChooser:
         goal_weight: factor on |Delta| in G (< 1 widens it: the recovery chain lets the
         robot stray farther from the goal direction); exclude_side: +1 blocks the lines left
         of the goal direction (ccw), -1 those right of it, 0 none (recovery: the other side);
-        speed: the robot's speed setpoint [m/s] for the swept arc."""
+        speed: the robot's speed setpoint [m/s] for the swept arc; carrot_reach [m],
+        carrot_band [rad]: the lines within carrot_band of `goal` (a visible carrot's bearing)
+        are blocked only by obstacle points closer than carrot_reach (if below reach)."""
         labels = np.asarray(labels)
         for name, value in (('goal', goal), ('heading', heading), ('previous', previous)):
             if not np.isfinite(value):
@@ -341,6 +346,10 @@ class DirectionChooser:
                 pts.append(drop_points(drop, self.radii, self.negative_blocked_annuli))
             pts = np.concatenate(pts)
             blocked_l = blocked_lines(pts, lines.size, self.half_width, self.reach)
+            if carrot_reach < self.reach:
+                toward = np.abs(wrap_angle(lines - goal)) <= carrot_band
+                blocked_l[toward] = blocked_lines(pts, lines.size, self.half_width,
+                                                  carrot_reach)[toward]
             if self.tight(pts):
                 turn = wrap_angle(lines - heading)
                 sharp = np.abs(turn) > self.close_turn

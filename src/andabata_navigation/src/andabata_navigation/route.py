@@ -18,6 +18,15 @@ to a carrot `lookahead` metres along the path replaces the straight goal bearing
 polar map and its admissibility rules still decide where the robot can drive (like
 move_base's global and local planners).
 
+A visible carrot: where the path bends round an obstacle close by (a zigzag through a gap),
+the straight chord to the carrot cuts the corner through blocked cells, and no straight line
+of the polar map's `clearance_reach` fits the bend. Then the carrot is the farthest path point
+before it whose chord keeps the clearance (no blocked cell), and the route's `reach` is its
+distance (at least the turning circle's): the lines within `carrot_band` of its bearing need
+be clear of obstacle points only that far (DirectionChooser.choose), so the robot takes the
+bend one leg at a time, re-planned at every map. A clear chord leaves reach infinite: nothing
+changes in the open.
+
 No route (the goal's cell cannot be reached, or lies in a blocked cell) gives the straight
 bearing and a reason: the local rules and the recovery chain then act as without the route.
 """
@@ -31,7 +40,8 @@ from scipy.sparse.csgraph import dijkstra
 
 from andabata_navigation.obstacle_memory import ObstacleMemory
 
-NAMES = ('enabled', 'max_age', 'range', 'resolution', 'window', 'lookahead', 'near_cost')
+NAMES = ('enabled', 'max_age', 'range', 'resolution', 'window', 'lookahead', 'near_cost',
+         'carrot_band')
 # 8-connected grid: (row, col) offsets, one per pair of opposite neighbours
 STEPS = ((0, 1), (1, 0), (1, 1), (1, -1))
 
@@ -45,6 +55,7 @@ class RouteParams:
     window: float       # [m] half side of the square grid around the robot
     lookahead: float    # [m] along the path to the carrot
     near_cost: float    # [-] extra cost per metre within the turning circle's reach
+    carrot_band: float  # [rad] lines this close to a visible carrot's bearing use its reach
 
     @classmethod
     def from_dict(cls, d):
@@ -56,10 +67,11 @@ class RouteParams:
                                 sorted(have - set(NAMES)) or 'none'))
         p = cls(bool(d['enabled']), *(float(d[k]) for k in NAMES[1:]))
         if not (p.max_age > 0.0 and p.range > 0.0 and p.resolution > 0.0
-                and p.window > p.resolution and p.lookahead > 0.0 and p.near_cost >= 0.0):
+                and p.window > p.resolution and p.lookahead > 0.0 and p.near_cost >= 0.0
+                and 0.0 <= p.carrot_band < math.pi):
             raise ValueError('route: need max_age > 0 s, range > 0 m, resolution > 0 m, '
-                             'window > resolution, lookahead > 0 m, near_cost >= 0, got %r'
-                             % (d,))
+                             'window > resolution, lookahead > 0 m, near_cost >= 0, '
+                             'carrot_band in [0, pi) rad, got %r' % (d,))
         return p
 
 
@@ -68,6 +80,7 @@ class Route:
     bearing: float        # [rad] toward the carrot, or the straight goal bearing without a route
     reason: str           # '' with a route, else why there is none
     path: np.ndarray      # (K, 2) fixed-frame points from the robot to the target [m]
+    reach: float = math.inf   # [m] a visible carrot's distance (module docstring), else inf
 
 
 class RoutePlanner:
@@ -75,11 +88,13 @@ class RoutePlanner:
     def __init__(self, params, clearance, turn_clearance):
         """params: RouteParams; clearance: footprint half width + padding [m] (footprint.py),
         the distance the robot's centre keeps from an obstacle point; turn_clearance:
-        circumradius + padding [m], within which a step costs 1 + near_cost per metre."""
+        circumradius + padding [m], within which a step costs 1 + near_cost per metre (and
+        the least reach of a visible carrot)."""
         if not 0.0 <= clearance <= turn_clearance:
             raise ValueError('route clearance must satisfy 0 <= clearance <= turn_clearance '
                              '[m], got %r, %r' % (clearance, turn_clearance))
         self.params, self.clearance = params, float(clearance)
+        self.turn_clearance = float(turn_clearance)
         self.memory = ObstacleMemory(params.max_age, params.range, params.resolution)
         self.disc, self.turn_disc = (self.disc_of(r) for r in (clearance, turn_clearance))
 
@@ -159,17 +174,36 @@ class RoutePlanner:
         path = origin + np.column_stack([cols, rows]) * res
         if inside:
             path[-1] = (gx, gy)
-        return Route(self.carrot_bearing(path, (rx, ry), straight), '', path)
+        bearing, reach = self.carrot(path, (rx, ry), straight, origin, blocked)
+        return Route(bearing, '', path, reach)
 
-    def carrot_bearing(self, path, robot, straight):
-        """Bearing [rad] from robot (x, y) to the path's point `lookahead` along it (its end if
-        shorter); the straight bearing when that point is within a cell of the robot."""
+    def carrot(self, path, robot, straight, origin, blocked):
+        """(bearing [rad], reach [m]) from robot (x, y) to the path's point `lookahead` along it
+        (its end if shorter), or to the visible carrot before it (module docstring); the
+        straight bearing when the carrot is within a cell of the robot."""
         along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
         k = min(int(np.searchsorted(along, self.params.lookahead)), len(path) - 1)
+        reach = math.inf
+        if not self.chord_clear(robot, path[k], origin, blocked):
+            # The disc round the robot is never blocked: path[1] is always visible.
+            k -= 1
+            while k > 1 and not self.chord_clear(robot, path[k], origin, blocked):
+                k -= 1
+            reach = max(math.dist(path[k], robot), self.turn_clearance)
         d = path[k] - robot
         if math.hypot(d[0], d[1]) < self.params.resolution:
-            return straight
-        return math.atan2(d[1], d[0])
+            return straight, math.inf
+        return math.atan2(d[1], d[0]), reach
+
+    def chord_clear(self, a, b, origin, blocked):
+        """Whether the segment a-b [m] crosses no blocked cell (sampled every half cell)."""
+        res = self.params.resolution
+        t = np.linspace(0.0, 1.0, max(2, int(math.ceil(2.0 * math.dist(a, b) / res)) + 1))
+        xy = np.asarray(a, dtype=float) + t[:, None] * (np.asarray(b) - np.asarray(a))
+        col, row = np.round((xy - origin) / res).astype(np.int64).T
+        n = blocked.shape[0]
+        ok = (row >= 0) & (row < n) & (col >= 0) & (col < n)
+        return not blocked[row[ok], col[ok]].any()
 
     def graph(self, free, cost):
         """8-connected graph of the free cells of an (H, W) grid, each edge both ways

@@ -272,6 +272,26 @@ def test_exclude_side_and_goal_weight(nav_chooser):
     assert abs(weak.direction) < abs(strong.direction)
 
 
+def test_lines_toward_a_visible_carrot_need_be_clear_only_as_far_as_it(nav_chooser, nav_config):
+    # Posts 2 m off (within clearance_reach) straight ahead and in the middle of a sector
+    # whose lines all lie beyond the band of the carrot's bearing (0).
+    labels = np.full((S, A), G)
+    band = nav_config['reactive_navigator']['route']['carrot_band']
+    side = int(math.ceil(band / (2 * math.pi / S))) + 1
+    a = (side + 0.5) * 2 * math.pi / S
+    ahead = posts((2.0, 0.0, 0.1), (2.0 * math.cos(a), 2.0 * math.sin(a), 0.1))
+    full = nav_chooser.choose(labels, 0.0, 0.0, 0.0, obstacles=ahead)
+    assert np.isinf(full.j[[0, side, S - 1]]).all()
+    near = nav_chooser.choose(labels, 0.0, 0.0, 0.0, obstacles=ahead, carrot_reach=1.5,
+                              carrot_band=band)
+    assert near.valid and abs(near.direction) <= band
+    # Only the lines within the band of the carrot are shortened.
+    assert np.isinf(near.j[side])
+    # A carrot reach beyond clearance_reach changes nothing.
+    assert np.isinf(nav_chooser.choose(labels, 0.0, 0.0, 0.0, obstacles=ahead,
+                                       carrot_reach=10.0, carrot_band=band).j[0])
+
+
 def test_drop_cells_become_obstacle_points_on_the_green_edge_before(nav_chooser):
     from andabata_navigation.polar_map import paper_radii
     radii = paper_radii()

@@ -87,6 +87,23 @@ def test_without_obstacles_the_route_is_the_straight_bearing(planner):
     route = planner.plan((1.0, 2.0), (4.0, 5.0))
     assert route.reason == ''
     assert route.bearing == pytest.approx(math.pi / 4, abs=0.06)
+    assert route.reach == math.inf   # the chord to the carrot is clear
+
+
+def test_round_a_close_bend_the_carrot_is_the_farthest_path_point_in_view(planner, params):
+    # A wall across x = 1.2 with a gap from y = 0.3 to 1.6, the goal behind it to the right:
+    # the path bends round the wall's end at (1.2, 0.3), 1.24 m from the robot.
+    gap = np.concatenate([wall((1.2, -4.0), (1.2, 0.3)), wall((1.2, 1.6), (1.2, 4.0))])
+    planner.remember(1, 0.0, 0.0, (0.0, 0.0), gap)
+    route = planner.plan((0.0, 0.0), (4.0, -2.0))
+    assert route.reason == ''
+    assert planner.turn_clearance <= route.reach < params.lookahead
+    # The chord to the carrot keeps the clearance; toward the far carrot it would not.
+    chord = np.linspace(0.0, 1.0, 50)[:, None] * route.reach * np.array(
+        [math.cos(route.bearing), math.sin(route.bearing)])
+    d = np.hypot(*(chord[:, None, :] - gap[None, :, :]).transpose(2, 0, 1))
+    assert d.min() >= planner.clearance - planner.params.resolution
+    assert route.bearing > math.atan2(0.3 + planner.clearance, 1.2) - 0.1   # above the end
 
 
 def test_goal_beyond_the_window_is_approached_round_the_baffle(planner, params):
