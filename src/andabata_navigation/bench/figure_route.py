@@ -18,7 +18,8 @@ false; MISSION: one waypoint at the world's `goal`, as bench_missions writes it.
 builds each logged cloud's polar map at the robot's logged position (navigation.yaml's
 parameters), feeds its obstacle points to a RoutePlanner as reactive_navigator does, and plans
 from the robot's position at sim time --at [s after the start]: the remembered obstacle points,
-the dilated cells, the path and its carrot are drawn in the world frame.
+the dilated cells, the path and its carrot (a visible carrot: an arrow as long as its reach)
+are drawn in the world frame.
 """
 import argparse
 import json
@@ -115,8 +116,13 @@ def main():
         p = route.path + start
         ax.plot(p[:, 0], p[:, 1], '-', color='#ff7f0e', lw=2.0, label='route at t = %.0f s'
                 % args.at)
-    ax.annotate('', r + 2.0 * np.array([math.cos(route.bearing), math.sin(route.bearing)]), r,
+    # The carrot's bearing; as long as its reach where the carrot is a visible one (a bend).
+    length = route.reach if math.isfinite(route.reach) else planner.params.lookahead
+    ax.annotate('', r + length * np.array([math.cos(route.bearing), math.sin(route.bearing)]), r,
                 arrowprops=dict(arrowstyle='->', color='#ff7f0e', lw=2))
+    if math.isfinite(route.reach):
+        ax.plot([], [], '-', color='#ff7f0e', lw=2,
+                label='visible carrot at t = %.0f s: lines clear for %.2f m' % (args.at, route.reach))
     ax.plot(*r, 'o', color='#1f4fd6', ms=6)
     ax.plot(*goal, 'o', color='green', ms=6)
     ax.add_patch(plt.Circle(goal, log.proximity_radius, fill=False, ec='green', lw=1.2))
