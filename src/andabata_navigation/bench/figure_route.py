@@ -88,12 +88,16 @@ def main():
     ap.add_argument('--now', required=True, help='run_mission report folder, route on')
     ap.add_argument('--at', type=float, required=True, help='replay until this sim time [s]')
     ap.add_argument('--out', required=True)
+    ap.add_argument('--labels', nargs=2, default=('route off (before)', 'route on (now)'),
+                    metavar=('BEFORE', 'NOW'), help='legend of the two runs')
+    ap.add_argument('--view', nargs=3, type=float, metavar=('X', 'Y', 'HALF'),
+                    help='draw the square of half side HALF round (X, Y) [m, world]')
     args = ap.parse_args()
     world = load_world_view(args.world)
     fig, ax = plt.subplots(figsize=(7.5, 6.0))
     _world_axes(ax, world)
-    for folder, label, colour, style in ((args.before, 'route off (before)', '#d62728', '--'),
-                                         (args.now, 'route on (now)', '#1f4fd6', '-')):
+    for folder, label, colour, style in ((args.before, args.labels[0], '#d62728', '--'),
+                                         (args.now, args.labels[1], '#1f4fd6', '-')):
         log = MissionLog.load(os.path.join(folder, 'mission_log.npz'))
         t = log.truth
         ax.plot(t[:, 1], t[:, 2], style, color=colour, lw=1.4,
@@ -121,13 +125,15 @@ def main():
     ax.annotate('', r + length * np.array([math.cos(route.bearing), math.sin(route.bearing)]), r,
                 arrowprops=dict(arrowstyle='->', color='#ff7f0e', lw=2))
     if math.isfinite(route.reach):
-        ax.plot([], [], '-', color='#ff7f0e', lw=2,
-                label='visible carrot at t = %.0f s: lines clear for %.2f m' % (args.at, route.reach))
+        ax.plot([], [], '-', color='#ff7f0e', lw=2, label='visible carrot at t = %.0f s: '
+                'lines clear for %.2f m' % (args.at, route.reach))
     ax.plot(*r, 'o', color='#1f4fd6', ms=6)
     ax.plot(*goal, 'o', color='green', ms=6)
     ax.add_patch(plt.Circle(goal, log.proximity_radius, fill=False, ec='green', lw=1.2))
     ax.plot(*start, 'x', color='black', ms=9, mew=2)
     lo, hi = np.minimum(start, goal) - 4.0, np.maximum(start, goal) + 4.0
+    if args.view:
+        lo, hi = np.array(args.view[:2]) - args.view[2], np.array(args.view[:2]) + args.view[2]
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_aspect('equal')
