@@ -40,8 +40,8 @@ def run(cmd, **kw):
                           universal_newlines=True, **kw)
 
 
-FIRST_TEST_SEED = 301   # test seeds: 301-499, never used for tuning or training (300 was seen)
-LAST_TEST_SEED = 499
+FIRST_TEST_SEED = 301   # test seeds: 301-999, never used for tuning or training (300 was seen)
+LAST_TEST_SEED = 999
 
 
 def run_kind(kind, count, args, work):

@@ -3,4 +3,4 @@
 # where clean = the fraction of runs that reached every waypoint with no collision.
 ratio_weight: 0.2       # [-] a 50 % detour costs as much as 10 % of the runs failing
 tuning_seeds: [1, 99]   # [-] seeds trials may run on (README "Seeds": navigation tuning)
-test_seeds: [300, 499]  # [-] seeds the best parameters are tested on (never in a trial)
+test_seeds: [300, 999]  # [-] seeds the best parameters are tested on (never in a trial)

@@ -23,7 +23,7 @@ def tune(tmp_path, *args):
 @pytest.mark.parametrize('args, message', [
     (['--only', 'reactive_navigator/k9'], 'not in the search space: reactive_navigator/k9'),
     (['--seeds', '298-301'], 'tuning seeds must be in 1-99, got [298, 299, 300, 301]'),
-    (['--test-seeds', '5'], 'test seeds must be in 300-499'),
+    (['--test-seeds', '5'], 'test seeds must be in 300-999'),
     (['--trials', '0'], '--trials must be >= 1'),
     (['nav_overlay:=x.yaml'], 'nav_overlay:= is set by andabata_tune'),
     (['rtf=2'], "launch argument 'rtf=2' is not name:=value"),
