@@ -18,9 +18,7 @@ the corridor the footprint sweeps along it, i.e. ahead of the robot (within `rea
 to the line than the footprint's half width + padding; a point nearer than that half width
 blocks every line within 90 deg of it, and a point within the circle the footprint sweeps
 turning in place (circumradius + padding) leaves only the lines within `close_turn` of the
-heading (the robot drives on past it) and those the footprint's box (+ padding) can turn to
-in place without covering a point (`turn_limits`: a post behind a corner stops the turn that
-way only).
+heading (the robot drives on past it).
 Toward the route's visible carrot (route.py) the lines within its band need be clear only
 as far as the carrot (`carrot_reach` < `reach`): a bend round a gap is taken one leg at a time.
 A sector is blocked when all its lines are.
@@ -40,8 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from andabata_navigation.footprint import (check_footprint, circumradius,
-                                           half_width as footprint_half_width)
+from andabata_navigation.footprint import circumradius, half_width as footprint_half_width
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
                                         CELL_TRAVERSABLE)
 
@@ -150,30 +147,6 @@ def blocked_lines(obstacles, num_lines, half_width, reach):
     return cover > 0
 
 
-def turn_limits(obstacles, box, step=math.radians(2.0)):
-    """(ccw, cw) [rad], each in [0, pi]: how far the box (xmin, xmax, ymin, ymax) [m] around
-    the robot turns in place counter-clockwise and clockwise before it first covers one of the
-    obstacle points (x, y) [m] relative to the robot (heading along +x), sampled every step;
-    0 when a point lies in the box already."""
-    pts = np.asarray(obstacles, dtype=float).reshape(-1, 2)
-    xmin, xmax, ymin, ymax = box
-    reach2 = max(xmin * xmin, xmax * xmax) + max(ymin * ymin, ymax * ymax)
-    pts = pts[pts[:, 0] ** 2 + pts[:, 1] ** 2 <= reach2]   # the others are never covered
-    if pts.size == 0:
-        return math.pi, math.pi
-    phi = np.arange(0.0, math.pi + 0.5 * step, step)
-    limits = []
-    for sign in (1.0, -1.0):
-        # The box turned by sign * phi covers a point where the point turned by -sign * phi
-        # lies in the box.
-        c, s = np.cos(sign * phi)[:, None], np.sin(sign * phi)[:, None]
-        x = c * pts[:, 0] + s * pts[:, 1]
-        y = -s * pts[:, 0] + c * pts[:, 1]
-        hit = ((x >= xmin) & (x <= xmax) & (y >= ymin) & (y <= ymax)).any(axis=1)
-        limits.append(float(phi[hit.argmax()]) if hit.any() else math.pi)
-    return tuple(limits)
-
-
 def drop_points(drop, radii, max_annuli, per_cell=5):
     """(N, 2) points along the inner edge of the green cell before each drop cell of the
     innermost max_annuli annuli (where the ground may already fall away), relative to the
@@ -209,9 +182,8 @@ class DirectionParams:
     a line [m] (0 = no footprint rule); negative_annuli, negative_blocked_annuli [-] and
     drop_height [m]: the drop-off rules (negative_blocked_annuli needs the map's radii);
     turn_radius: footprint circumradius + padding [m]: with an obstacle point that close,
-    turning in place may swing a corner into it, so only lines within close_turn [rad] of
-    the heading stay admissible, and those turn_box (the footprint's bounding box + padding,
-    (xmin, xmax, ymin, ymax) [m]; None: none) turns to in place without covering a point."""
+    turning in place would swing a corner into it, so only lines within close_turn [rad] of
+    the heading stay admissible."""
     k1: float
     k2: float
     k3: float
@@ -224,7 +196,6 @@ class DirectionParams:
     drop_height: float = float('inf')
     turn_radius: float = 0.0
     close_turn: float = math.pi / 4
-    turn_box: tuple = None
 
     @classmethod
     def from_dict(cls, c, footprint):
@@ -233,15 +204,11 @@ class DirectionParams:
         padding = float(c['footprint_padding'])
         if not padding >= 0.0:
             raise ValueError('footprint_padding must be >= 0 m, got %r' % (padding,))
-        poly = check_footprint(footprint)
-        box = (poly[:, 0].min() - padding, poly[:, 0].max() + padding,
-               poly[:, 1].min() - padding, poly[:, 1].max() + padding)
         return cls(float(c['k1']), float(c['k2']), float(c['k3']), float(c['k4']),
                    footprint_half_width(footprint) + padding, float(c['clearance_reach']),
                    int(c['lines_per_sector']), int(c['negative_annuli']),
                    int(c['negative_blocked_annuli']), float(c['drop_height']),
-                   circumradius(footprint) + padding, float(c['close_turn']),
-                   tuple(float(b) for b in box)).check()
+                   circumradius(footprint) + padding, float(c['close_turn'])).check()
 
     def check(self):
         if self.k3 <= 0.0 or self.k4 < 0.0 or self.k1 < 0.0 or self.k2 < 0.0:
@@ -261,12 +228,6 @@ class DirectionParams:
         if not (self.turn_radius >= 0.0 and 0.0 < self.close_turn <= math.pi):
             raise ValueError('turn_radius must be >= 0 m and close_turn in (0, pi] rad, got '
                              '%r, %r' % (self.turn_radius, self.close_turn))
-        if self.turn_box is not None and not (
-                len(self.turn_box) == 4 and np.all(np.isfinite(self.turn_box))
-                and self.turn_box[0] < 0.0 < self.turn_box[1]
-                and self.turn_box[2] < 0.0 < self.turn_box[3]):
-            raise ValueError('turn_box must be (xmin, xmax, ymin, ymax) [m] around the origin, '
-                             'got %r' % (self.turn_box,))
         return self
 
 
@@ -280,7 +241,6 @@ class DirectionChooser:
         if params.negative_blocked_annuli > 0 and radii is None:
             raise ValueError('negative_blocked_annuli needs the map radii')
         self.turn_radius, self.close_turn = float(params.turn_radius), float(params.close_turn)
-        self.turn_box = params.turn_box
         self.arc = arc
         self.radii = None if radii is None else np.asarray(radii, dtype=float)
         self.half_width, self.reach = float(params.half_width), float(params.reach)
@@ -351,13 +311,7 @@ class DirectionChooser:
                 blocked_l[toward] = blocked_lines(pts, lines.size, self.half_width,
                                                   carrot_reach)[toward]
             if self.tight(pts):
-                turn = wrap_angle(lines - heading)
-                sharp = np.abs(turn) > self.close_turn
-                if self.turn_box is not None:   # the points in the robot's frame
-                    c, s = math.cos(heading), math.sin(heading)
-                    ccw, cw = turn_limits(pts @ np.array([[c, -s], [s, c]]), self.turn_box)
-                    sharp &= (turn >= ccw) | (turn <= -cw)
-                blocked_l |= sharp
+                blocked_l |= np.abs(wrap_angle(lines - heading)) > self.close_turn
         if exclude_side:
             blocked_l = blocked_l | (np.sign(wrap_angle(lines - goal)) == np.sign(exclude_side))
         j_lines = np.where(blocked_l, np.inf, g_lines / np.repeat(t, k))

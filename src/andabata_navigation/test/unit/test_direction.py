@@ -5,7 +5,7 @@ import pytest
 
 from andabata_navigation.direction import (DirectionChooser, DirectionParams, blocked_lines,
                                            count_clear, drop_cells, drop_points, sector_centres,
-                                           traversability, turn_limits, wrap_angle)
+                                           traversability, wrap_angle)
 from andabata_navigation.labels import (CELL_EMPTY, CELL_INDEFINITE, CELL_NONTRAVERSABLE,
                                         CELL_TRAVERSABLE)
 
@@ -323,48 +323,6 @@ def test_obstacle_within_the_turning_circle_forbids_sharp_turns(nav_config):
     chc = ch.choose(np.full((S, A), G), 3.0, 0.0, 0.0, obstacles=trunk)
     assert chc.valid and abs(chc.direction) <= c['close_turn']
     assert ch.tight(trunk) and not ch.tight(posts((1.0, 0.0, 0.1)))
-
-
-def test_turn_limits_of_the_box_are_where_a_corner_first_covers_a_point():
-    box = (-0.385, 0.385, -0.38, 0.38)   # Andabata's box + 0.05 m padding
-    # At (-0.45, 0.2) (rho 0.49, bearing 156 deg: behind the left side) the box's rear-left
-    # corner (at 135.4 deg, 0.54 m) reaches it turning 14 deg ccw; cw its rear-right corner
-    # only after 62 deg (bearing 218 deg: the point at 156 + 62).
-    ccw, cw = turn_limits([[-0.45, 0.2]], box)
-    bearing = math.degrees(math.atan2(0.2, -0.45))
-    corner = math.degrees(math.acos(0.385 / math.hypot(0.45, 0.2)))  # |x| = 0.385 there
-    assert 0.0 <= math.degrees(ccw) - (bearing - (180.0 - corner)) < 2.0   # sampled every 2 deg
-    assert 0.0 <= math.degrees(cw) - (180.0 + corner - bearing) < 2.0
-    assert turn_limits([[0.1, 0.0]], box) == (0.0, 0.0)               # inside already
-    assert turn_limits([[1.0, 0.0]], box) == (math.pi, math.pi)       # beyond every corner
-    assert turn_limits(np.zeros((0, 2)), box) == (math.pi, math.pi)
-
-
-def test_a_turn_the_box_clears_is_admissible_with_a_point_in_the_turning_circle(nav_config):
-    c = nav_config['reactive_navigator']
-    box = (-0.385, 0.385, -0.38, 0.38)
-    post = posts((-0.45, 0.25, 0.05))   # behind the left side, in the turning circle (0.52 m)
-    ccw, cw = turn_limits(post, box)
-    assert ccw < c['close_turn'] < 1.0 < cw   # a left turn hits it soon, a right one late
-    old, new = (DirectionChooser(DirectionParams(c['k1'], c['k2'], c['k3'], c['k4'], 0.38,
-                                                 c['clearance_reach'], 8, turn_radius=0.52,
-                                                 close_turn=c['close_turn'], turn_box=b))
-                for b in (None, box))
-    labels = np.full((S, A), G)
-    for heading in (0.0, 2.0):   # the obstacles are world-aligned, the box turns with the robot
-        world = post @ np.array([[math.cos(heading), math.sin(heading)],
-                                 [-math.sin(heading), math.cos(heading)]])
-        goal = heading - 1.0     # a right turn of 57 deg: the box clears the post that way
-        assert old.tight(world)
-        assert abs(wrap_angle(old.choose(labels, goal, heading, heading,
-                                         obstacles=world).direction - heading)) <= c['close_turn']
-        turned = new.choose(labels, goal, heading, heading, obstacles=world)
-        assert turned.valid and abs(wrap_angle(turned.direction - goal)) < 0.1
-        # ...but not a left turn of 57 deg: the rear-left corner meets the post first.
-        left = new.choose(labels, heading + 1.0, heading, heading, obstacles=world)
-        assert wrap_angle(left.direction - heading) <= c['close_turn'] + 1e-9
-    with pytest.raises(ValueError, match='turn_box'):
-        DirectionParams(1, 0, 1, 0, turn_box=(0.1, 0.3, -0.2, 0.2)).check()
 
 
 def per_cell_drops(labels, negative_annuli, heights, drop_height):
