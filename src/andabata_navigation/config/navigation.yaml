@@ -93,7 +93,7 @@ reactive_navigator:
     carrot_band: 0.6            # [rad] when the chord to the carrot crosses a blocked cell, the
                                 #     carrot is the farthest path point in view, and the lines
                                 #     this close to its bearing need be clear only as far as it
-                                #     (README, "Route": a bend one leg at a time)
+                                #     (README, "Round a bend": one leg at a time)
   recovery:                     # instead of standing still (README, "Recovery"); sim time
     blocked_time: 1.0           # [s] no admissible line this long -> next recovery step
     stuck_window: 20.0          # [s] moved less than stuck_distance within this -> stuck
